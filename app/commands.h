@@ -1,0 +1,15 @@
+#pragma once
+// The snakesim subcommands. Each registers its CLI11 options and returns the exit code when run.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace snakesim::app {
+
+using Action = std::function<int()>;
+
+// `snakesim run SCENARIO [--plant box2d|model] [--duration S] [--out DIR]`
+Action AddRunCommand(CLI::App& app);
+// What `snakesim` with no subcommand does (the window, or the default scenario headless without a display).
+int RunDefault();
+
+}  // namespace snakesim::app

@@ -1,0 +1,75 @@
+#include "io/run.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "io/json_reader.h"
+#include "io/trace_csv.h"
+
+namespace snakesim {
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  RunResult res;
+  std::unique_ptr<AtomicFile> trace;
+  if (!options.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.out_dir, ec);
+    if (ec) throw InputError(options.out_dir + ": cannot create output directory (" + ec.message() + ")");
+    res.metrics_path = (std::filesystem::path(options.out_dir) / "metrics.json").string();
+    if (options.write_trace) {
+      res.trace_path = (std::filesystem::path(options.out_dir) / "trace.csv").string();
+      trace = std::make_unique<AtomicFile>(res.trace_path);
+      trace->write(TraceHeader(scenario.robot.n));
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Simulation sim(scenario);
+  MetricsAccumulator acc;
+  // Steps are counted, not summed, so that the end time is exact.
+  const long total = std::lround(scenario.duration / scenario.control_dt());
+  while (sim.steps() < total) {
+    if (!sim.step()) break;
+    acc.add(sim.last_row());
+    if (trace) trace->write(TraceLine(sim.last_row()));
+    if (options.on_step && !options.on_step(sim)) break;
+    if (sim.diverged()) break;
+  }
+  res.metrics = acc.finish(sim);
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (trace) trace->commit();
+  if (!res.metrics_path.empty()) WriteFileAtomically(res.metrics_path, MetricsJson(res.metrics, scenario));
+  return res;
+}
+
+std::string MetricsJson(const Metrics& m, const Scenario& s) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["source"] = s.source;
+  j["plant"] = ToString(s.plant.type);
+  j["n"] = s.robot.n;
+  for (const auto& [k, v] : m.values) {
+    if (std::isfinite(v)) j[k] = v;
+    else j[k] = nullptr;
+  }
+  j["diverged"] = m.diverged;
+  if (m.diverged) j["divergence"] = m.divergence;
+  return j.dump(2) + "\n";
+}
+
+std::string SummaryLine(const Metrics& m, const Scenario& s, double wall) {
+  const double T = m.get("duration");
+  std::string line = fmt::format("{} [{}]: {:.4g} s simulated in {:.3g} s ({:.0f}x real time), head moved {:.3f} m "
+                                 "forward, max |tau| norm {:.3g} N m",
+                                 s.name, ToString(s.plant.type), T, wall, wall > 0. ? T / wall : 0.,
+                                 m.get("forward_progress"), m.get("max_tau_norm"));
+  if (m.diverged) line += "; DIVERGED: " + m.divergence;
+  return line;
+}
+
+}  // namespace snakesim

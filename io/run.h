@@ -1,0 +1,32 @@
+#pragma once
+// A headless run of a scenario: the loop shared by `snakesim run`, sweeps, tests and benchmarks.
+// Streams trace.csv (atomically: complete or absent) and writes metrics.json at the end.
+#include <functional>
+#include <string>
+
+#include "sim/metrics.h"
+#include "sim/scenario.h"
+
+namespace snakesim {
+
+struct RunOptions {
+  std::string out_dir;       // "" writes nothing
+  bool write_trace = true;   // trace.csv next to metrics.json
+  // Called after every control step (for tests); return false to stop early.
+  std::function<bool(const Simulation&)> on_step;
+};
+
+struct RunResult {
+  Metrics metrics;
+  double wall_seconds = 0.;
+  std::string trace_path, metrics_path;
+};
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
+
+// metrics.json content: scenario identity, then every metric (NaN as null), then diverged.
+std::string MetricsJson(const Metrics& m, const Scenario& s);
+// "case1_right_turn [box2d]: 100 s in 0.8 s (125x real time), ..." one line.
+std::string SummaryLine(const Metrics& m, const Scenario& s, double wall_seconds);
+
+}  // namespace snakesim

@@ -1,0 +1,210 @@
+#include "io/scenario_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace snakesim {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void ReadFriction(JsonReader& r, FrictionParams& f) {
+  const std::string preset = r.choice("preset", "", {"table1", "table2"});
+  if (preset == "table1") f = FrictionParams{};
+  if (preset == "table2") f = FrictionParams::TableII();
+  f.c_t = r.number("c_t", f.c_t, 0., kInf);
+  f.c_n = r.number("c_n", f.c_n, 0., kInf);
+  f.c_theta = r.number("c_theta", f.c_theta, 0., kInf);
+  f.mu_t = r.number("mu_t", f.mu_t, 0., kInf);
+  f.mu_n = r.number("mu_n", f.mu_n, 0., kInf);
+  f.g = r.number("g", f.g, 0., kInf);
+  f.v_reg = r.number("v_reg", f.v_reg, 0., kInf, true);
+  r.finish();
+}
+
+void ReadRobot(JsonReader& r, RobotParams& p) {
+  const std::string variant = r.choice("inertia_variant", "rod", {"rod", "table1_literal"});
+  if (variant == "table1_literal") p.J = RobotParams::TableILiteral().J;
+  p.n = r.integer("n", p.n, 2, 1000);
+  p.l = 0.5 * r.number("link_length", 2. * p.l, 0., kInf, true);
+  p.m = r.number("mass", p.m, 0., kInf, true);
+  p.J = r.number("inertia", p.J, 0., kInf, true);
+  p.com_offset = r.number("com_offset", p.com_offset, -kInf, kInf);
+  if (std::abs(p.com_offset) >= p.l) r.fail("com_offset", "must lie within the link: |com_offset| < link_length / 2");
+  r.finish();
+}
+
+void ReadPlant(JsonReader& r, Scenario& s) {
+  s.plant.type = r.choice("type", "box2d", {"box2d", "model"}) == "model" ? PlantType::kModel : PlantType::kBox2d;
+  s.plant.actuation =
+      r.choice("actuation", "torque", {"torque", "servo"}) == "servo" ? Actuation::kServo : Actuation::kTorque;
+  s.plant.dt = r.number("dt", s.plant.dt, 1e-6, 0.1);
+  if (auto f = r.object("friction")) ReadFriction(*f, s.plant_friction);
+  if (auto b = r.object("box2d")) {
+    Box2dOptions& o = s.plant.box2d;
+    o.velocity_iterations = b->integer("velocity_iterations", o.velocity_iterations, 1, 1000);
+    o.position_iterations = b->integer("position_iterations", o.position_iterations, 1, 1000);
+    o.joint_limits = b->boolean("joint_limits", o.joint_limits);
+    o.joint_limit = b->number("joint_limit", o.joint_limit, 0., M_PI, true);
+    b->finish();
+  }
+  if (s.plant.actuation == Actuation::kServo && s.plant.type != PlantType::kBox2d)
+    r.fail("actuation", "servo actuation needs plant.type = box2d");
+  r.finish();
+}
+
+void ReadSerpenoid(JsonReader& r, SerpenoidParams& p) {
+  p.alpha = r.number("alpha", p.alpha, 0., M_PI);
+  p.v = r.number("v", p.v, 0., 1e3);
+  p.T = r.number("T", p.T, 0., 1e3);
+  r.finish();
+}
+
+void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
+  s.controller = r.choice("type", "gait", {"gait"}) == "gait" ? ControllerKind::kGait : ControllerKind::kCostDescent;
+  s.control_period = r.number("period", s.control_period, 0., 1.);
+  if (auto f = r.object("friction")) {
+    ReadFriction(*f, s.controller_friction);
+    friction_given = true;
+  }
+  if (auto sp = r.object("serpenoid")) ReadSerpenoid(*sp, s.gait.serpenoid);
+  if (auto g = r.object("gait")) {
+    s.gait.kp = g->number("kp", s.gait.kp, 0., 1e6);
+    s.gait.kd = g->number("kd", s.gait.kd, 0., 1e6);
+    g->finish();
+  }
+  r.finish();
+}
+
+void ReadInitial(JsonReader& r, Scenario& s) {
+  InitialState& i = s.initial;
+  i.x_h = r.number("x_h", i.x_h, -1e6, 1e6);
+  i.y_h = r.number("y_h", i.y_h, -1e6, 1e6);
+  i.theta_1 = r.number("theta_1", i.theta_1, -1e3, 1e3);
+  const std::string shape = r.choice("shape", "straight", {"straight", "serpenoid", "serpenoid_plain", "explicit"});
+  i.shape = shape == "serpenoid"         ? InitialShape::kSerpenoid
+            : shape == "serpenoid_plain" ? InitialShape::kSerpenoidPlain
+            : shape == "explicit"        ? InitialShape::kExplicit
+                                         : InitialShape::kStraight;
+  const std::vector<double> phi = r.numbers("phi", -1e3, 1e3);
+  if (i.shape == InitialShape::kExplicit) {
+    if (static_cast<int>(phi.size()) != s.robot.n - 1)
+      r.fail("phi", "shape 'explicit' needs n - 1 = " + std::to_string(s.robot.n - 1) + " joint angles");
+    i.phi = Eigen::Map<const Eigen::VectorXd>(phi.data(), static_cast<Eigen::Index>(phi.size()));
+  } else if (!phi.empty()) {
+    r.fail("phi", "is only read with shape 'explicit'");
+  }
+  r.finish();
+}
+
+void ReadReference(JsonReader& r, Scenario& s) {
+  r.choice("type", "straight", {"straight"});
+  s.reference.kind = ReferenceKind::kStraight;
+  s.reference.speed = r.number("speed", s.reference.speed, -1e3, 1e3);
+  r.finish();
+}
+
+void ReadFailures(JsonReader& top, Scenario& s) {
+  for (JsonReader& f : top.objects("failures")) {
+    FailureSpec spec;
+    if (!f.has("joint")) f.fail("joint", "is required (1 .. n - 1)");
+    spec.joint = f.integer("joint", 1, 1, s.robot.n - 1) - 1;
+    spec.at = f.number("at", 0., 0., kInf);
+    spec.until = f.number("until", kInf, 0., kInf);
+    if (!(spec.until > spec.at)) f.fail("until", "must be later than 'at'");
+    f.finish();
+    s.failures.push_back(spec);
+  }
+}
+
+}  // namespace
+
+Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
+  Scenario s;
+  s.source = file;
+  JsonReader r(j, "", file);
+  s.name = r.text("name", fs::path(file).stem().string());
+  s.description = r.text("description", "");
+  s.duration = r.number("duration", s.duration, 0., 1e7);
+  s.seed = static_cast<unsigned>(r.integer("seed", static_cast<int>(s.seed), 0, std::numeric_limits<int>::max()));
+  // Order matters: n first (phi, failures and K_phi sizes depend on it), then what refers to it.
+  if (auto o = r.object("robot")) ReadRobot(*o, s.robot);
+  if (auto o = r.object("plant")) ReadPlant(*o, s);
+  bool controller_friction_given = false;
+  if (auto o = r.object("controller")) ReadController(*o, s, controller_friction_given);
+  // Unless told otherwise the controller's model knows the plant's friction (paper Cases 1-2).
+  if (!controller_friction_given) s.controller_friction = s.plant_friction;
+  if (auto o = r.object("initial")) ReadInitial(*o, s);
+  if (auto o = r.object("reference")) ReadReference(*o, s);
+  ReadFailures(r, s);
+  r.finish();
+  if (s.control_period > 0.) {
+    const double ratio = s.control_period / s.plant.dt;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1.)
+      throw InputError(file + ": controller.period = " + std::to_string(s.control_period) +
+                       ": must be a whole multiple of plant.dt = " + std::to_string(s.plant.dt));
+  }
+  const std::string err = ValidateScenario(s);
+  if (!err.empty()) throw InputError(file + ": " + err);
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open scenario file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not valid JSON: " + e.what());
+  }
+  return ParseScenario(j, path);
+}
+
+std::string AssetsDir() {
+  if (const char* env = std::getenv("SNAKESIM_ASSETS")) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const fs::path& c : {exe.parent_path() / "assets", exe.parent_path().parent_path() / "assets",
+                              exe.parent_path().parent_path().parent_path() / "assets"})
+      if (fs::is_directory(c / "scenarios")) return c.string();
+  }
+#ifdef SNAKESIM_SOURCE_DIR
+  return std::string(SNAKESIM_SOURCE_DIR) + "/assets";
+#else
+  return "assets";
+#endif
+}
+
+std::string ResolveScenarioPath(const std::string& name) {
+  if (fs::is_regular_file(name)) return name;
+  const fs::path dir = fs::path(AssetsDir()) / "scenarios";
+  for (const fs::path& c : {dir / name, dir / (name + ".json"), dir / "paper" / (name + ".json")})
+    if (fs::is_regular_file(c)) return c.string();
+  std::string known;
+  for (const std::string& k : ListScenarios()) known += (known.empty() ? "" : ", ") + k;
+  throw InputError(name + ": no such scenario file or registered scenario (known: " + known + ")");
+}
+
+std::vector<std::string> ListScenarios() {
+  std::vector<std::string> out;
+  const fs::path dir = fs::path(AssetsDir()) / "scenarios";
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it->path().extension() != ".json") continue;
+    fs::path rel = fs::relative(it->path(), dir, ec);
+    rel.replace_extension();
+    out.push_back(rel.string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace snakesim

@@ -1,0 +1,23 @@
+#pragma once
+// Scenario files (JSON, under assets/scenarios/): the one parser every executable uses.
+// The keys and their defaults are documented in docs/scenarios.md; an unknown key or a bad value throws
+// InputError naming the file, the key path, the value and what is allowed.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "io/json_reader.h"
+#include "sim/scenario.h"
+
+namespace snakesim {
+
+Scenario ParseScenario(const nlohmann::json& j, const std::string& file);
+Scenario LoadScenario(const std::string& path);
+
+// The directory holding assets/ (compiled-in source dir, or next to the executable), and the scenario
+// registry: a name ("default", "paper/case1_right_turn") or a path resolves to a file.
+std::string AssetsDir();
+std::string ResolveScenarioPath(const std::string& name_or_path);
+std::vector<std::string> ListScenarios();  // registry names, sorted
+
+}  // namespace snakesim

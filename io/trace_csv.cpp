@@ -1,0 +1,40 @@
+#include "io/trace_csv.h"
+
+#include <fmt/format.h>
+
+namespace snakesim {
+
+std::vector<std::string> TraceColumns(int n) {
+  std::vector<std::string> c = {"t", "x_h", "y_h", "theta_1"};
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("phi_{}", i));
+  for (const char* s : {"dx_h", "dy_h", "dtheta_1"}) c.push_back(s);
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("dphi_{}", i));
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("tau_{}", i));
+  for (const char* s : {"xr_h", "yr_h", "thetar_h", "V", "tau_norm"}) c.push_back(s);
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("failed_{}", i));
+  return c;
+}
+
+std::string TraceHeader(int n) {
+  std::string s;
+  for (const std::string& c : TraceColumns(n)) s += (s.empty() ? "" : ",") + c;
+  return s + "\n";
+}
+
+std::string TraceLine(const TraceRow& r) {
+  fmt::memory_buffer b;
+  auto put = [&b](double v) { fmt::format_to(std::back_inserter(b), "{},", v); };
+  put(r.t);
+  for (Eigen::Index i = 0; i < r.x.q.size(); ++i) put(r.x.q(i));
+  for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) put(r.x.qd(i));
+  for (Eigen::Index i = 0; i < r.tau.size(); ++i) put(r.tau(i));
+  for (int i = 0; i < 3; ++i) put(r.ref.w(i));
+  put(r.V);
+  put(r.tau_norm);
+  for (size_t i = 0; i < r.failed.size(); ++i) fmt::format_to(std::back_inserter(b), "{},", r.failed[i] ? 1 : 0);
+  b.resize(b.size() - 1);
+  b.push_back('\n');
+  return fmt::to_string(b);
+}
+
+}  // namespace snakesim

@@ -1,0 +1,53 @@
+#pragma once
+// The Box2D 2.4 plant: n rigid links in a zero-gravity world, revolute joints at the shared link ends, and
+// per-link ground friction applied as external forces every step (model.md, viscous + regularised Coulomb):
+//   F_i = −c_t (eᵀv_i) e − c_n (êᵀv_i) ê − m g (μ_t sgn(eᵀv_i) e + μ_n sgn(êᵀv_i) ê),  torque −c_θ ω_i,
+// with v_i the velocity of the link's geometric centre. Joint torque τ_i acts +τ_i on link i+1 and −τ_i on
+// link i. Servo actuation uses the revolute motor: speed φ̇_i^cmd, max torque per joint.
+//
+// Bodies (0 = head link): the body origin is the link's geometric centre, local x along e(θ_i) (tail → head),
+// head end at local (+l, 0). Mass m with its centre at local (d, 0), d = RobotParams::com_offset, and inertia
+// J about that centre (Box2D is given I = J + m d² about the origin). No fixtures: nothing collides, and
+// friction acts at the geometric centre (the wheels). Joint i joins body i (A, anchor (−l, 0)) and body i+1
+// (B, anchor (+l, 0)) with reference angle 0, so GetJointAngle() = θ_B − θ_A = φ_i.
+//
+// Box2D integrates in float with semi-implicit Euler: v⁺ = v + dt M⁻¹(F + constraint impulses), x⁺ = x + dt v⁺.
+// To keep float coordinates small, each reset places Box2D's origin at the head and its angle zero at the
+// nearest multiple of 2π to θ_1; the offsets are kept in double and added back in state().
+#include <box2d/box2d.h>
+
+#include <memory>
+#include <vector>
+
+#include "sim/plant.h"
+
+namespace snakesim {
+
+class Box2dPlant : public Plant {
+ public:
+  Box2dPlant(const RobotParams& robot, const FrictionParams& friction, const PlantOptions& options);
+  ~Box2dPlant() override;
+  void reset(const State& s) override;
+  void step(const ActuatorCommand& cmd, double dt) override;
+  State state() const override;
+  Eigen::VectorXd applied_torque() const override { return applied_; }
+  const RobotParams& robot() const override { return robot_; }
+  const FrictionParams& friction() const override { return friction_; }
+  std::string name() const override { return "box2d"; }
+
+ private:
+  void build(const State& s);
+  void apply_friction();
+
+  RobotParams robot_;
+  FrictionParams friction_;
+  PlantOptions options_;
+  std::unique_ptr<b2World> world_;
+  std::vector<b2Body*> links_;
+  std::vector<b2RevoluteJoint*> joints_;
+  Eigen::VectorXd applied_;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  // world position of Box2D's origin [m]
+  double angle0_ = 0.;                                // world angle of Box2D's zero angle, k·2π [rad]
+};
+
+}  // namespace snakesim

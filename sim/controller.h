@@ -1,0 +1,26 @@
+#pragma once
+// The controller interface: from the time, the state estimate, the head reference and the failed-joint mask
+// to a joint-torque command for the next control period.
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+#include "sim/joint_mask.h"
+#include "sim/reference.h"
+#include "sim/state.h"
+
+namespace snakesim {
+
+struct ControlOutput {
+  Eigen::VectorXd tau;                                 // commanded joint torques [N m], n−1; failed ones 0
+  double V = std::numeric_limits<double>::quiet_NaN();  // cost V (paper eq. 9), NaN where not defined
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace snakesim

@@ -1,0 +1,34 @@
+#pragma once
+// The estimator interface: from the measurement (position-level q, paper Sec. V) and the torque commanded
+// over the last control period to an estimate of η = [q; q̇]. `TruthEstimator` passes the true state on.
+#include <Eigen/Core>
+#include <string>
+
+#include "sim/joint_mask.h"
+#include "sim/state.h"
+
+namespace snakesim {
+
+struct Measurement {
+  Eigen::VectorXd q;  // measured q (noisy); entries of unmeasured joints are meaningless
+  JointMask phi_measured;  // φ_i measured? (a failed joint's angle is lost, paper Sec. IV)
+};
+
+class Estimator {
+ public:
+  virtual ~Estimator() = default;
+  virtual void reset(const State& x0) = 0;
+  // tau_prev: the torque commanded over the period that just ended; truth: the plant's state, which only a
+  // truth estimator may read.
+  virtual State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State& truth) = 0;
+  virtual std::string name() const = 0;
+};
+
+class TruthEstimator : public Estimator {
+ public:
+  void reset(const State&) override {}
+  State update(double, const Eigen::VectorXd&, const Measurement&, const State& truth) override { return truth; }
+  std::string name() const override { return "truth"; }
+};
+
+}  // namespace snakesim

@@ -1,0 +1,27 @@
+#pragma once
+// A plain serpenoid gait: PD control of each joint towards the serpenoid shape, no head tracking.
+//   τ_i = k_p (φ_i^r − φ_i) + k_d (φ̇_i^r − φ̇_i),  φ_i^r = α sin(v t − 2πT i/n),  φ̇_i^r its time derivative.
+// It moves the robot head-first (the body wave travels tailwards) and serves as a baseline.
+#include "sim/controller.h"
+#include "sim/serpenoid.h"
+
+namespace snakesim {
+
+struct GaitOptions {
+  SerpenoidParams serpenoid;
+  double kp = 2.0;  // [N m / rad]
+  double kd = 0.1;  // [N m s / rad]
+};
+
+class GaitController : public Controller {
+ public:
+  GaitController(int n, GaitOptions options) : n_(n), options_(options) {}
+  ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) override;
+  std::string name() const override { return "gait"; }
+
+ private:
+  int n_;
+  GaitOptions options_;
+};
+
+}  // namespace snakesim

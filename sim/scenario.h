@@ -1,0 +1,75 @@
+#pragma once
+// A scenario: everything one run needs, as plain data. Files under assets/scenarios/ describe scenarios
+// (io/scenario_file.h reads them); the app, the batch runner, the benchmarks and the tests all build their
+// runs from this struct through BuildSimulation (sim/simulation.h), so they run the same thing.
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/gait_controller.h"
+#include "sim/plant.h"
+#include "sim/robot.h"
+
+namespace snakesim {
+
+enum class InitialShape {
+  kStraight,         // φ = 0
+  kSerpenoid,        // φ_i(0) = (2πT/n) α sin(−2πT i/n): eq. 14 integrated, at t = 0
+  kSerpenoidPlain,   // φ_i(0) = α sin(−2πT i/n)
+  kExplicit,         // φ given
+};
+
+struct InitialState {
+  double x_h = 0., y_h = 0.;  // head position [m]
+  double theta_1 = 0.;        // head link heading, project convention (model.md) [rad]
+  InitialShape shape = InitialShape::kStraight;
+  Eigen::VectorXd phi;        // kExplicit: n−1 joint angles
+};
+
+enum class ControllerKind { kGait, kCostDescent };
+
+enum class ReferenceKind { kStraight };
+
+struct ReferenceSpec {
+  ReferenceKind kind = ReferenceKind::kStraight;
+  double speed = 0.1;  // straight: speed along the initial heading [m/s]
+};
+
+struct FailureSpec {
+  int joint = 0;  // 0-based (joint 5 of the paper is 4)
+  double at = 0.;
+  double until = std::numeric_limits<double>::infinity();
+};
+
+enum class EstimatorKind { kTruth };
+
+struct Scenario {
+  std::string name = "default";
+  std::string description;
+  std::string source;  // file it came from, for messages
+
+  RobotParams robot;
+  FrictionParams plant_friction;       // the world the robot is in
+  FrictionParams controller_friction;  // what the controller's (and estimator's) model assumes (Case 3)
+  PlantOptions plant;
+  double duration = 20.;        // [s]
+  double control_period = 0.;   // [s]; 0 means the plant step
+  InitialState initial;
+  ControllerKind controller = ControllerKind::kGait;
+  GaitOptions gait;
+  ReferenceSpec reference;
+  std::vector<FailureSpec> failures;
+  EstimatorKind estimator = EstimatorKind::kTruth;
+  unsigned seed = 1;
+
+  double control_dt() const { return control_period > 0. ? control_period : plant.dt; }
+};
+
+// q(0) of the scenario (q̇(0) = 0).
+State InitialStateOf(const Scenario& s);
+
+// Checks a scenario's values for consistency; returns "" or a message naming the offending field.
+std::string ValidateScenario(const Scenario& s);
+
+}  // namespace snakesim

@@ -1,0 +1,109 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace snakesim {
+
+std::unique_ptr<Controller> MakeController(const Scenario& s) {
+  return std::make_unique<GaitController>(s.robot.n, s.gait);
+}
+
+std::unique_ptr<Reference> MakeReference(const Scenario& s) {
+  const Eigen::Vector2d p0(s.initial.x_h, s.initial.y_h);
+  return std::make_unique<StraightReference>(p0, s.initial.theta_1, s.reference.speed);
+}
+
+std::unique_ptr<Estimator> MakeEstimator(const Scenario&) { return std::make_unique<TruthEstimator>(); }
+
+Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) { reset(); }
+Simulation::~Simulation() = default;
+
+void Simulation::reset() {
+  plant_ = MakePlant(scenario_.plant, scenario_.robot, scenario_.plant_friction);
+  controller_ = MakeController(scenario_);
+  reference_ = MakeReference(scenario_);
+  estimator_ = MakeEstimator(scenario_);
+  substeps_ = std::max(1, static_cast<int>(std::lround(scenario_.control_dt() / scenario_.plant.dt)));
+  t_ = 0.;
+  steps_ = 0;
+  x_ = InitialStateOf(scenario_);
+  plant_->reset(x_);
+  estimator_->reset(x_);
+  const int joints = scenario_.robot.n - 1;
+  tau_prev_ = Eigen::VectorXd::Zero(joints);
+  failed_.assign(joints, false);
+  override_.assign(joints, -1);
+  divergence_.clear();
+  last_ = TraceRow{};
+  update_failures();
+}
+
+void Simulation::set_joint_failed(int joint, bool failed) {
+  if (joint >= 0 && joint < static_cast<int>(override_.size())) override_[joint] = failed ? 1 : 0;
+}
+
+void Simulation::update_failures() {
+  std::fill(failed_.begin(), failed_.end(), false);
+  for (const FailureSpec& f : scenario_.failures)
+    if (t_ >= f.at && t_ < f.until) failed_[f.joint] = true;
+  for (size_t i = 0; i < override_.size(); ++i)
+    if (override_[i] >= 0) failed_[i] = override_[i] == 1;
+}
+
+std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau) const {
+  std::ostringstream m;
+  if (!x.q.allFinite() || !x.qd.allFinite()) m << "non-finite state";
+  else if (!tau.allFinite()) m << "non-finite torque";
+  else if (x.qd.cwiseAbs().maxCoeff() > 1e3) m << "exploding velocity (|q̇| = " << x.qd.cwiseAbs().maxCoeff() << ")";
+  else if (x.q.head(2).cwiseAbs().maxCoeff() > 1e5) m << "head beyond 100 km";
+  else return "";
+  m << " at t = " << t_ << " s";
+  return m.str();
+}
+
+bool Simulation::step() {
+  if (diverged()) return false;
+  update_failures();
+  // reference → estimate → control
+  const RefSample ref = reference_->sample(t_);
+  Measurement y;
+  y.q = x_.q;
+  y.phi_measured.resize(failed_.size());
+  for (size_t i = 0; i < failed_.size(); ++i) y.phi_measured[i] = !failed_[i];
+  const State xhat = estimator_->update(t_, tau_prev_, y, x_);
+  ControlOutput u = controller_->compute(t_, xhat, ref, failed_);
+  for (size_t i = 0; i < failed_.size(); ++i)
+    if (failed_[i]) u.tau(i) = 0.;  // a failed joint is passive, whatever the controller says
+  divergence_ = check_finite(x_, u.tau);
+  if (!divergence_.empty()) return false;
+  // plant
+  ActuatorCommand cmd;
+  cmd.tau = u.tau;
+  Eigen::VectorXd applied = Eigen::VectorXd::Zero(u.tau.size());
+  const double dt = scenario_.plant.dt;
+  for (int k = 0; k < substeps_; ++k) {
+    plant_->step(cmd, dt);
+    applied += plant_->applied_torque();
+  }
+  applied /= substeps_;
+  // log the row for [t, t + T_c)
+  last_.t = t_;
+  last_.x = x_;
+  last_.estimate = xhat;
+  last_.ref = ref;
+  last_.tau = applied;
+  last_.tau_cmd = u.tau;
+  last_.V = u.V;
+  last_.tau_norm = applied.norm();
+  last_.failed = failed_;
+  // measure
+  x_ = plant_->state();
+  tau_prev_ = u.tau;
+  ++steps_;
+  t_ = steps_ * scenario_.control_dt();
+  divergence_ = check_finite(x_, applied);
+  return true;
+}
+
+}  // namespace snakesim

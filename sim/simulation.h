@@ -1,0 +1,87 @@
+#pragma once
+// The run loop. One control step, in a fixed order (style.md):
+//   reference w^r(t) → estimate η̂ → control τ → plant (control_period / dt plant steps) → measure → log.
+// The row logged for a control step holds the true state at its start time t, the estimate and the
+// reference used, and the torque actually applied during [t, t + T_c) (mean over the plant steps).
+// Requests from outside (fail a joint, ...) are applied between control steps, never mid-step.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/controller.h"
+#include "sim/estimator.h"
+#include "sim/joint_mask.h"
+#include "sim/plant.h"
+#include "sim/reference.h"
+#include "sim/scenario.h"
+
+namespace snakesim {
+
+struct TraceRow {
+  double t = 0.;
+  State x;              // true state at t
+  State estimate;       // what the controller saw
+  RefSample ref;        // w^r(t), ẇ^r(t)
+  Eigen::VectorXd tau;  // applied joint torque over [t, t + T_c)
+  Eigen::VectorXd tau_cmd;  // commanded joint torque
+  double V = 0.;        // cost (paper eq. 9); NaN for controllers without one
+  double tau_norm = 0.; // ‖τ‖ of the applied torque
+  JointMask failed;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+
+  // Back to t = 0 with the scenario's initial state (requests and overrides cleared).
+  void reset();
+  // One control step. Returns false once the run has diverged (the step is then not taken).
+  bool step();
+
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  const Scenario& scenario() const { return scenario_; }
+  const State& true_state() const { return x_; }
+  const TraceRow& last_row() const { return last_; }
+  bool diverged() const { return !divergence_.empty(); }
+  const std::string& divergence_message() const { return divergence_; }
+  const JointMask& failed() const { return failed_; }
+
+  // Requests, applied at the next control step: force joint i (0-based) failed or active, overriding the
+  // scenario's failure schedule from now on.
+  void set_joint_failed(int joint, bool failed);
+
+  Plant& plant() { return *plant_; }
+  Controller& controller() { return *controller_; }
+  Reference& reference() { return *reference_; }
+  Estimator& estimator() { return *estimator_; }
+  void set_reference(std::unique_ptr<Reference> r) { reference_ = std::move(r); }
+  void set_controller(std::unique_ptr<Controller> c) { controller_ = std::move(c); }
+
+ private:
+  void update_failures();
+  std::string check_finite(const State& x, const Eigen::VectorXd& tau) const;
+
+  Scenario scenario_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Reference> reference_;
+  std::unique_ptr<Estimator> estimator_;
+  int substeps_ = 1;
+  double t_ = 0.;
+  long steps_ = 0;
+  State x_;
+  Eigen::VectorXd tau_prev_;
+  JointMask failed_;
+  std::vector<int> override_;  // −1: follow the schedule, 0: active, 1: failed
+  TraceRow last_;
+  std::string divergence_;
+};
+
+// Builders shared by every executable: a scenario's controller and reference.
+std::unique_ptr<Controller> MakeController(const Scenario& s);
+std::unique_ptr<Reference> MakeReference(const Scenario& s);
+std::unique_ptr<Estimator> MakeEstimator(const Scenario& s);
+
+}  // namespace snakesim

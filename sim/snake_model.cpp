@@ -1,0 +1,80 @@
+#include "sim/snake_model.h"
+
+namespace snakesim {
+
+Eigen::MatrixXd SnakeModel::E() const {
+  const int n = robot_.n;
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n + 2, n - 1);
+  e.bottomRows(n - 1).setIdentity();
+  return e;
+}
+
+Eigen::VectorXd SnakeModel::f(const Eigen::VectorXd& eta) const {
+  const int k = dof();
+  const Eigen::VectorXd q = eta.head(k), qd = eta.tail(k);
+  Eigen::VectorXd out(2 * k);
+  out.head(k) = qd;
+  out.tail(k) = H(q).ldlt().solve(-h(q, qd));
+  return out;
+}
+
+Eigen::MatrixXd SnakeModel::B(const Eigen::VectorXd& eta) const {
+  const int k = dof();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(2 * k, robot_.n - 1);
+  out.bottomRows(k) = H(eta.head(k)).ldlt().solve(E());
+  return out;
+}
+
+Eigen::VectorXd SnakeModel::eta_dot(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau) const {
+  const int k = dof();
+  Eigen::VectorXd out(2 * k);
+  out.head(k) = eta.tail(k);
+  out.tail(k) = qdd(eta.head(k), eta.tail(k), tau);
+  return out;
+}
+
+Eigen::VectorXd SnakeModel::Q_f(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  // h with the friction switched off is the centrifugal part alone; the difference is −Q_f.
+  FrictionParams none;
+  none.c_t = none.c_n = none.c_theta = 0.;
+  none.mu_t = none.mu_n = 0.;
+  return BiasForces<double>(robot_, none, q, qd) - h(q, qd);
+}
+
+double SnakeModel::kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  return 0.5 * qd.dot(H(q) * qd);
+}
+
+std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  const int n = robot_.n;
+  const double l = robot_.l;
+  const Eigen::VectorXd th = LinkAngles<double>(q), thd = LinkAngleRates<double>(qd);
+  std::vector<LinkPose> out(n);
+  Eigen::Vector2d p(q(0), q(1)), v(qd(0), qd(1));  // running head end of link i and its velocity
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d e(std::cos(th(i)), std::sin(th(i))), en(-e.y(), e.x());
+    out[i].p = p - l * e;
+    out[i].v = v - l * en * thd(i);
+    out[i].theta = th(i);
+    out[i].omega = thd(i);
+    p -= 2. * l * e;
+    v -= 2. * l * en * thd(i);
+  }
+  return out;
+}
+
+double SnakeModel::angular_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  double L = 0.;
+  for (const LinkPose& k : links(q, qd)) {
+    L += robot_.m * (k.p.x() * k.v.y() - k.p.y() * k.v.x()) + robot_.J * k.omega;
+  }
+  return L;
+}
+
+Eigen::Vector2d SnakeModel::linear_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  Eigen::Vector2d P = Eigen::Vector2d::Zero();
+  for (const LinkPose& k : links(q, qd)) P += robot_.m * k.v;
+  return P;
+}
+
+}  // namespace snakesim

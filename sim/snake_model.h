@@ -1,0 +1,62 @@
+#pragma once
+// The analytic snake model in double precision (paper eqs. 1-5; derivation in sim/snake_dynamics.h).
+//
+//   H(q) q̈ + h(q, q̇) = E τ,   η̇ = f(η) + B(η) τ,   f = [q̇; −H⁻¹h],   B = [0; H⁻¹E].
+//   Kinetic energy T = ½ q̇ᵀ H q̇; friction power q̇ᵀ Q_f with Q_f = −h at zero centrifugal terms.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "sim/robot.h"
+#include "sim/snake_dynamics.h"
+#include "sim/state.h"
+
+namespace snakesim {
+
+// Where each link is, for drawing and for comparing plants: centre, angle, velocity of the centre.
+struct LinkPose {
+  Eigen::Vector2d p;   // centre of link i
+  double theta;        // θ_i
+  Eigen::Vector2d v;   // ṗ_i
+  double omega;        // θ̇_i
+};
+
+class SnakeModel {
+ public:
+  SnakeModel(const RobotParams& robot, const FrictionParams& friction) : robot_(robot), friction_(friction) {}
+
+  const RobotParams& robot() const { return robot_; }
+  const FrictionParams& friction() const { return friction_; }
+  int n() const { return robot_.n; }
+  int dof() const { return robot_.n + 2; }
+
+  Eigen::MatrixXd H(const Eigen::VectorXd& q) const { return InertiaMatrix<double>(robot_, q); }
+  Eigen::VectorXd h(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+    return BiasForces<double>(robot_, friction_, q, qd);
+  }
+  // E = [0_{3×(n−1)}; I_{n−1}]
+  Eigen::MatrixXd E() const;
+  Eigen::VectorXd qdd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau) const {
+    return ForwardDynamics<double>(robot_, friction_, q, qd, tau);
+  }
+  // f(η), B(η) of paper eq. 5.
+  Eigen::VectorXd f(const Eigen::VectorXd& eta) const;
+  Eigen::MatrixXd B(const Eigen::VectorXd& eta) const;
+  // η̇ = f + Bτ, without forming B.
+  Eigen::VectorXd eta_dot(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau) const;
+
+  // Generalised friction force Q_f (so that h = centrifugal − Q_f).
+  Eigen::VectorXd Q_f(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  double kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  // Σ m p_i × ṗ_i + J θ̇_i about the origin, and Σ m ṗ_i.
+  double angular_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  Eigen::Vector2d linear_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+
+  std::vector<LinkPose> links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  std::vector<LinkPose> links(const State& s) const { return links(s.q, s.qd); }
+
+ private:
+  RobotParams robot_;
+  FrictionParams friction_;
+};
+
+}  // namespace snakesim
