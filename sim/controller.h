@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "sim/controller_gains.h"
 #include "sim/joint_mask.h"
 #include "sim/reference.h"
 #include "sim/state.h"
@@ -21,6 +22,9 @@ class Controller {
   virtual ~Controller() = default;
   virtual ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) = 0;
   virtual std::string name() const = 0;
+  // Live tuning (the app): new gains take effect at the next compute(). Controllers without gains ignore it.
+  virtual void set_gains(const ControllerGains&) {}
+  virtual ControllerGains gains() const { return {}; }
 };
 
 }  // namespace snakesim
