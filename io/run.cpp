@@ -31,9 +31,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scenario);
   MetricsAccumulator acc;
-  // Steps are counted, not summed, so that the end time is exact.
-  const long total = std::lround(scenario.duration / scenario.control_dt());
-  while (sim.steps() < total) {
+  // Simulation time is counted in plant steps (exact); stop at the first control step at or after duration.
+  const double t_end = scenario.duration - 0.5 * scenario.plant.dt;
+  while (sim.time() < t_end) {
     if (!sim.step()) break;
     acc.add(sim.last_row());
     if (trace) trace->write(TraceLine(sim.last_row()));
@@ -54,9 +54,12 @@ std::string MetricsJson(const Metrics& m, const Scenario& s) {
   j["plant"] = ToString(s.plant.type);
   j["n"] = s.robot.n;
   for (const auto& [k, v] : m.values) {
-    if (std::isfinite(v)) j[k] = v;
-    else j[k] = nullptr;
+    if (std::isfinite(v))
+      j[k] = v;
+    else
+      j[k] = nullptr;
   }
+  j["failed_joints"] = m.failed_joints;
   j["diverged"] = m.diverged;
   if (m.diverged) j["divergence"] = m.divergence;
   return j.dump(2) + "\n";
@@ -64,10 +67,19 @@ std::string MetricsJson(const Metrics& m, const Scenario& s) {
 
 std::string SummaryLine(const Metrics& m, const Scenario& s, double wall) {
   const double T = m.get("duration");
-  std::string line = fmt::format("{} [{}]: {:.4g} s simulated in {:.3g} s ({:.0f}x real time), head moved {:.3f} m "
-                                 "forward, max |tau| norm {:.3g} N m",
-                                 s.name, ToString(s.plant.type), T, wall, wall > 0. ? T / wall : 0.,
-                                 m.get("forward_progress"), m.get("max_tau_norm"));
+  std::string line = fmt::format(
+      "{} [{}]: {:.4g} s simulated in {:.3g} s ({:.0f}x real time), head moved {:.3f} m "
+      "forward, max |tau| norm {:.3g} N m",
+      s.name, ToString(s.plant.type), T, wall, wall > 0. ? T / wall : 0., m.get("forward_progress"),
+      m.get("max_tau_norm"));
+  line += fmt::format(
+      "; max err x {:.3f} m, y {:.3f} m, theta {:.3f} rad (t = {:.3g} s), mean err theta {:.4f} rad",
+      m.get("max_err_x"), m.get("max_err_y"), m.get("max_err_theta"), m.get("t_max_err_theta"),
+      m.get("mean_err_theta"));
+  if (!m.failed_joints.empty()) {
+    line += "; failed joints";
+    for (int j : m.failed_joints) line += fmt::format(" {}", j);
+  }
   if (m.diverged) line += "; DIVERGED: " + m.divergence;
   return line;
 }

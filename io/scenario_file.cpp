@@ -35,14 +35,16 @@ void ReadRobot(JsonReader& r, RobotParams& p) {
   p.m = r.number("mass", p.m, 0., kInf, true);
   p.J = r.number("inertia", p.J, 0., kInf, true);
   p.com_offset = r.number("com_offset", p.com_offset, -kInf, kInf);
-  if (std::abs(p.com_offset) >= p.l) r.fail("com_offset", "must lie within the link: |com_offset| < link_length / 2");
+  if (std::abs(p.com_offset) >= p.l)
+    r.fail("com_offset", "must lie within the link: |com_offset| < link_length / 2");
   r.finish();
 }
 
 void ReadPlant(JsonReader& r, Scenario& s) {
-  s.plant.type = r.choice("type", "box2d", {"box2d", "model"}) == "model" ? PlantType::kModel : PlantType::kBox2d;
-  s.plant.actuation =
-      r.choice("actuation", "torque", {"torque", "servo"}) == "servo" ? Actuation::kServo : Actuation::kTorque;
+  s.plant.type =
+      r.choice("type", "box2d", {"box2d", "model"}) == "model" ? PlantType::kModel : PlantType::kBox2d;
+  s.plant.actuation = r.choice("actuation", "torque", {"torque", "servo"}) == "servo" ? Actuation::kServo
+                                                                                      : Actuation::kTorque;
   s.plant.dt = r.number("dt", s.plant.dt, 1e-6, 0.1);
   if (auto f = r.object("friction")) ReadFriction(*f, s.plant_friction);
   if (auto b = r.object("box2d")) {
@@ -65,19 +67,48 @@ void ReadSerpenoid(JsonReader& r, SerpenoidParams& p) {
   r.finish();
 }
 
+// A fixed-length array of numbers >= 0 (gains).
+Eigen::VectorXd ReadGainVector(JsonReader& r, const std::string& key, const Eigen::VectorXd& def, int size) {
+  if (!r.has(key)) {
+    r.numbers(key, 0., kInf);  // marks it as known
+    return def;
+  }
+  const std::vector<double> v = r.numbers(key, 0., kInf);
+  if (static_cast<int>(v.size()) != size)
+    r.fail(key, "must be an array of " + std::to_string(size) + " numbers >= 0");
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
+}
+
+void ReadGains(JsonReader& r, Scenario& s) {
+  ControllerGains& g = s.gains;
+  g.K_w1 = ReadGainVector(r, "K_w1", g.K_w1, 3);
+  g.K_w2 = ReadGainVector(r, "K_w2", g.K_w2, 3);
+  g.K_phi = ReadGainVector(r, "K_phi", g.K_phi, s.robot.n - 1);
+  g.torque_limit = r.number("torque_limit", g.torque_limit, 0., kInf, true);
+  r.finish();
+}
+
 void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
-  s.controller = r.choice("type", "gait", {"gait"}) == "gait" ? ControllerKind::kGait : ControllerKind::kCostDescent;
+  const std::string type = r.choice("type", "gait", {"gait", "cost_descent"});
+  s.controller = type == "gait" ? ControllerKind::kGait : ControllerKind::kCostDescent;
   s.control_period = r.number("period", s.control_period, 0., 1.);
+  s.gains.period = s.control_period;
   if (auto f = r.object("friction")) {
     ReadFriction(*f, s.controller_friction);
     friction_given = true;
   }
-  if (auto sp = r.object("serpenoid")) ReadSerpenoid(*sp, s.gait.serpenoid);
+  SerpenoidParams& sp = s.controller == ControllerKind::kGait ? s.gait.serpenoid : s.gains.serpenoid;
+  if (auto o = r.object("serpenoid")) ReadSerpenoid(*o, sp);
+  if (s.controller == ControllerKind::kGait && r.has("gains"))
+    r.fail("gains", "is only read with type 'cost_descent'");
+  if (s.controller == ControllerKind::kCostDescent && r.has("gait"))
+    r.fail("gait", "is only read with type 'gait'");
   if (auto g = r.object("gait")) {
     s.gait.kp = g->number("kp", s.gait.kp, 0., 1e6);
     s.gait.kd = g->number("kd", s.gait.kd, 0., 1e6);
     g->finish();
   }
+  if (auto g = r.object("gains")) ReadGains(*g, s);
   r.finish();
 }
 
@@ -86,7 +117,8 @@ void ReadInitial(JsonReader& r, Scenario& s) {
   i.x_h = r.number("x_h", i.x_h, -1e6, 1e6);
   i.y_h = r.number("y_h", i.y_h, -1e6, 1e6);
   i.theta_1 = r.number("theta_1", i.theta_1, -1e3, 1e3);
-  const std::string shape = r.choice("shape", "straight", {"straight", "serpenoid", "serpenoid_plain", "explicit"});
+  const std::string shape =
+      r.choice("shape", "straight", {"straight", "serpenoid", "serpenoid_plain", "explicit"});
   i.shape = shape == "serpenoid"         ? InitialShape::kSerpenoid
             : shape == "serpenoid_plain" ? InitialShape::kSerpenoidPlain
             : shape == "explicit"        ? InitialShape::kExplicit
@@ -102,10 +134,53 @@ void ReadInitial(JsonReader& r, Scenario& s) {
   r.finish();
 }
 
+// Each reference type reads its own keys; any other key is unknown (JsonReader::finish).
 void ReadReference(JsonReader& r, Scenario& s) {
-  r.choice("type", "straight", {"straight"});
-  s.reference.kind = ReferenceKind::kStraight;
-  s.reference.speed = r.number("speed", s.reference.speed, -1e3, 1e3);
+  ReferenceSpec& f = s.reference;
+  const std::string type =
+      r.choice("type", "straight", {"straight", "right_turn", "sine", "sine_sec6", "circle", "operator"});
+  f.kind = type == "right_turn"  ? ReferenceKind::kRightTurn
+           : type == "sine"      ? ReferenceKind::kSine
+           : type == "sine_sec6" ? ReferenceKind::kSineSec6
+           : type == "circle"    ? ReferenceKind::kCircle
+           : type == "operator"  ? ReferenceKind::kOperator
+                                 : ReferenceKind::kStraight;
+  if (r.has("origin")) {
+    const std::vector<double> o = r.numbers("origin", -1e6, 1e6);
+    if (o.size() != 2) r.fail("origin", "must be [x, y] in metres");
+    f.origin = Eigen::Vector2d(o[0], o[1]);
+  } else {
+    r.numbers("origin", -1e6, 1e6);
+  }
+  const bool has_heading = f.kind == ReferenceKind::kStraight || f.kind == ReferenceKind::kCircle ||
+                           f.kind == ReferenceKind::kOperator;
+  if (has_heading) f.heading = r.number("heading", f.heading, -1e3, 1e3);
+  switch (f.kind) {
+    case ReferenceKind::kStraight:
+      f.speed = r.number("speed", f.speed, -1e3, 1e3);
+      break;
+    case ReferenceKind::kRightTurn:
+      f.speed = r.number("speed", f.speed, 0., 1e3);
+      f.turn_time = r.number("turn_time", f.turn_time, 0., kInf);
+      break;
+    case ReferenceKind::kSine:
+      f.vx = r.number("vx", 0.05, 0., 1e3, true);
+      break;
+    case ReferenceKind::kSineSec6:
+      f.vx = r.number("vx", 0.15, 0., 1e3, true);
+      f.L = r.number("L", f.L, -1e3, 1e3);
+      f.b = r.number("b", f.b, -1e3, 1e3);
+      break;
+    case ReferenceKind::kCircle:
+      f.radius = r.number("radius", f.radius, 0., 1e6, true);
+      f.speed = r.number("speed", f.speed, 0., 1e3);
+      f.direction = r.choice("direction", "left", {"left", "right"}) == "left" ? 1 : -1;
+      break;
+    case ReferenceKind::kOperator:
+      f.speed = r.number("speed", f.speed, -1e3, 1e3);
+      f.turn_rate = r.number("turn_rate", f.turn_rate, -1e3, 1e3);
+      break;
+  }
   r.finish();
 }
 
@@ -131,7 +206,8 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
   s.name = r.text("name", fs::path(file).stem().string());
   s.description = r.text("description", "");
   s.duration = r.number("duration", s.duration, 0., 1e7);
-  s.seed = static_cast<unsigned>(r.integer("seed", static_cast<int>(s.seed), 0, std::numeric_limits<int>::max()));
+  s.seed =
+      static_cast<unsigned>(r.integer("seed", static_cast<int>(s.seed), 0, std::numeric_limits<int>::max()));
   // Order matters: n first (phi, failures and K_phi sizes depend on it), then what refers to it.
   if (auto o = r.object("robot")) ReadRobot(*o, s.robot);
   if (auto o = r.object("plant")) ReadPlant(*o, s);

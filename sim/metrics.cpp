@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/angles.h"
+
 namespace snakesim {
 
 double Metrics::get(const std::string& key) const {
@@ -20,6 +22,15 @@ void Metrics::set(const std::string& key, double v) {
   values.emplace_back(key, v);
 }
 
+void MetricsAccumulator::integrate_to(double t) {
+  if (rows_ == 0) return;
+  const double dt = t - t_prev_;
+  int_ex_ += ex_ * dt;
+  int_ey_ += ey_ * dt;
+  int_eth_ += eth_ * dt;
+  int_ep_ += ep_ * dt;
+}
+
 void MetricsAccumulator::add(const TraceRow& row) {
   const double x = row.x.q(0), y = row.x.q(1);
   if (!have_start_) {
@@ -34,25 +45,68 @@ void MetricsAccumulator::add(const TraceRow& row) {
   max_tau_norm_ = std::max(max_tau_norm_, row.tau_norm);
   const int n = row.x.links();
   if (n > 1) max_abs_phi_ = std::max(max_abs_phi_, row.x.q.tail(n - 1).cwiseAbs().maxCoeff());
+
+  integrate_to(row.t);
+  t_prev_ = row.t;
+  ex_ = std::abs(x - row.ref.w(0));
+  ey_ = std::abs(y - row.ref.w(1));
+  eth_ = std::abs(WrapAngle(row.x.q(2) - row.ref.w(2)));
+  ep_ = std::hypot(x - row.ref.w(0), y - row.ref.w(1));
+  max_ex_ = std::max(max_ex_, ex_);
+  max_ey_ = std::max(max_ey_, ey_);
+  max_ep_ = std::max(max_ep_, ep_);
+  if (eth_ > max_eth_ || rows_ == 0) {
+    max_eth_ = eth_;
+    t_max_eth_ = row.t;
+  }
+  if (row.t >= 10.) max_eth_10_ = std::max(max_eth_10_, eth_);
+
+  if (ever_failed_.size() < row.failed.size()) ever_failed_.resize(row.failed.size(), false);
+  for (size_t i = 0; i < row.failed.size(); ++i)
+    if (row.failed[i]) ever_failed_[i] = true;
   ++rows_;
 }
 
 Metrics MetricsAccumulator::finish(const Simulation& sim) const {
   Metrics m;
   const State& xf = sim.true_state();
-  m.set("duration", sim.time());
+  const double tf = sim.time();
+  // The last row's errors hold until t_f (rectangle rule).
+  MetricsAccumulator a = *this;
+  a.integrate_to(tf);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double T = rows_ > 0 ? tf : nan;
+  const double L = std::abs(xf.q(0) - x0_);
+
+  m.set("duration", tf);
   m.set("control_steps", static_cast<double>(sim.steps()));
+  m.set("max_err_x", rows_ > 0 ? max_ex_ : nan);
+  m.set("max_err_y", rows_ > 0 ? max_ey_ : nan);
+  m.set("max_err_pos", rows_ > 0 ? max_ep_ : nan);
+  m.set("max_err_theta", rows_ > 0 ? max_eth_ : nan);
+  m.set("t_max_err_theta", rows_ > 0 ? t_max_eth_ : nan);
+  m.set("max_err_theta_after_10s", tf > 10. ? max_eth_10_ : nan);
+  m.set("mean_err_x", a.int_ex_ / T);
+  m.set("mean_err_y", a.int_ey_ / T);
+  m.set("mean_err_pos", a.int_ep_ / T);
+  m.set("mean_err_theta", a.int_eth_ / T);
+  m.set("e_p", a.int_ep_ / L);
+  m.set("e_o", a.int_eth_ / L);
+  m.set("L", L);
+  m.set("final_err_pos", rows_ > 0 ? ep_ : nan);
+  m.set("max_tau_norm", max_tau_norm_);
+  m.set("max_abs_phi", max_abs_phi_);
   const double dx = xf.q(0) - x0_, dy = xf.q(1) - y0_;
   m.set("head_travel", travel_ + std::hypot(xf.q(0) - last_x_, xf.q(1) - last_y_));
   m.set("forward_progress", dx * std::cos(heading0_) + dy * std::sin(heading0_));
   m.set("final_x_h", xf.q(0));
   m.set("final_y_h", xf.q(1));
   m.set("final_theta_1", xf.q(2));
-  m.set("max_tau_norm", max_tau_norm_);
-  m.set("max_abs_phi", max_abs_phi_);
+  for (size_t i = 0; i < ever_failed_.size(); ++i)
+    if (ever_failed_[i]) m.failed_joints.push_back(static_cast<int>(i) + 1);
   m.diverged = sim.diverged();
   m.divergence = sim.divergence_message();
-  m.set("diverged_at", m.diverged ? sim.time() : std::numeric_limits<double>::quiet_NaN());
+  m.set("diverged_at", m.diverged ? sim.time() : nan);
   return m;
 }
 

@@ -1,7 +1,16 @@
 #pragma once
-// Run metrics, accumulated row by row over a run.
+// Run metrics, accumulated row by row over a run (one row per control step, sim/simulation.h).
+//   Errors against the head reference: e_x = x_h − x_h^r, e_y = y_h − y_h^r, e_θ = wrap(θ_1 − θ_h^r) ∈ (−π,
+//   π], e_p = ‖p_h − p_h^r‖.  max_err_* = max_t |e_*|, mean_err_* = (1/t_f) ∫ |e_*| dt, t_max_err_theta: the
+//   time of max_err_theta; max_err_theta_after_10s: max over t ≥ 10 s. e_p = (1/L) ∫_0^{t_f} ‖p_h − p_h^r‖
+//   dt,  e_o = (1/L) ∫_0^{t_f} |e_θ| dt,  L = |x_h(t_f) − x_h(0)|
+//                                                                               (paper eqs. 19-20)
+//   (the paper's L = |x_h(t_f)| with the head starting at the origin). Time integrals use the rectangle rule
+//   at the control step: row k's value holds over [t_k, t_{k+1}).
+//   final_err_pos: e_p at the last logged control step.
 //   head_travel: path length of the head; forward_progress: head displacement along the initial heading.
-//   max_tau_norm = max_t ‖τ(t)‖, max_abs_phi = max_{t,i} |φ_i(t)|.
+//   max_tau_norm = max_t ‖τ(t)‖ (applied torque), max_abs_phi = max_{t,i} |φ_i(t)|.
+//   failed_joints: the 1-based joints that were failed at any control step.
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,7 +22,8 @@ namespace snakesim {
 struct Metrics {
   std::vector<std::pair<std::string, double>> values;  // in output order
   bool diverged = false;
-  std::string divergence;  // message when diverged
+  std::string divergence;          // message when diverged
+  std::vector<int> failed_joints;  // 1-based, ever failed during the run
 
   double get(const std::string& key) const;  // NaN if absent
   void set(const std::string& key, double v);
@@ -25,12 +35,20 @@ class MetricsAccumulator {
   Metrics finish(const Simulation& sim) const;
 
  private:
+  // Integrates the pending row's errors over [t_prev, t).
+  void integrate_to(double t);
+
   long rows_ = 0;
   bool have_start_ = false;
   double x0_ = 0., y0_ = 0., heading0_ = 0.;
   double last_x_ = 0., last_y_ = 0.;
   double travel_ = 0.;
   double max_tau_norm_ = 0., max_abs_phi_ = 0.;
+  // Errors of the last row, waiting for the next row's time to be integrated.
+  double t_prev_ = 0., ex_ = 0., ey_ = 0., eth_ = 0., ep_ = 0.;
+  double max_ex_ = 0., max_ey_ = 0., max_eth_ = 0., t_max_eth_ = 0., max_eth_10_ = 0., max_ep_ = 0.;
+  double int_ex_ = 0., int_ey_ = 0., int_eth_ = 0., int_ep_ = 0.;
+  std::vector<bool> ever_failed_;
 };
 
 }  // namespace snakesim

@@ -11,14 +11,22 @@ State InitialStateOf(const Scenario& s) {
   x.q(0) = s.initial.x_h;
   x.q(1) = s.initial.y_h;
   x.q(2) = s.initial.theta_1;
-  const SerpenoidParams& sp = s.gait.serpenoid;
+  const SerpenoidParams& sp = s.serpenoid();
   for (int i = 1; i < n; ++i) {
     const double phase = -2. * M_PI * sp.T * i / n;
     switch (s.initial.shape) {
-      case InitialShape::kStraight: x.q(2 + i) = 0.; break;
-      case InitialShape::kSerpenoid: x.q(2 + i) = (2. * M_PI * sp.T / n) * sp.alpha * std::sin(phase); break;
-      case InitialShape::kSerpenoidPlain: x.q(2 + i) = sp.alpha * std::sin(phase); break;
-      case InitialShape::kExplicit: x.q(2 + i) = s.initial.phi(i - 1); break;
+      case InitialShape::kStraight:
+        x.q(2 + i) = 0.;
+        break;
+      case InitialShape::kSerpenoid:
+        x.q(2 + i) = (2. * M_PI * sp.T / n) * sp.alpha * std::sin(phase);
+        break;
+      case InitialShape::kSerpenoidPlain:
+        x.q(2 + i) = sp.alpha * std::sin(phase);
+        break;
+      case InitialShape::kExplicit:
+        x.q(2 + i) = s.initial.phi(i - 1);
+        break;
     }
   }
   return x;
@@ -27,24 +35,47 @@ State InitialStateOf(const Scenario& s) {
 std::string ValidateScenario(const Scenario& s) {
   std::ostringstream e;
   const RobotParams& r = s.robot;
-  if (r.n < 2) e << "robot.n = " << r.n << ": need at least 2 links";
-  else if (!(r.l > 0.)) e << "robot.link_length = " << 2. * r.l << ": must be > 0";
-  else if (!(r.m > 0.)) e << "robot.mass = " << r.m << ": must be > 0";
-  else if (!(r.J > 0.)) e << "robot.inertia = " << r.J << ": must be > 0";
-  else if (!(s.plant.dt > 0.)) e << "plant.dt = " << s.plant.dt << ": must be > 0";
-  else if (!(s.duration >= 0.)) e << "duration = " << s.duration << ": must be >= 0";
+  if (r.n < 2)
+    e << "robot.n = " << r.n << ": need at least 2 links";
+  else if (!(r.l > 0.))
+    e << "robot.link_length = " << 2. * r.l << ": must be > 0";
+  else if (!(r.m > 0.))
+    e << "robot.mass = " << r.m << ": must be > 0";
+  else if (!(r.J > 0.))
+    e << "robot.inertia = " << r.J << ": must be > 0";
+  else if (!(s.plant.dt > 0.))
+    e << "plant.dt = " << s.plant.dt << ": must be > 0";
+  else if (!(s.duration >= 0.))
+    e << "duration = " << s.duration << ": must be >= 0";
   else if (s.control_period > 0. &&
-           std::abs(s.control_period / s.plant.dt - std::round(s.control_period / s.plant.dt)) > 1e-9 * s.control_period / s.plant.dt)
-    e << "controller.period = " << s.control_period << ": must be a whole multiple of plant.dt = " << s.plant.dt;
+           std::abs(s.control_period / s.plant.dt - std::round(s.control_period / s.plant.dt)) >
+               1e-9 * s.control_period / s.plant.dt)
+    e << "controller.period = " << s.control_period
+      << ": must be a whole multiple of plant.dt = " << s.plant.dt;
   else if (s.initial.shape == InitialShape::kExplicit && s.initial.phi.size() != r.n - 1)
     e << "initial.phi has " << s.initial.phi.size() << " entries: need n - 1 = " << r.n - 1;
   else if (s.plant.actuation == Actuation::kServo && s.plant.type != PlantType::kBox2d)
     e << "plant.actuation = servo: only the box2d plant has servo motors";
+  const ReferenceSpec& rf = s.reference;
+  const ControllerGains& g = s.gains;
+  if (!e.str().empty()) {
+  } else if (s.controller == ControllerKind::kCostDescent && g.K_phi.size() != 0 && g.K_phi.size() != r.n - 1)
+    e << "controller.gains.K_phi has " << g.K_phi.size() << " entries: need n - 1 = " << r.n - 1;
+  else if (s.controller == ControllerKind::kCostDescent &&
+           ((g.K_w1.array() < 0.).any() || (g.K_w2.array() < 0.).any() || (g.K_phi.array() < 0.).any()))
+    e << "controller.gains: K_w1, K_w2 and K_phi must be >= 0";
+  else if (!(g.torque_limit > 0.))
+    e << "controller.gains.torque_limit = " << g.torque_limit << ": must be > 0";
+  else if ((rf.kind == ReferenceKind::kSine || rf.kind == ReferenceKind::kSineSec6) && !(rf.vx > 0.))
+    e << "reference.vx = " << rf.vx << ": must be > 0";
+  else if (rf.kind == ReferenceKind::kCircle && !(rf.radius > 0.))
+    e << "reference.radius = " << rf.radius << ": must be > 0";
   for (const FailureSpec& f : s.failures) {
     if (!e.str().empty()) break;
     if (f.joint < 0 || f.joint >= r.n - 1)
       e << "failures: joint " << f.joint + 1 << " does not exist (joints are 1.." << r.n - 1 << ")";
-    else if (!(f.until > f.at)) e << "failures: joint " << f.joint + 1 << ": until must be later than at";
+    else if (!(f.until > f.at))
+      e << "failures: joint " << f.joint + 1 << ": until must be later than at";
   }
   return e.str();
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/controller_gains.h"
 #include "sim/gait_controller.h"
 #include "sim/plant.h"
 #include "sim/robot.h"
@@ -14,26 +15,38 @@
 namespace snakesim {
 
 enum class InitialShape {
-  kStraight,         // φ = 0
-  kSerpenoid,        // φ_i(0) = (2πT/n) α sin(−2πT i/n): eq. 14 integrated, at t = 0
-  kSerpenoidPlain,   // φ_i(0) = α sin(−2πT i/n)
-  kExplicit,         // φ given
+  kStraight,        // φ = 0
+  kSerpenoid,       // φ_i(0) = (2πT/n) α sin(−2πT i/n): eq. 14 integrated, at t = 0
+  kSerpenoidPlain,  // φ_i(0) = α sin(−2πT i/n)
+  kExplicit,        // φ given
 };
 
 struct InitialState {
   double x_h = 0., y_h = 0.;  // head position [m]
   double theta_1 = 0.;        // head link heading, project convention (model.md) [rad]
   InitialShape shape = InitialShape::kStraight;
-  Eigen::VectorXd phi;        // kExplicit: n−1 joint angles
+  Eigen::VectorXd phi;  // kExplicit: n−1 joint angles
 };
 
 enum class ControllerKind { kGait, kCostDescent };
 
-enum class ReferenceKind { kStraight };
+// The head reference w^r(t) (sim/reference.h, sim/references.h, sim/operator_reference.h).
+enum class ReferenceKind { kStraight, kRightTurn, kSine, kSineSec6, kCircle, kOperator };
 
 struct ReferenceSpec {
   ReferenceKind kind = ReferenceKind::kStraight;
-  double speed = 0.1;  // straight: speed along the initial heading [m/s]
+  // Start of the path; NaN: the initial head position (the head starts on the reference, paper Sec. V).
+  Eigen::Vector2d origin = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  // straight, circle, operator: initial heading [rad]; NaN: the initial θ_1.
+  double heading = std::numeric_limits<double>::quiet_NaN();
+  double speed = 0.1;      // straight, circle, operator, right_turn (eq. 16: 0.1) [m/s]
+  double turn_time = 50.;  // right_turn: time of the turn (eq. 16: 50 s) [s]
+  double vx = 0.05;        // sine: v_x of eq. 17 (0.05); sine_sec6: v_x of eq. 21 (the paper: 0.15) [m/s]
+  double L = std::numeric_limits<double>::quiet_NaN();  // sine_sec6 amplitude [m]; NaN: 2nl (eq. 21)
+  double b = std::numeric_limits<double>::quiet_NaN();  // sine_sec6 [rad/s]; NaN: v_x / 3 (eq. 21)
+  double radius = 1.;                                   // circle [m]
+  int direction = 1;                                    // circle: +1 left (counter-clockwise), −1 right
+  double turn_rate = 0.;                                // operator: initial turn-rate command ω [rad/s]
 };
 
 struct FailureSpec {
@@ -53,17 +66,22 @@ struct Scenario {
   FrictionParams plant_friction;       // the world the robot is in
   FrictionParams controller_friction;  // what the controller's (and estimator's) model assumes (Case 3)
   PlantOptions plant;
-  double duration = 20.;        // [s]
-  double control_period = 0.;   // [s]; 0 means the plant step
+  double duration = 20.;       // [s]
+  double control_period = 0.;  // [s]; 0 means the plant step
   InitialState initial;
   ControllerKind controller = ControllerKind::kGait;
-  GaitOptions gait;
+  GaitOptions gait;       // kGait
+  ControllerGains gains;  // kCostDescent (paper eqs. 9, 14, 15); gains.period mirrors control_period
   ReferenceSpec reference;
   std::vector<FailureSpec> failures;
   EstimatorKind estimator = EstimatorKind::kTruth;
   unsigned seed = 1;
 
   double control_dt() const { return control_period > 0. ? control_period : plant.dt; }
+  // The serpenoid of the chosen controller (also used for the serpenoid initial shapes).
+  const SerpenoidParams& serpenoid() const {
+    return controller == ControllerKind::kCostDescent ? gains.serpenoid : gait.serpenoid;
+  }
 };
 
 // q(0) of the scenario (q̇(0) = 0).

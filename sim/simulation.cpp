@@ -3,15 +3,45 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/cost_descent_controller.h"
+#include "sim/operator_reference.h"
+#include "sim/references.h"
+
 namespace snakesim {
 
 std::unique_ptr<Controller> MakeController(const Scenario& s) {
-  return std::make_unique<GaitController>(s.robot.n, s.gait);
+  if (s.controller == ControllerKind::kGait) return std::make_unique<GaitController>(s.robot.n, s.gait);
+  ControllerGains g = s.gains;
+  g.period = s.control_period;
+  // The controller's model has the controller's friction, which may differ from the plant's (Case 3).
+  return std::make_unique<CostDescentController>(s.robot, s.controller_friction, g);
 }
 
 std::unique_ptr<Reference> MakeReference(const Scenario& s) {
-  const Eigen::Vector2d p0(s.initial.x_h, s.initial.y_h);
-  return std::make_unique<StraightReference>(p0, s.initial.theta_1, s.reference.speed);
+  const ReferenceSpec& r = s.reference;
+  const Eigen::Vector2d p0 = r.origin.allFinite() ? r.origin : Eigen::Vector2d(s.initial.x_h, s.initial.y_h);
+  const double th0 = std::isfinite(r.heading) ? r.heading : s.initial.theta_1;
+  switch (r.kind) {
+    case ReferenceKind::kStraight:
+      return std::make_unique<StraightReference>(p0, th0, r.speed);
+    case ReferenceKind::kRightTurn:
+      return std::make_unique<RightTurnReference>(p0, r.speed, r.turn_time);
+    case ReferenceKind::kSine:
+      return std::make_unique<SineReference>(p0, r.vx);
+    case ReferenceKind::kSineSec6: {
+      const double L = std::isfinite(r.L) ? r.L : s.robot.total_length();
+      const double b = std::isfinite(r.b) ? r.b : r.vx / 3.;
+      return std::make_unique<SineSec6Reference>(p0, r.vx, L, b);
+    }
+    case ReferenceKind::kCircle:
+      return std::make_unique<CircleReference>(p0, th0, r.radius, r.speed, r.direction);
+    case ReferenceKind::kOperator: {
+      auto op = std::make_unique<OperatorReference>(Eigen::Vector3d(p0.x(), p0.y(), th0), 0.);
+      op->set_command(OperatorCommand{r.speed, r.turn_rate});
+      return op;
+    }
+  }
+  return nullptr;
 }
 
 std::unique_ptr<Estimator> MakeEstimator(const Scenario&) { return std::make_unique<TruthEstimator>(); }
@@ -27,6 +57,7 @@ void Simulation::reset() {
   substeps_ = std::max(1, static_cast<int>(std::lround(scenario_.control_dt() / scenario_.plant.dt)));
   t_ = 0.;
   steps_ = 0;
+  plant_steps_ = 0;
   x_ = InitialStateOf(scenario_);
   plant_->reset(x_);
   estimator_->reset(x_);
@@ -37,6 +68,12 @@ void Simulation::reset() {
   divergence_.clear();
   last_ = TraceRow{};
   update_failures();
+}
+
+void Simulation::set_gains(const ControllerGains& g) {
+  controller_->set_gains(g);
+  const double period = g.period > 0. ? g.period : scenario_.plant.dt;
+  substeps_ = std::max(1, static_cast<int>(std::lround(period / scenario_.plant.dt)));
 }
 
 void Simulation::set_joint_failed(int joint, bool failed) {
@@ -53,11 +90,16 @@ void Simulation::update_failures() {
 
 std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau) const {
   std::ostringstream m;
-  if (!x.q.allFinite() || !x.qd.allFinite()) m << "non-finite state";
-  else if (!tau.allFinite()) m << "non-finite torque";
-  else if (x.qd.cwiseAbs().maxCoeff() > 1e3) m << "exploding velocity (|q̇| = " << x.qd.cwiseAbs().maxCoeff() << ")";
-  else if (x.q.head(2).cwiseAbs().maxCoeff() > 1e5) m << "head beyond 100 km";
-  else return "";
+  if (!x.q.allFinite() || !x.qd.allFinite())
+    m << "non-finite state";
+  else if (!tau.allFinite())
+    m << "non-finite torque";
+  else if (x.qd.cwiseAbs().maxCoeff() > 1e3)
+    m << "exploding velocity (|q̇| = " << x.qd.cwiseAbs().maxCoeff() << ")";
+  else if (x.q.head(2).cwiseAbs().maxCoeff() > 1e5)
+    m << "head beyond 100 km";
+  else
+    return "";
   m << " at t = " << t_ << " s";
   return m.str();
 }
@@ -101,7 +143,8 @@ bool Simulation::step() {
   x_ = plant_->state();
   tau_prev_ = u.tau;
   ++steps_;
-  t_ = steps_ * scenario_.control_dt();
+  plant_steps_ += substeps_;
+  t_ = plant_steps_ * dt;  // counted, not summed, so that times are exact multiples of the plant step
   divergence_ = check_finite(x_, applied);
   return true;
 }

@@ -19,13 +19,13 @@ namespace snakesim {
 
 struct TraceRow {
   double t = 0.;
-  State x;              // true state at t
-  State estimate;       // what the controller saw
-  RefSample ref;        // w^r(t), ẇ^r(t)
-  Eigen::VectorXd tau;  // applied joint torque over [t, t + T_c)
+  State x;                  // true state at t
+  State estimate;           // what the controller saw
+  RefSample ref;            // w^r(t), ẇ^r(t)
+  Eigen::VectorXd tau;      // applied joint torque over [t, t + T_c)
   Eigen::VectorXd tau_cmd;  // commanded joint torque
-  double V = 0.;        // cost (paper eq. 9); NaN for controllers without one
-  double tau_norm = 0.; // ‖τ‖ of the applied torque
+  double V = 0.;            // cost (paper eq. 9); NaN for controllers without one
+  double tau_norm = 0.;     // ‖τ‖ of the applied torque
   JointMask failed;
 };
 
@@ -51,6 +51,12 @@ class Simulation {
   // Requests, applied at the next control step: force joint i (0-based) failed or active, overriding the
   // scenario's failure schedule from now on.
   void set_joint_failed(int joint, bool failed);
+  // New controller gains from the next control step on, including the control period (gains.period, a
+  // multiple of the plant step; 0 = the plant step). Use this rather than controller().set_gains() so that
+  // the period takes effect. reset() goes back to the scenario's gains.
+  void set_gains(const ControllerGains& g);
+  // Plant steps per control step (the torque is held over them).
+  int substeps() const { return substeps_; }
 
   Plant& plant() { return *plant_; }
   Controller& controller() { return *controller_; }
@@ -71,6 +77,7 @@ class Simulation {
   int substeps_ = 1;
   double t_ = 0.;
   long steps_ = 0;
+  long plant_steps_ = 0;
   State x_;
   Eigen::VectorXd tau_prev_;
   JointMask failed_;
