@@ -156,8 +156,9 @@ double EnergyBalanceError(double dt, bool coulomb) {
 TEST(SnakeModel, EnergyBalanceUnderTorqueAndFriction) {
   for (bool coulomb : {false, true}) {
     const double e1 = EnergyBalanceError(1e-3, coulomb), e2 = EnergyBalanceError(5e-4, coulomb);
-    std::cout << "energy balance " << (coulomb ? "viscous+Coulomb" : "viscous") << ": worst |dT - work| over 2 s = "
-              << e1 << " J at dt = 1 ms, " << e2 << " J at 0.5 ms (ratio " << e1 / e2 << ")\n";
+    std::cout << "energy balance " << (coulomb ? "viscous+Coulomb" : "viscous")
+              << ": worst |dT - work| over 2 s = " << e1 << " J at dt = 1 ms, " << e2
+              << " J at 0.5 ms (ratio " << e1 / e2 << ")\n";
     EXPECT_LT(e1, 1e-6);
     EXPECT_GT(e1 / e2, 8.);  // fourth order: ~16
   }
