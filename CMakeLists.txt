@@ -51,6 +51,7 @@ set(SNAKESIM_WARNINGS -Wall -Wextra)
 
 add_subdirectory(sim)
 add_subdirectory(io)
+add_subdirectory(bench)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()

@@ -1,0 +1,5 @@
+# The measurements behind `snakesim bench`.
+file(GLOB SNAKESIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(snakesim_bench STATIC ${SNAKESIM_BENCH_SOURCES})
+target_link_libraries(snakesim_bench PUBLIC snakesim_io snakesim_sim fmt::fmt)
+target_compile_options(snakesim_bench PRIVATE ${SNAKESIM_WARNINGS})
