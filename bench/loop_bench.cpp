@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <memory>
 
 #include "io/scenario_file.h"
 #include "sim/cost_descent_controller.h"
@@ -27,9 +28,9 @@ Scenario ScenarioOfSize(int n, PlantType plant) {
 }
 
 // A state the closed loop actually visits: 1 s into the run.
-Simulation WarmSimulation(const Scenario& s) {
-  Simulation sim(s);
-  for (int k = 0; k < 1000 && sim.step(); ++k) {
+std::unique_ptr<Simulation> WarmSimulation(const Scenario& s) {
+  auto sim = std::make_unique<Simulation>(s);
+  for (int k = 0; k < 1000 && sim->step(); ++k) {
   }
   return sim;
 }
@@ -60,10 +61,10 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
   };
   for (int n : o.sizes) {
     const Scenario sb = ScenarioOfSize(n, PlantType::kBox2d), sm = ScenarioOfSize(n, PlantType::kModel);
-    Simulation warm = WarmSimulation(sb);
-    const State x = warm.true_state();
+    const std::unique_ptr<Simulation> warm = WarmSimulation(sb);
+    const State x = warm->true_state();
     ActuatorCommand cmd;
-    cmd.tau = warm.last_row().tau;
+    cmd.tau = warm->last_row().tau;
     {
       auto plant = MakePlant(sb.plant, sb.robot, sb.plant_friction);
       plant->reset(x);
@@ -84,9 +85,9 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
     }
     {
       CostDescentController c(sb.robot, sb.controller_friction, sb.gains);
-      const RefSample ref = warm.last_row().ref;
+      const RefSample ref = warm->last_row().ref;
       const JointMask none(n - 1, false);
-      double t = warm.time();
+      double t = warm->time();
       add("controller", n, MedianMicroseconds([&] { c.compute(t += 1e-9, x, ref, none); }, o));
     }
     {
