@@ -11,9 +11,11 @@
 // friction acts at the geometric centre (the wheels). Joint i joins body i (A, anchor (−l, 0)) and body i+1
 // (B, anchor (+l, 0)) with reference angle 0, so GetJointAngle() = θ_B − θ_A = φ_i.
 //
-// Box2D integrates in float with semi-implicit Euler: v⁺ = v + dt M⁻¹(F + constraint impulses), x⁺ = x + dt v⁺.
-// To keep float coordinates small, each reset places Box2D's origin at the head and its angle zero at the
-// nearest multiple of 2π to θ_1; the offsets are kept in double and added back in state().
+// Box2D integrates in float with semi-implicit Euler (v⁺ = v + dt M⁻¹(F + constraint impulses), x⁺ = x +
+// dt v⁺). To keep float coordinates small, each reset puts Box2D's origin at the head and its zero angle at
+// the multiple of 2π nearest θ_1, and step() moves the origin to the head (b2World::ShiftOrigin) whenever the
+// head is over 1 m from it; the offsets are kept in double and added back in state(). Body angles are not
+// re-wrapped during a run (the float resolution of an angle of 100 rad is ~1e-5 rad).
 #include <box2d/box2d.h>
 
 #include <memory>

@@ -1,0 +1,153 @@
+#include "sim/box2d_plant.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "sim/snake_dynamics.h"
+#include "sim/snake_model.h"
+
+namespace snakesim {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+// Box2D's origin follows the head once it is this far away [m]: float rounding of body positions, and with it
+// the joint separation, grows with distance from the origin (about 2e-5 m at 100 m, 1e-6 m within 1 m).
+constexpr float kShiftDistance = 1.f;
+
+b2Vec2 ToB2(const Eigen::Vector2d& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
+Eigen::Vector2d ToEigen(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
+
+}  // namespace
+
+Box2dPlant::Box2dPlant(const RobotParams& robot, const FrictionParams& friction, const PlantOptions& options)
+    : robot_(robot), friction_(friction), options_(options), applied_(Eigen::VectorXd::Zero(robot.n - 1)) {
+  build(State(robot.n));
+}
+
+Box2dPlant::~Box2dPlant() = default;  // b2World's destructor frees its bodies and joints
+
+void Box2dPlant::reset(const State& s) {
+  assert(s.links() == robot_.n);
+  build(s);
+  applied_.setZero();
+}
+
+void Box2dPlant::build(const State& s) {
+  const int n = robot_.n;
+  const double l = robot_.l, d = robot_.com_offset;
+  // New float frame: origin at the head, zero angle at the multiple of 2π nearest θ_1.
+  origin_ = s.q.head<2>();
+  angle0_ = kTwoPi * std::round(s.q(2) / kTwoPi);
+
+  world_ = std::make_unique<b2World>(b2Vec2(0.f, 0.f));
+  world_->SetAllowSleeping(false);
+  links_.clear();
+  joints_.clear();
+
+  const SnakeModel model(robot_, friction_);
+  for (const LinkPose& k : model.links(s)) {
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position = ToB2(k.p - origin_);
+    bd.angle = static_cast<float>(k.theta - angle0_);
+    bd.allowSleep = false;
+    b2Body* body = world_->CreateBody(&bd);
+    b2MassData md;
+    md.mass = static_cast<float>(robot_.m);
+    md.center = b2Vec2(static_cast<float>(d), 0.f);
+    md.I = static_cast<float>(robot_.J + robot_.m * d * d);  // Box2D wants I about the body origin
+    body->SetMassData(&md);
+    // Box2D's linear velocity is the centre of mass's: v_com = v_c + ω × r, r = d e(θ).
+    const Eigen::Vector2d e(std::cos(k.theta), std::sin(k.theta)), en(-e.y(), e.x());
+    body->SetLinearVelocity(ToB2(k.v + k.omega * d * en));
+    body->SetAngularVelocity(static_cast<float>(k.omega));
+    links_.push_back(body);
+  }
+
+  const Box2dOptions& o = options_.box2d;
+  const bool servo = options_.actuation == Actuation::kServo;
+  for (int i = 0; i + 1 < n; ++i) {
+    b2RevoluteJointDef jd;
+    jd.bodyA = links_[i];
+    jd.bodyB = links_[i + 1];
+    jd.localAnchorA = b2Vec2(static_cast<float>(-l), 0.f);
+    jd.localAnchorB = b2Vec2(static_cast<float>(l), 0.f);
+    jd.referenceAngle = 0.f;  // φ_i = 0 is straight, whatever the initial shape
+    jd.collideConnected = false;
+    jd.enableLimit = o.joint_limits;
+    jd.lowerAngle = static_cast<float>(-o.joint_limit);
+    jd.upperAngle = static_cast<float>(o.joint_limit);
+    jd.enableMotor = servo;
+    jd.motorSpeed = 0.f;
+    jd.maxMotorTorque = 0.f;
+    joints_.push_back(static_cast<b2RevoluteJoint*>(world_->CreateJoint(&jd)));
+  }
+}
+
+void Box2dPlant::apply_friction() {
+  const FrictionParams& f = friction_;
+  const double mg = robot_.m * f.g;
+  for (b2Body* body : links_) {
+    // Everything at the geometric centre (the body origin), as LinkFriction in sim/snake_dynamics.h.
+    const b2Transform& xf = body->GetTransform();  // p = geometric centre, q = (cos θ, sin θ)
+    const Eigen::Vector2d v = ToEigen(body->GetLinearVelocityFromLocalPoint(b2Vec2(0.f, 0.f)));
+    const Eigen::Vector2d e(xf.q.c, xf.q.s), en(-e.y(), e.x());
+    const double vt = e.dot(v), vn = en.dot(v);
+    double ft = -f.c_t * vt, fn = -f.c_n * vn;
+    if (f.mu_t != 0.) ft -= mg * f.mu_t * RegularisedSign<double>(vt, f.v_reg);
+    if (f.mu_n != 0.) fn -= mg * f.mu_n * RegularisedSign<double>(vn, f.v_reg);
+    body->ApplyForce(ToB2(ft * e + fn * en), xf.p, true);
+    body->ApplyTorque(static_cast<float>(-f.c_theta * body->GetAngularVelocity()), true);
+  }
+}
+
+void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
+  const int nj = robot_.n - 1;
+  apply_friction();
+  if (options_.actuation == Actuation::kTorque) {
+    assert(cmd.tau.size() == nj);
+    for (int i = 0; i < nj; ++i) {
+      const float tau = static_cast<float>(cmd.tau(i));
+      links_[i]->ApplyTorque(-tau, true);
+      links_[i + 1]->ApplyTorque(tau, true);
+    }
+    applied_ = cmd.tau;
+  } else {
+    assert(cmd.servo_speed.size() == nj && cmd.servo_max_torque.size() == nj);
+    for (int i = 0; i < nj; ++i) {
+      // The motor drives ω_B − ω_A = φ̇_i towards the command.
+      joints_[i]->SetMotorSpeed(static_cast<float>(cmd.servo_speed(i)));
+      joints_[i]->SetMaxMotorTorque(static_cast<float>(cmd.servo_max_torque(i)));
+    }
+  }
+  world_->Step(static_cast<float>(dt), options_.box2d.velocity_iterations,
+               options_.box2d.position_iterations);
+  const b2Vec2 head = links_[0]->GetPosition();
+  if (head.LengthSquared() > kShiftDistance * kShiftDistance) {
+    world_->ShiftOrigin(head);
+    origin_ += ToEigen(head);
+  }
+  if (options_.actuation == Actuation::kServo) {
+    const float inv_dt = static_cast<float>(1. / dt);
+    for (int i = 0; i < nj; ++i) applied_(i) = joints_[i]->GetMotorTorque(inv_dt);
+  }
+}
+
+State Box2dPlant::state() const {
+  const int n = robot_.n;
+  const b2Vec2 head_local(static_cast<float>(robot_.l), 0.f);
+  State s(n);
+  const b2Body* head = links_[0];
+  s.q.head<2>() = origin_ + ToEigen(head->GetWorldPoint(head_local));
+  s.qd.head<2>() = ToEigen(head->GetLinearVelocityFromLocalPoint(head_local));
+  s.q(2) = angle0_ + head->GetAngle();
+  s.qd(2) = head->GetAngularVelocity();
+  for (int i = 0; i + 1 < n; ++i) {
+    // Differences of unwrapped body angles: φ_i keeps winding past ±π, as in the model.
+    s.q(3 + i) = static_cast<double>(links_[i + 1]->GetAngle()) - links_[i]->GetAngle();
+    s.qd(3 + i) = static_cast<double>(links_[i + 1]->GetAngularVelocity()) - links_[i]->GetAngularVelocity();
+  }
+  return s;
+}
+
+}  // namespace snakesim
