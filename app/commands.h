@@ -9,6 +9,8 @@ using Action = std::function<int()>;
 
 // `snakesim run SCENARIO [--plant box2d|model] [--duration S] [--out DIR]`
 Action AddRunCommand(CLI::App& app);
+// `snakesim sweep SCENARIO --param KEY --from A --to B --step S [--out DIR] [--plant P] [--jobs N] [--traces]`
+Action AddSweepCommand(CLI::App& app);
 // `snakesim bench [--json FILE] [--quick]`
 Action AddBenchCommand(CLI::App& app);
 // What `snakesim` with no subcommand does (the window, or the default scenario headless without a display).

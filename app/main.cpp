@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   std::vector<snakesim::app::Action> actions;
   actions.push_back(snakesim::app::AddRunCommand(app));
+  actions.push_back(snakesim::app::AddSweepCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

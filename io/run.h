@@ -10,8 +10,8 @@
 namespace snakesim {
 
 struct RunOptions {
-  std::string out_dir;       // "" writes nothing
-  bool write_trace = true;   // trace.csv next to metrics.json
+  std::string out_dir;      // "" writes nothing
+  bool write_trace = true;  // trace.csv next to metrics.json
   // Called after every control step (for tests); return false to stop early.
   std::function<bool(const Simulation&)> on_step;
 };

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <limits>
 
+#include "sim/metrics.h"
+
 namespace snakesim {
 namespace fs = std::filesystem;
 
@@ -218,6 +220,14 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
   if (auto o = r.object("initial")) ReadInitial(*o, s);
   if (auto o = r.object("reference")) ReadReference(*o, s);
   ReadFailures(r, s);
+  if (auto p = r.object("paper")) {
+    // Only names of metrics (sim/metrics.h): reading each one marks it known, finish() rejects the rest.
+    for (const std::string& key : MetricNames()) {
+      const double v = p->number(key, 0., -kInf, kInf);
+      if (p->has(key)) s.paper.emplace_back(key, v);
+    }
+    p->finish();
+  }
   r.finish();
   if (s.control_period > 0.) {
     const double ratio = s.control_period / s.plant.dt;
@@ -230,17 +240,17 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
   return s;
 }
 
-Scenario LoadScenario(const std::string& path) {
+nlohmann::json LoadScenarioJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open scenario file");
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
+    return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }
-  return ParseScenario(j, path);
 }
+
+Scenario LoadScenario(const std::string& path) { return ParseScenario(LoadScenarioJson(path), path); }
 
 std::string AssetsDir() {
   if (const char* env = std::getenv("SNAKESIM_ASSETS")) return env;

@@ -13,6 +13,8 @@ namespace snakesim {
 
 Scenario ParseScenario(const nlohmann::json& j, const std::string& file);
 Scenario LoadScenario(const std::string& path);
+// The JSON document of a scenario file (comments allowed), unparsed: for tools that edit it (sweeps).
+nlohmann::json LoadScenarioJson(const std::string& path);
 
 // The directory holding assets/ (compiled-in source dir, or next to the executable), and the scenario
 // registry: a name ("default", "paper/case1_right_turn") or a path resolves to a file.

@@ -31,7 +31,8 @@ std::string TraceLine(const TraceRow& r) {
   for (int i = 0; i < 3; ++i) put(r.ref.w(i));
   put(r.V);
   put(r.tau_norm);
-  for (size_t i = 0; i < r.failed.size(); ++i) fmt::format_to(std::back_inserter(b), "{},", r.failed[i] ? 1 : 0);
+  for (size_t i = 0; i < r.failed.size(); ++i)
+    fmt::format_to(std::back_inserter(b), "{},", r.failed[i] ? 1 : 0);
   b.resize(b.size() - 1);
   b.push_back('\n');
   return fmt::to_string(b);

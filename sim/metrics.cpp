@@ -67,10 +67,41 @@ void MetricsAccumulator::add(const TraceRow& row) {
   ++rows_;
 }
 
+const std::vector<std::string>& MetricNames() {
+  static const std::vector<std::string> names = {"duration",
+                                                 "control_steps",
+                                                 "max_err_x",
+                                                 "max_err_y",
+                                                 "max_err_pos",
+                                                 "max_err_theta",
+                                                 "t_max_err_theta",
+                                                 "max_err_theta_after_10s",
+                                                 "mean_err_x",
+                                                 "mean_err_y",
+                                                 "mean_err_pos",
+                                                 "mean_err_theta",
+                                                 "e_p",
+                                                 "e_o",
+                                                 "L",
+                                                 "final_err_pos",
+                                                 "max_tau_norm",
+                                                 "max_abs_phi",
+                                                 "head_travel",
+                                                 "forward_progress",
+                                                 "final_x_h",
+                                                 "final_y_h",
+                                                 "final_theta_1",
+                                                 "diverged_at"};
+  return names;
+}
+
 Metrics MetricsAccumulator::finish(const Simulation& sim) const {
+  return finish(sim.time(), sim.true_state(), sim.steps(), sim.diverged(), sim.divergence_message());
+}
+
+Metrics MetricsAccumulator::finish(double tf, const State& xf, long steps, bool diverged,
+                                   const std::string& divergence) const {
   Metrics m;
-  const State& xf = sim.true_state();
-  const double tf = sim.time();
   // The last row's errors hold until t_f (rectangle rule).
   MetricsAccumulator a = *this;
   a.integrate_to(tf);
@@ -79,7 +110,7 @@ Metrics MetricsAccumulator::finish(const Simulation& sim) const {
   const double L = std::abs(xf.q(0) - x0_);
 
   m.set("duration", tf);
-  m.set("control_steps", static_cast<double>(sim.steps()));
+  m.set("control_steps", static_cast<double>(steps));
   m.set("max_err_x", rows_ > 0 ? max_ex_ : nan);
   m.set("max_err_y", rows_ > 0 ? max_ey_ : nan);
   m.set("max_err_pos", rows_ > 0 ? max_ep_ : nan);
@@ -104,9 +135,9 @@ Metrics MetricsAccumulator::finish(const Simulation& sim) const {
   m.set("final_theta_1", xf.q(2));
   for (size_t i = 0; i < ever_failed_.size(); ++i)
     if (ever_failed_[i]) m.failed_joints.push_back(static_cast<int>(i) + 1);
-  m.diverged = sim.diverged();
-  m.divergence = sim.divergence_message();
-  m.set("diverged_at", m.diverged ? sim.time() : nan);
+  m.diverged = diverged;
+  m.divergence = divergence;
+  m.set("diverged_at", diverged ? tf : nan);
   return m;
 }
 

@@ -29,10 +29,16 @@ struct Metrics {
   void set(const std::string& key, double v);
 };
 
+// Every key MetricsAccumulator::finish sets, in its order (the columns of a sweep).
+const std::vector<std::string>& MetricNames();
+
 class MetricsAccumulator {
  public:
   void add(const TraceRow& row);
   Metrics finish(const Simulation& sim) const;
+  // The same from the end of a run: its time, final true state, control steps and divergence.
+  Metrics finish(double t_f, const State& x_f, long steps, bool diverged,
+                 const std::string& divergence) const;
 
  private:
   // Integrates the pending row's errors over [t_prev, t).

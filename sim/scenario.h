@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/controller_gains.h"
@@ -76,6 +77,8 @@ struct Scenario {
   std::vector<FailureSpec> failures;
   EstimatorKind estimator = EstimatorKind::kTruth;
   unsigned seed = 1;
+  // Figures the paper reports for this case (metric name → value), shown beside the measured ones.
+  std::vector<std::pair<std::string, double>> paper;
 
   double control_dt() const { return control_period > 0. ? control_period : plant.dt; }
   // The serpenoid of the chosen controller (also used for the serpenoid initial shapes).

@@ -1,0 +1,80 @@
+// `snakesim sweep SCENARIO --param KEY --from A --to B --step S --out DIR`: io/sweep.h runs the scenario for
+// each value on all cores and writes DIR/sweep.csv.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "app/commands.h"
+#include "io/atomic_file.h"
+#include "io/scenario_file.h"
+#include "io/sweep.h"
+
+namespace snakesim::app {
+
+namespace {
+struct SweepArgs {
+  std::string scenario, param, plant, out = "out/sweep";
+  double from = 0., to = 0., step = 0., duration = -1.;
+  int jobs = 0;
+  bool traces = false;
+};
+
+int DoSweep(const SweepArgs& a) {
+  const std::string path = ResolveScenarioPath(a.scenario);
+  const nlohmann::json doc = LoadScenarioJson(path);
+  SweepOptions o;
+  o.param = a.param;
+  o.values = SweepValues(a.from, a.to, a.step);
+  o.jobs = a.jobs;
+  if (a.traces) o.runs_dir = (std::filesystem::path(a.out) / "runs").string();
+  o.adjust = [&a](Scenario& s) {
+    if (!a.plant.empty()) s.plant.type = a.plant == "model" ? PlantType::kModel : PlantType::kBox2d;
+    if (a.duration >= 0.) s.duration = a.duration;
+  };
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::cerr << fmt::format("snakesim sweep: {} runs of {} ({} from {} to {}), {} at a time\n",
+                           o.values.size(), path, a.param, o.values.front(), o.values.back(),
+                           std::min<int>(jobs, o.values.size()));
+  o.progress = [](int done, int total) {
+    std::cerr << fmt::format("\r  {}/{} done", done, total) << std::flush;
+  };
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec) throw InputError(a.out + ": cannot create output directory (" + ec.message() + ")");
+  const std::vector<SweepRow> rows = RunSweep(doc, path, o);
+  std::cerr << "\n";
+  const std::string csv = (std::filesystem::path(a.out) / "sweep.csv").string();
+  WriteFileAtomically(csv, SweepCsv(a.param, rows));
+  int diverged = 0;
+  for (const SweepRow& r : rows) diverged += r.metrics.diverged ? 1 : 0;
+  std::cout << fmt::format("wrote {} ({} rows, {} diverged)\n", csv, rows.size(), diverged);
+  return 0;
+}
+}  // namespace
+
+Action AddSweepCommand(CLI::App& app) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* c = app.add_subcommand(
+      "sweep", "Run a scenario for a range of values of one numeric key, in parallel; write DIR/sweep.csv");
+  c->add_option("scenario", args->scenario, "Scenario file or registered name (e.g. case1_sine)")->required();
+  c->add_option("--param", args->param, "Dotted key of the scenario file, e.g. reference.vx")->required();
+  c->add_option("--from", args->from, "First value")->required();
+  c->add_option("--to", args->to, "Last value (inclusive)")->required();
+  c->add_option("--step", args->step, "Step between values (> 0)")->required();
+  c->add_option("--out", args->out, "Output directory")->capture_default_str();
+  c->add_option("--plant", args->plant, "Override the scenario's plant")
+      ->check(CLI::IsMember({"box2d", "model"}));
+  c->add_option("--duration", args->duration, "Override the duration [s]")->check(CLI::Range(0., 1e7));
+  c->add_option("--jobs", args->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
+  c->add_flag("--traces", args->traces,
+              "Also write each run's trace.csv and metrics.json under DIR/runs/NNN/");
+  return [c, args]() -> int {
+    if (!c->parsed()) return -1;
+    return DoSweep(*args);
+  };
+}
+
+}  // namespace snakesim::app

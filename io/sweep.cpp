@@ -1,0 +1,134 @@
+#include "io/sweep.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "io/json_reader.h"
+#include "io/run.h"
+#include "io/scenario_file.h"
+
+namespace snakesim {
+
+std::vector<double> SweepValues(double from, double to, double step) {
+  if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step))
+    throw InputError("sweep: --from, --to and --step must be finite numbers");
+  if (!(step > 0.)) throw InputError(fmt::format("sweep: --step = {}: must be > 0", step));
+  if (to < from) throw InputError(fmt::format("sweep: --to = {} is below --from = {}", to, from));
+  const double count = std::floor((to - from) / step + 1e-9) + 1.;
+  if (count > 100000.) throw InputError(fmt::format("sweep: {} values: at most 100000", count));
+  std::vector<double> v;
+  for (long k = 0; k < static_cast<long>(count); ++k)
+    v.push_back(std::stod(fmt::format("{:.12g}", from + static_cast<double>(k) * step)));
+  return v;
+}
+
+void SetNumberAtPath(nlohmann::json& doc, const std::string& path, double value, const std::string& file) {
+  if (path.empty()) throw InputError(file + ": --param is empty: give a dotted key such as reference.vx");
+  std::vector<std::string> parts;
+  for (size_t a = 0;;) {
+    const size_t b = path.find('.', a);
+    parts.push_back(path.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  nlohmann::json* node = &doc;
+  std::string where;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    if (p.empty()) throw InputError(file + ": --param '" + path + "': empty part in the key path");
+    where += (where.empty() ? "" : ".") + p;
+    const bool last = i + 1 == parts.size();
+    if (node->is_array()) {
+      const bool digits = p.find_first_not_of("0123456789") == std::string::npos;
+      if (!digits || std::stoul(p) >= node->size())
+        throw InputError(fmt::format("{}: --param '{}': '{}' is an array of {} entries: need an index 0..{}",
+                                     file, path, where.substr(0, where.size() - p.size() - (i ? 1 : 0)),
+                                     node->size(), node->size() - 1));
+      node = &(*node)[std::stoul(p)];
+    } else if (node->is_object()) {
+      node = &(*node)[p];  // creates a missing key (null)
+    } else {
+      throw InputError(fmt::format("{}: --param '{}': '{}' is not an object", file, path,
+                                   where.substr(0, where.size() - p.size() - 1)));
+    }
+    if (!last && node->is_null()) *node = nlohmann::json::object();
+    if (last && !node->is_null() && !node->is_number())
+      throw InputError(fmt::format("{}: --param '{}': the scenario has {} = {} there, not a number", file,
+                                   path, where, node->dump()));
+  }
+  *node = value;
+}
+
+std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& file, const SweepOptions& o) {
+  std::vector<Scenario> scenarios;
+  for (double v : o.values) {
+    nlohmann::json d = doc;
+    SetNumberAtPath(d, o.param, v, file);
+    const std::string at = fmt::format(" (sweeping {} = {})", o.param, v);
+    Scenario s;
+    try {
+      s = ParseScenario(d, file);
+    } catch (const InputError& e) {
+      throw InputError(e.what() + at);
+    }
+    if (o.adjust) o.adjust(s);
+    const std::string err = ValidateScenario(s);
+    if (!err.empty()) throw InputError(file + ": " + err + at);
+    scenarios.push_back(std::move(s));
+  }
+  const int total = static_cast<int>(scenarios.size());
+  std::vector<SweepRow> rows(total);
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = std::max(1, std::min(total, o.jobs > 0 ? o.jobs : static_cast<int>(hw)));
+  std::atomic<int> next{0};
+  int done = 0;
+  std::mutex mu;
+  std::exception_ptr error;
+  auto worker = [&]() {
+    for (int k; (k = next++) < total;) {
+      try {
+        RunOptions ro;
+        if (!o.runs_dir.empty())
+          ro.out_dir = (std::filesystem::path(o.runs_dir) / fmt::format("{:03d}", k)).string();
+        const RunResult r = RunScenario(scenarios[k], ro);
+        rows[k] = SweepRow{o.values[k], r.metrics, r.wall_seconds};
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = total;  // stop handing out work
+      }
+      std::lock_guard<std::mutex> lock(mu);
+      ++done;
+      if (o.progress) o.progress(done, total);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  return rows;
+}
+
+std::string SweepCsv(const std::string& param, const std::vector<SweepRow>& rows) {
+  std::string out = param;
+  for (const std::string& k : MetricNames()) out += "," + k;
+  out += ",diverged,failed_joints,wall_seconds,divergence\n";
+  for (const SweepRow& r : rows) {
+    out += fmt::format("{}", r.value);
+    for (const std::string& k : MetricNames()) out += fmt::format(",{}", r.metrics.get(k));
+    std::string failed;
+    for (int j : r.metrics.failed_joints) failed += (failed.empty() ? "" : ";") + std::to_string(j);
+    std::string msg = r.metrics.divergence;
+    for (size_t p = 0; (p = msg.find('"', p)) != std::string::npos; p += 2) msg.insert(p, "\"");
+    out += fmt::format(",{},{},{:.3f},\"{}\"\n", r.metrics.diverged ? 1 : 0, failed, r.wall_seconds, msg);
+  }
+  return out;
+}
+
+}  // namespace snakesim
