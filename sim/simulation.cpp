@@ -6,6 +6,7 @@
 #include "sim/cost_descent_controller.h"
 #include "sim/operator_reference.h"
 #include "sim/references.h"
+#include "sim/snake_model.h"
 
 namespace snakesim {
 
@@ -54,6 +55,7 @@ void Simulation::reset() {
   controller_ = MakeController(scenario_);
   reference_ = MakeReference(scenario_);
   estimator_ = MakeEstimator(scenario_);
+  servo_model_ = std::make_unique<SnakeModel>(scenario_.robot, scenario_.controller_friction);
   substeps_ = std::max(1, static_cast<int>(std::lround(scenario_.control_dt() / scenario_.plant.dt)));
   t_ = 0.;
   steps_ = 0;
@@ -122,6 +124,15 @@ bool Simulation::step() {
   // plant
   ActuatorCommand cmd;
   cmd.tau = u.tau;
+  if (scenario_.plant.actuation == Actuation::kServo) {
+    // Velocity servos (paper Sec. VI): each motor tracks the joint velocity that the controller's model
+    // predicts at the end of the control period under τ, φ̇ + T_c φ̈ with q̈ = H⁻¹(Eτ − h) (eq. 3), with at
+    // most |τ_i| of torque — so a failed joint (τ_i = 0) stays passive.
+    const int nj = static_cast<int>(u.tau.size());
+    const Eigen::VectorXd qdd = servo_model_->qdd(xhat.q, xhat.qd, u.tau);
+    cmd.servo_speed = xhat.qd.tail(nj) + (substeps_ * scenario_.plant.dt) * qdd.tail(nj);
+    cmd.servo_max_torque = u.tau.cwiseAbs();
+  }
   Eigen::VectorXd applied = Eigen::VectorXd::Zero(u.tau.size());
   const double dt = scenario_.plant.dt;
   for (int k = 0; k < substeps_; ++k) {

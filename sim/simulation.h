@@ -17,6 +17,8 @@
 
 namespace snakesim {
 
+class SnakeModel;
+
 struct TraceRow {
   double t = 0.;
   State x;                  // true state at t
@@ -74,6 +76,7 @@ class Simulation {
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Reference> reference_;
   std::unique_ptr<Estimator> estimator_;
+  std::unique_ptr<SnakeModel> servo_model_;  // the controller's model, for servo speed commands
   int substeps_ = 1;
   double t_ = 0.;
   long steps_ = 0;

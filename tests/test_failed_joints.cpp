@@ -12,9 +12,15 @@
 namespace snakesim {
 namespace {
 
-Scenario FailureScenario(PlantType plant) {
+struct PlantCase {
+  PlantType type;
+  Actuation actuation;
+};
+
+Scenario FailureScenario(PlantCase plant) {
   Scenario s;
-  s.plant.type = plant;
+  s.plant.type = plant.type;
+  s.plant.actuation = plant.actuation;
   s.controller = ControllerKind::kCostDescent;
   s.reference.kind = ReferenceKind::kRightTurn;
   s.initial.theta_1 = M_PI + M_PI / 6.;
@@ -26,7 +32,7 @@ Scenario FailureScenario(PlantType plant) {
   return s;
 }
 
-class FailedJoints : public ::testing::TestWithParam<PlantType> {};
+class FailedJoints : public ::testing::TestWithParam<PlantCase> {};
 
 TEST_P(FailedJoints, GetExactlyZeroTorqueInThePlant) {
   Simulation sim(FailureScenario(GetParam()));
@@ -90,8 +96,15 @@ TEST_P(FailedJoints, ShowInMetricsAndTrace) {
   EXPECT_NE(json.find("\"failed_joints\": [\n    2,\n    5\n  ]"), std::string::npos) << json;
 }
 
-INSTANTIATE_TEST_SUITE_P(BothPlants, FailedJoints, ::testing::Values(PlantType::kBox2d, PlantType::kModel),
-                         [](const auto& info) { return std::string(ToString(info.param)); });
+// Box2D with torque actuation, the model, and Box2D's velocity servos (paper Sec. VI: max torque |τ_i| = 0).
+INSTANTIATE_TEST_SUITE_P(BothPlants, FailedJoints,
+                         ::testing::Values(PlantCase{PlantType::kBox2d, Actuation::kTorque},
+                                           PlantCase{PlantType::kModel, Actuation::kTorque},
+                                           PlantCase{PlantType::kBox2d, Actuation::kServo}),
+                         [](const auto& info) {
+                           return std::string(ToString(info.param.type)) + "_" +
+                                  ToString(info.param.actuation);
+                         });
 
 }  // namespace
 }  // namespace snakesim
