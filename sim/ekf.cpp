@@ -1,0 +1,87 @@
+#include "sim/ekf.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace snakesim {
+
+SnakeEkf::SnakeEkf(const RobotParams& robot, const FrictionParams& friction, const EkfOptions& options)
+    : robot_(robot), friction_(friction), options_(options), filter_(options.covariance_update) {
+  reset(State(robot.n));
+}
+
+Eigen::MatrixXd SnakeEkf::InitialCovariance() const {
+  const int k = robot_.n + 2;
+  Eigen::VectorXd d(2 * k);
+  d.head(2).setConstant(options_.initial_std_pos);
+  d.segment(2, k - 2).setConstant(options_.initial_std_angle);
+  d.segment(k, 2).setConstant(options_.initial_std_vel);
+  d.tail(k - 2).setConstant(options_.initial_std_rate);
+  return d.cwiseAbs2().asDiagonal();
+}
+
+void SnakeEkf::reset(const State& x0) {
+  filter_.reset(x0.eta(), InitialCovariance());
+  have_time_ = false;
+  t_prev_ = 0.;
+  last_update_ = KalmanUpdateInfo{};
+}
+
+Eigen::MatrixXd SnakeEkf::ProcessNoise(const Eigen::MatrixXd& B, double T_c) const {
+  const int k = robot_.n + 2;
+  // G = [½ T_c² M; T_c M], M = H⁻¹E = B's lower block.
+  Eigen::MatrixXd G(2 * k, B.cols());
+  G.topRows(k) = 0.5 * T_c * T_c * B.bottomRows(k);
+  G.bottomRows(k) = T_c * B.bottomRows(k);
+  Eigen::MatrixXd Q = (options_.sigma_tau * options_.sigma_tau) * (G * G.transpose());
+  const auto add = [&](int from, int count, double density) {
+    Q.diagonal().segment(from, count).array() += T_c * density * density;
+  };
+  add(0, 2, options_.process_noise_pos);
+  add(2, k - 2, options_.process_noise_angle);
+  add(k, 2, options_.process_noise_vel);
+  add(k + 2, k - 2, options_.process_noise_rate);
+  return Q;
+}
+
+void SnakeEkf::predict(const Eigen::VectorXd& tau, double T_c) {
+  if (!(T_c > 0.)) return;
+  const Eigen::VectorXd u =
+      tau.size() == robot_.n - 1 ? tau : Eigen::VectorXd(Eigen::VectorXd::Zero(robot_.n - 1));
+  const int substeps = std::max(1, static_cast<int>(std::ceil(T_c / options_.max_substep - 1e-9)));
+  const DiscreteTransition tr =
+      PropagateEta(robot_, friction_, filter_.x(), u, T_c, substeps, options_.transition, options_.jacobian);
+  filter_.predict(tr.eta, tr.F, ProcessNoise(tr.B, T_c));
+}
+
+KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
+  const int joints = robot_.n - 1;
+  rows_.clear();
+  rows_.push_back(0);
+  rows_.push_back(1);
+  rows_.push_back(2);
+  for (int i = 0; i < joints; ++i) {
+    const bool measured = i >= static_cast<int>(y.phi_measured.size()) || y.phi_measured[i];
+    if (measured) rows_.push_back(3 + i);
+  }
+  const int m = static_cast<int>(rows_.size());
+  nu_.resize(m);
+  for (int j = 0; j < m; ++j) {
+    double v = y.q(rows_[j]) - filter_.x()(rows_[j]);
+    if (options_.wrap_angle_innovation && rows_[j] >= 2) v = std::remainder(v, 2. * M_PI);
+    nu_(j) = v;
+  }
+  if (R_.rows() != m) R_ = Eigen::MatrixXd::Identity(m, m) * (options_.sigma_meas * options_.sigma_meas);
+  last_update_ = filter_.update_selected(nu_, rows_, R_);
+  return last_update_;
+}
+
+State SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State&) {
+  if (have_time_) predict(tau_prev, t - t_prev_);
+  have_time_ = true;
+  t_prev_ = t;
+  correct(y);
+  return estimate();
+}
+
+}  // namespace snakesim

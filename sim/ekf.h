@@ -1,0 +1,107 @@
+#pragma once
+// The snake's extended Kalman filter (paper Sec. V): state η = [q; q̇] ∈ R^{2(n+2)}, model
+// η̇ = f(η) + B(η)τ (paper eq. 4) with the CONTROLLER's robot and friction parameters, measurement q only.
+//
+// Predict over the control period that just ended, T_c = t − t_prev, under the torque τ commanded over it:
+//   η̂⁻ = Φ(η̂, τ)       RK4 in substeps of at most max_substep (sim/ekf_jacobian.h)
+//   P⁻ = F P Fᵀ + Q,   F = ∂Φ/∂η, by default F = I + T_c A(η̂), A = ∂(f + Bτ)/∂η (see below)
+//   Q = G Σ_τ Gᵀ + T_c diag(σ_q², σ_q̇²),   G = [½ T_c² M; T_c M],   M = H(q̂)⁻¹ E,   Σ_τ = σ_τ² I:
+//     the plant receives τ + w, w ~ N(0, σ_τ² I) held over the period (paper Sec. V: σ_τ = 1e-3 N m), which
+//     to leading order moves q̇ by T_c M w and q by ½ T_c² M w (B = [0; M]). The diagonal random-walk terms
+//     (process_noise_*) stand for what the model gets wrong (paper Case 3: the plant's friction is not the
+//     controller's) and keep the filter from trusting the model absolutely.
+// Correct with y = C η + v: C selects x_h, y_h, θ_1 and the φ_i flagged in Measurement::phi_measured
+//   (a failed joint's angle is lost, paper Sec. V: the measurement vector shrinks and the filter goes on),
+//   R = σ_y² I (paper Sec. V: σ_y = 1e-2 m or rad). Angle innovations are wrapped to (−π, π].
+//
+// Why F = I + T_c A (kEuler): the eigenvalues of A at random states (n = 3..20) have |λ| ≤ 70 s⁻¹ with
+// viscous friction and ≤ 250 s⁻¹ with Coulomb μ_n = 0.15 (slope μ m g / v_reg), so at T_c = 1 ms
+// T_c|λ| ≤ 0.25 and F's O((T_c A)²) error only perturbs the covariance (A is strongly non-normal, so single
+// entries of F can be off by ~0.2; tests/test_ekf_jacobian.cpp prints them). On the tracking tests kEuler
+// and kRk4 give the same errors to three digits, and kEuler needs one Jacobian per step instead of four.
+// The mean is always the full RK4 step. kRk4 gives the exact derivative of the RK4 map (long periods).
+//
+// A = ∂(f + Bτ)/∂η is analytic by default (JacobianMethod::kAnalytic, O(n²)); the AutoDiff version through
+// the templated model is kept as the reference that the tests compare it with. Cost of one update()
+// (predict + correct, defaults, thread CPU time on the 2-core dev box under load): ≈ 20 µs at n = 10,
+// ≈ 70 µs at n = 20; kRk4 ≈ 36 / 180 µs; the Joseph form adds ≈ 5 / 27 µs.
+//
+// Time: the first update after reset() only corrects (no period has elapsed); each later one predicts over
+// t − t_prev. Initial estimate: reset(x0) sets η̂ = x0 — the Simulation passes the true initial state, as the
+// paper's runs start the observer there — with P₀ = diag(initial_std_*²).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sim/ekf_core.h"
+#include "sim/ekf_jacobian.h"
+#include "sim/estimator.h"
+#include "sim/robot.h"
+
+namespace snakesim {
+
+struct EkfOptions {
+  double sigma_tau = 1e-3;   // torque noise per joint [N m] (paper Sec. V)
+  double sigma_meas = 1e-2;  // measurement noise on x_h, y_h [m], θ_1, φ_i [rad] (paper Sec. V)
+
+  // P₀. reset() starts at the true state; positions are given the measurement's uncertainty, velocities
+  // enough to absorb a start that is not exactly at rest (not in the paper: chosen here).
+  double initial_std_pos = 1e-2;    // x_h, y_h [m]
+  double initial_std_angle = 1e-2;  // θ_1, φ_i [rad]
+  double initial_std_vel = 0.1;     // ẋ_h, ẏ_h [m/s]
+  double initial_std_rate = 0.5;    // θ̇_1, φ̇_i [rad/s]
+
+  // Extra process noise, Q += T_c diag(σ²): white-noise densities of random walks on q and q̇ (model
+  // mismatch; not in the paper). Tuned on n = 10 with joint 5 unmeasured (tests/test_ekf.cpp): on the
+  // matched model plant (and on the Box2D plant, which agrees with it) these give RMS errors of 0.8 mm
+  // (head), 0.004 rad (unmeasured φ_5), 0.07 (q̇, mixed units) and a mean NIS/m of 0.99; under Case 3's
+  // mismatch (plant on Table II) 3.7 mm, 0.09 rad, NIS/m 1.14. For Case 3, process_noise_rate = 1.0 is
+  // consistent (NIS/m 1.03, φ_5 0.07 rad) at the price of noisier q̇ on a matched plant (0.11).
+  double process_noise_pos = 1e-3;    // x_h, y_h [m/√s]
+  double process_noise_angle = 1e-3;  // θ_1, φ_i [rad/√s]
+  double process_noise_vel = 5e-2;    // ẋ_h, ẏ_h [m s^-3/2]
+  double process_noise_rate = 0.5;    // θ̇_1, φ̇_i [rad s^-3/2]
+
+  double max_substep = 1e-3;  // longest RK4 step of the prediction [s] (the model plant's default dt)
+  TransitionJacobian transition = TransitionJacobian::kEuler;
+  JacobianMethod jacobian = JacobianMethod::kAnalytic;  // kAutoDiff: the reference, slower (ekf_jacobian.h)
+  CovarianceUpdate covariance_update = CovarianceUpdate::kStandard;
+  bool wrap_angle_innovation = true;  // compare angles modulo 2π (harmless when the sensor does not wrap)
+};
+
+class SnakeEkf : public Estimator {
+ public:
+  SnakeEkf(const RobotParams& robot, const FrictionParams& friction, const EkfOptions& options = {});
+
+  void reset(const State& x0) override;
+  // Predicts over t − t_prev under tau_prev, then corrects with y. `truth` is not read.
+  State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State& truth) override;
+  std::string name() const override { return "ekf"; }
+
+  // The two halves, for tests and tools.
+  void predict(const Eigen::VectorXd& tau, double T_c);
+  KalmanUpdateInfo correct(const Measurement& y);
+
+  State estimate() const { return State::FromEta(filter_.x()); }
+  const Eigen::VectorXd& eta() const { return filter_.x(); }
+  const Eigen::MatrixXd& covariance() const { return filter_.P(); }
+  const KalmanUpdateInfo& last_update() const { return last_update_; }
+  const EkfOptions& options() const { return options_; }
+  // Q for one period of length T_c, given B(η̂) (formula in the header comment).
+  Eigen::MatrixXd ProcessNoise(const Eigen::MatrixXd& B, double T_c) const;
+  Eigen::MatrixXd InitialCovariance() const;
+
+ private:
+  RobotParams robot_;
+  FrictionParams friction_;
+  EkfOptions options_;
+  ExtendedKalmanFilter filter_;
+  bool have_time_ = false;
+  double t_prev_ = 0.;
+  KalmanUpdateInfo last_update_;
+  std::vector<int> rows_;  // measured components of η
+  Eigen::VectorXd nu_;
+  Eigen::MatrixXd R_;
+};
+
+}  // namespace snakesim
