@@ -65,7 +65,7 @@ MatX<T> InertiaMatrix(const RobotParams& rp, const VecX<T>& q) {
     const double w = -m * l * (2. * (n - 1 - k) + 1.);
     P(0, k) = w * (-s(k));
     P(1, k) = w * c(k);
-    M(k, k) = T(m * l * l * (1. + 4. * (n - 1 - k)) + rp.J);
+    M(k, k) = 0. * q(0) + m * l * l * (1. + 4. * (n - 1 - k)) + rp.J;
     for (int j = 0; j < k; ++j) {
       // cos(θ_j − θ_k) = c_j c_k + s_j s_k
       const T v = m * l * l * (2. + 4. * (n - 1 - k)) * (c(j) * c(k) + s(j) * s(k));
@@ -80,9 +80,9 @@ MatX<T> InertiaMatrix(const RobotParams& rp, const VecX<T>& q) {
   }
   for (int ii = n - 2; ii >= 0; --ii) M.row(ii) += M.row(ii + 1);
   MatX<T> H(n + 2, n + 2);
-  H.setZero();
-  H(0, 0) = T(n * m);
-  H(1, 1) = T(n * m);
+  H.setConstant(0. * q(0));
+  H(0, 0) = 0. * q(0) + n * m;
+  H(1, 1) = 0. * q(0) + n * m;
   H.block(0, 2, 2, n) = P;
   H.block(2, 0, n, 2) = P.transpose();
   H.block(2, 2, n, n) = M;
@@ -151,7 +151,8 @@ VecX<T> BiasForces(const RobotParams& rp, const FrictionParams& fp, const VecX<T
   }
   // g_i = m a_i − F_i
   Eigen::Matrix<T, 2, Eigen::Dynamic> g(2, n);
-  T ax = T(0.), ay = T(0.);  // 2l Σ_{k<i} e_k θ̇_k²
+  // Zeros and constants are written as 0·q(0) (+ c) so that AutoDiff scalars get derivatives of the right size.
+  T ax = 0. * q(0), ay = 0. * q(0);  // 2l Σ_{k<i} e_k θ̇_k²
   for (int i = 0; i < n; ++i) {
     const T w2 = thd(i) * thd(i);
     g(0, i) = m * (ax + l * c(i) * w2) - fr.F(0, i);
@@ -161,7 +162,7 @@ VecX<T> BiasForces(const RobotParams& rp, const FrictionParams& fp, const VecX<T
   }
   VecX<T> h(n + 2);
   VecX<T> hth(n);
-  T sx = T(0.), sy = T(0.);  // Σ_{i>k} g_i
+  T sx = 0. * q(0), sy = 0. * q(0);  // Σ_{i>k} g_i
   for (int k = n - 1; k >= 0; --k) {
     // ê_k · (2 Σ_{i>k} g_i + g_k), ê = [−s, c]
     hth(k) = -l * (-s(k) * (2. * sx + g(0, k)) + c(k) * (2. * sy + g(1, k))) - fr.torque(k);
