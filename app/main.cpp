@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   std::vector<snakesim::app::Action> actions;
   actions.push_back(snakesim::app::AddRunCommand(app));
   actions.push_back(snakesim::app::AddSweepCommand(app));
+  actions.push_back(snakesim::app::AddTableCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

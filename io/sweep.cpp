@@ -28,8 +28,9 @@ std::vector<double> SweepValues(double from, double to, double step) {
   return v;
 }
 
-void SetNumberAtPath(nlohmann::json& doc, const std::string& path, double value, const std::string& file) {
-  if (path.empty()) throw InputError(file + ": --param is empty: give a dotted key such as reference.vx");
+void SetValueAtPath(nlohmann::json& doc, const std::string& path, const nlohmann::json& value,
+                    const std::string& file) {
+  if (path.empty()) throw InputError(file + ": empty key path: give a dotted key such as reference.vx");
   std::vector<std::string> parts;
   for (size_t a = 0;;) {
     const size_t b = path.find('.', a);
@@ -41,28 +42,81 @@ void SetNumberAtPath(nlohmann::json& doc, const std::string& path, double value,
   std::string where;
   for (size_t i = 0; i < parts.size(); ++i) {
     const std::string& p = parts[i];
-    if (p.empty()) throw InputError(file + ": --param '" + path + "': empty part in the key path");
+    if (p.empty()) throw InputError(file + ": '" + path + "': empty part in the key path");
+    const std::string parent = where;
     where += (where.empty() ? "" : ".") + p;
-    const bool last = i + 1 == parts.size();
     if (node->is_array()) {
       const bool digits = p.find_first_not_of("0123456789") == std::string::npos;
       if (!digits || std::stoul(p) >= node->size())
-        throw InputError(fmt::format("{}: --param '{}': '{}' is an array of {} entries: need an index 0..{}",
-                                     file, path, where.substr(0, where.size() - p.size() - (i ? 1 : 0)),
-                                     node->size(), node->size() - 1));
+        throw InputError(fmt::format("{}: '{}': '{}' is an array of {} entries: need an index 0..{}", file,
+                                     path, parent, node->size(), node->size() - 1));
       node = &(*node)[std::stoul(p)];
     } else if (node->is_object()) {
       node = &(*node)[p];  // creates a missing key (null)
     } else {
-      throw InputError(fmt::format("{}: --param '{}': '{}' is not an object", file, path,
-                                   where.substr(0, where.size() - p.size() - 1)));
+      throw InputError(fmt::format("{}: '{}': '{}' is not an object", file, path, parent));
     }
-    if (!last && node->is_null()) *node = nlohmann::json::object();
-    if (last && !node->is_null() && !node->is_number())
-      throw InputError(fmt::format("{}: --param '{}': the scenario has {} = {} there, not a number", file,
-                                   path, where, node->dump()));
+    if (i + 1 < parts.size() && node->is_null()) *node = nlohmann::json::object();
   }
+  const bool same_type =
+      node->is_null() || (node->is_number() && value.is_number()) || node->type() == value.type();
+  if (!same_type)
+    throw InputError(fmt::format("{}: '{}': the scenario has {} = {} there, not a {}", file, path, where,
+                                 node->dump(), value.is_number() ? "number" : value.type_name()));
   *node = value;
+}
+
+void SetNumberAtPath(nlohmann::json& doc, const std::string& path, double value, const std::string& file) {
+  SetValueAtPath(doc, path, nlohmann::json(value), file);
+}
+
+std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set '" + text + "': expected KEY=VALUE, e.g. initial.shape=straight");
+  const std::string value = text.substr(eq + 1);
+  nlohmann::json v;
+  try {
+    v = nlohmann::json::parse(value);
+  } catch (const nlohmann::json::parse_error&) {
+    v = value;
+  }
+  return {text.substr(0, eq), v};
+}
+
+std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scenarios, int jobs_wanted,
+                                              const std::string& runs_dir,
+                                              const std::function<void(int, int)>& progress) {
+  const int total = static_cast<int>(scenarios.size());
+  std::vector<RunResult> results(total);
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = std::max(1, std::min(total, jobs_wanted > 0 ? jobs_wanted : static_cast<int>(hw)));
+  std::atomic<int> next{0};
+  int done = 0;
+  std::mutex mu;
+  std::exception_ptr error;
+  auto worker = [&]() {
+    for (int k; (k = next++) < total;) {
+      try {
+        RunOptions ro;
+        if (!runs_dir.empty())
+          ro.out_dir = (std::filesystem::path(runs_dir) / fmt::format("{:03d}", k)).string();
+        results[k] = RunScenario(scenarios[k], ro);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = total;  // stop handing out work
+      }
+      std::lock_guard<std::mutex> lock(mu);
+      ++done;
+      if (progress) progress(done, total);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  return results;
 }
 
 std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& file, const SweepOptions& o) {
@@ -82,36 +136,10 @@ std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& fil
     if (!err.empty()) throw InputError(file + ": " + err + at);
     scenarios.push_back(std::move(s));
   }
-  const int total = static_cast<int>(scenarios.size());
-  std::vector<SweepRow> rows(total);
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = std::max(1, std::min(total, o.jobs > 0 ? o.jobs : static_cast<int>(hw)));
-  std::atomic<int> next{0};
-  int done = 0;
-  std::mutex mu;
-  std::exception_ptr error;
-  auto worker = [&]() {
-    for (int k; (k = next++) < total;) {
-      try {
-        RunOptions ro;
-        if (!o.runs_dir.empty())
-          ro.out_dir = (std::filesystem::path(o.runs_dir) / fmt::format("{:03d}", k)).string();
-        const RunResult r = RunScenario(scenarios[k], ro);
-        rows[k] = SweepRow{o.values[k], r.metrics, r.wall_seconds};
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = total;  // stop handing out work
-      }
-      std::lock_guard<std::mutex> lock(mu);
-      ++done;
-      if (o.progress) o.progress(done, total);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+  const std::vector<RunResult> results = RunScenariosInParallel(scenarios, o.jobs, o.runs_dir, o.progress);
+  std::vector<SweepRow> rows;
+  for (size_t k = 0; k < results.size(); ++k)
+    rows.push_back(SweepRow{o.values[k], results[k].metrics, results[k].wall_seconds});
   return rows;
 }
 

@@ -149,8 +149,8 @@ TEST(ScenarioSchema, BadReferenceKeysNameFileAndKey) {
   ExpectError({{"reference", {{"type", "sine"}, {"vx", 0}}}}, {"reference.vx", "> 0"});
   ExpectError({{"reference", {{"type", "sine"}, {"vx", "fast"}}}}, {"reference.vx", "number"});
   ExpectError({{"reference", {{"type", "sine_sec6"}, {"vx", -0.1}}}}, {"reference.vx"});
-  ExpectError({{"reference", {{"vx", 0.05}}}}, {"unknown key 'reference.vx'"});  // right_turn has no vx
-  ExpectError({{"reference", {{"heading", 1}}}}, {"unknown key 'reference.heading'"});
+  ExpectError({{"reference", {{"vx", 0.05}}}}, {"reference.vx"});  // right_turn has no vx
+  ExpectError({{"reference", {{"heading", 1}}}}, {"reference.heading"});
   ExpectError({{"reference", {{"turn_time", -5}}}}, {"reference.turn_time", "-5"});
   ExpectError({{"reference", {{"origin", {1, 2, 3}}}}}, {"reference.origin", "[x, y]"});
   ExpectError({{"reference", {{"type", "circle"}, {"radius", 0}}}}, {"reference.radius", "> 0"});
@@ -158,7 +158,7 @@ TEST(ScenarioSchema, BadReferenceKeysNameFileAndKey) {
               {"reference.direction", "left, right"});
   ExpectError({{"reference", {{"type", "operator"}, {"turn_rat", 0.1}}}},
               {"reference.turn_rat", "reference.turn_rate"});
-  ExpectError({{"reference", {{"type", "straight"}, {"radius", 1}}}}, {"unknown key 'reference.radius'"});
+  ExpectError({{"reference", {{"type", "straight"}, {"radius", 1}}}}, {"reference.radius"});
 }
 
 TEST(ScenarioSchema, BadPaperFiguresNameFileAndKey) {

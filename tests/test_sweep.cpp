@@ -47,7 +47,7 @@ TEST(Sweep, SetsAnyNumericKeyByItsDottedPath) {
   EXPECT_NE(message("controller.gains.K_w2.3").find("index 0..2"), std::string::npos);
   EXPECT_NE(message("controller.gains.K_w2.x").find("index"), std::string::npos);
   EXPECT_NE(message("reference..vx").find("empty part"), std::string::npos);
-  EXPECT_NE(message("").find("--param is empty"), std::string::npos);
+  EXPECT_NE(message("").find("empty key path"), std::string::npos);
   EXPECT_NE(message("reference").find("not a number"), std::string::npos);
 }
 

@@ -1,0 +1,86 @@
+// `snakesim table [SCENARIO…] [--plants box2d,model] [--set KEY=VALUE …] [--out DIR]`: runs each scenario on
+// each plant in parallel and writes the measured metrics beside the paper's (io/paper_table.h) to
+// DIR/table.md and DIR/table.csv. Without scenarios: every registered paper/ scenario.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "io/atomic_file.h"
+#include "io/paper_table.h"
+#include "io/scenario_file.h"
+#include "io/sweep.h"
+
+namespace snakesim::app {
+
+namespace {
+struct TableArgs {
+  std::vector<std::string> scenarios, sets;
+  std::vector<std::string> plants = {"box2d", "model"};
+  std::string out = "out/table";
+  int jobs = 0;
+};
+
+int DoTable(const TableArgs& a) {
+  std::vector<std::string> names = a.scenarios;
+  if (names.empty())
+    for (const std::string& n : ListScenarios())
+      if (n.rfind("paper/", 0) == 0) names.push_back(n);
+  std::vector<Scenario> runs;
+  for (const std::string& name : names) {
+    const std::string path = ResolveScenarioPath(name);
+    nlohmann::json doc = LoadScenarioJson(path);
+    for (const std::string& set : a.sets) {
+      const auto [key, value] = ParseAssignment(set);
+      SetValueAtPath(doc, key, value, path);
+    }
+    for (const std::string& plant : a.plants) {
+      Scenario s = ParseScenario(doc, path);
+      s.plant.type = plant == "model" ? PlantType::kModel : PlantType::kBox2d;
+      const std::string err = ValidateScenario(s);
+      if (!err.empty()) throw InputError(path + " (on the " + plant + " plant): " + err);
+      runs.push_back(std::move(s));
+    }
+  }
+  std::cerr << fmt::format("snakesim table: {} runs\n", runs.size());
+  const std::vector<RunResult> results = RunScenariosInParallel(runs, a.jobs, "", [](int done, int total) {
+    std::cerr << fmt::format("\r  {}/{} done", done, total) << std::flush;
+  });
+  std::cerr << "\n";
+  std::vector<TableRow> rows;
+  for (size_t k = 0; k < runs.size(); ++k)
+    rows.push_back(TableRow{runs[k], results[k].metrics, results[k].wall_seconds});
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec) throw InputError(a.out + ": cannot create output directory (" + ec.message() + ")");
+  const std::string md = TableMarkdown(rows);
+  WriteFileAtomically((std::filesystem::path(a.out) / "table.md").string(), md);
+  WriteFileAtomically((std::filesystem::path(a.out) / "table.csv").string(), TableCsv(rows));
+  std::cout << md << fmt::format("wrote {}/table.md and {}/table.csv\n", a.out, a.out);
+  return 0;
+}
+}  // namespace
+
+Action AddTableCommand(CLI::App& app) {
+  auto args = std::make_shared<TableArgs>();
+  CLI::App* c = app.add_subcommand(
+      "table",
+      "Run scenarios on both plants; write measured metrics beside the paper's to DIR/table.md, table.csv");
+  c->add_option("scenarios", args->scenarios, "Scenario files or names (default: every paper/ scenario)");
+  c->add_option("--plants", args->plants, "Plants to run on")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"box2d", "model"}))
+      ->capture_default_str();
+  c->add_option("--set", args->sets,
+                "Override a scenario key, KEY=VALUE (e.g. initial.shape=straight); repeatable");
+  c->add_option("--out", args->out, "Output directory")->capture_default_str();
+  c->add_option("--jobs", args->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
+  return [c, args]() -> int {
+    if (!c->parsed()) return -1;
+    return DoTable(*args);
+  };
+}
+
+}  // namespace snakesim::app
