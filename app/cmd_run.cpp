@@ -50,7 +50,7 @@ Action AddRunCommand(CLI::App& app) {
 int RunDefault() {
   RunArgs a;
   a.scenario = "default";
-  std::cout << "snakesim: running the default scenario headless (no window in this build)\n";
+  std::cout << "snakesim: running the default scenario headless\n";
   return DoRun(a);
 }
 

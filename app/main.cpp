@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/gui.h"
 #include "io/json_reader.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   actions.push_back(snakesim::app::AddRunCommand(app));
   actions.push_back(snakesim::app::AddSweepCommand(app));
   actions.push_back(snakesim::app::AddTableCommand(app));
+  actions.push_back(snakesim::app::AddGuiCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,7 +26,7 @@ int main(int argc, char** argv) {
       const int rc = a();
       if (rc >= 0) return rc;
     }
-    return snakesim::app::RunDefault();
+    return snakesim::app::RunGuiOrHeadless();
   } catch (const snakesim::InputError& e) {
     std::cerr << "snakesim: error: " << e.what() << "\n";
     return 2;

@@ -1,7 +1,7 @@
 include(GoogleTest)
 file(GLOB SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(snakesim_tests ${SNAKESIM_TEST_SOURCES})
-target_link_libraries(snakesim_tests PRIVATE snakesim_io snakesim_sim GTest::gtest_main Threads::Threads)
+target_link_libraries(snakesim_tests PRIVATE snakesim_ui snakesim_io snakesim_sim GTest::gtest_main Threads::Threads)
 target_compile_options(snakesim_tests PRIVATE ${SNAKESIM_WARNINGS})
 target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SNAKESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -1,0 +1,14 @@
+#pragma once
+// `snakesim gui [SCENARIO]` and what `snakesim` alone does: the interactive window, or — with no display —
+// the default scenario headless.
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+
+namespace snakesim::app {
+
+Action AddGuiCommand(CLI::App& app);
+// No subcommand: the window with the default scenario, or the headless default run without a display.
+int RunGuiOrHeadless();
+
+}  // namespace snakesim::app

@@ -1,0 +1,179 @@
+#include "app/window_glfw.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+#include "app/user_config.h"
+#include "imgui_impl_glfw.h"
+#include "imgui_impl_opengl3.h"
+#include "imgui_impl_opengl3_loader.h"
+#include "io/atomic_file.h"
+#include "io/scenario_file.h"
+#include "ui/frame.h"
+#include "ui/keys.h"
+#include "ui/loop.h"
+#include "ui/registry.h"
+#include "ui/screenshot.h"
+#include "ui/state_dump.h"
+#include "ui/style.h"
+#include "ui/viewport.h"
+
+namespace snakesim::app {
+
+// ui/keys.h uses GLFW's key numbering (ImGui 1.86's GLFW backend fills io.KeysDown[] with it).
+static_assert(ui::key::kSpace == GLFW_KEY_SPACE && ui::key::kA == GLFW_KEY_A && ui::key::kF1 == GLFW_KEY_F1 &&
+              ui::key::kF12 == GLFW_KEY_F12 && ui::key::kUp == GLFW_KEY_UP &&
+              ui::key::kLeft == GLFW_KEY_LEFT && ui::key::kEscape == GLFW_KEY_ESCAPE &&
+              ui::key::kHome == GLFW_KEY_HOME && ui::key::kLeftBracket == GLFW_KEY_LEFT_BRACKET &&
+              ui::key::kTab == GLFW_KEY_TAB);
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct GlfwError {
+  std::string last;
+};
+GlfwError* g_error_sink = nullptr;  // GLFW's error callback takes no user pointer
+
+struct GamepadReader {
+  bool prev_start = false;
+  ui::GamepadInput read() {
+    ui::GamepadInput in;
+    for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST; ++jid) {
+      GLFWgamepadstate st;
+      if (!glfwJoystickIsGamepad(jid) || !glfwGetGamepadState(jid, &st)) continue;
+      in.present = true;
+      in.name = glfwGetGamepadName(jid);
+      for (int a = 0; a < 6; ++a) in.axes[a] = st.axes[a];
+      const bool start = st.buttons[GLFW_GAMEPAD_BUTTON_START] == GLFW_PRESS;
+      in.start = start && !prev_start;
+      prev_start = start;
+      break;
+    }
+    return in;
+  }
+};
+
+void WriteDump(const std::string& path, const ui::UiState& ui, const ui::Session& s) {
+  try {
+    WriteFileAtomically(path, ui::StateJson(ui, s));
+  } catch (const std::exception& e) {
+    std::cerr << "snakesim: cannot write the state dump: " << e.what() << "\n";
+  }
+}
+
+}  // namespace
+
+int RunWindow(const GuiOptions& opt, std::string* why) {
+  // Load first: a bad scenario is an input error whether or not there is a display.
+  const Scenario scenario = LoadScenario(ResolveScenarioPath(opt.scenario));
+  GlfwError err;
+  g_error_sink = &err;
+  glfwSetErrorCallback([](int, const char* d) {
+    if (g_error_sink) g_error_sink->last = d;
+  });
+  if (!glfwInit()) {
+    *why = err.last.empty() ? "glfwInit failed" : err.last;
+    return kNoDisplay;
+  }
+  UserConfig cfg = LoadUserConfig();
+  const int w0 = opt.width > 0 ? opt.width : cfg.width, h0 = opt.height > 0 ? opt.height : cfg.height;
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI: the window grows with the content scale
+  GLFWwindow* window = glfwCreateWindow(w0, h0, ("snakesim - " + scenario.name).c_str(), nullptr, nullptr);
+  if (!window) {
+    *why = err.last.empty() ? "cannot create an OpenGL 3.3 window" : err.last;
+    glfwTerminate();
+    return kNoDisplay;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  if (imgl3wInit2(reinterpret_cast<GL3WGetProcAddressProc>(glfwGetProcAddress)) != 0) {
+    *why = "cannot load the OpenGL 3.3 functions";
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return kNoDisplay;
+  }
+  float xs = 1.f, ys = 1.f;
+  glfwGetWindowContentScale(window, &xs, &ys);
+  const float scale = std::clamp(std::max(xs, ys), 1.f, 4.f);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = cfg.imgui_ini.empty() ? nullptr : cfg.imgui_ini.c_str();
+  ui::SetupStyle(scale);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  ui::Session session(scenario, ui::RegisteredReferences(scenario.name));
+  ui::UiState ui;
+  ui.content_scale = scale;
+  ui.scenario_names = ListScenarios();
+  ui.run.playing = !opt.paused;
+  ui.log(std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + ", " +
+         reinterpret_cast<const char*>(glGetString(0x1F01 /* GL_RENDERER */)));
+  ui::RequestQueue queue;
+  GamepadReader pad;
+  const auto start = Clock::now();
+  auto last = start, last_dump = start;
+  while (!glfwWindowShouldClose(window) && !ui.quit_requested) {
+    glfwPollEvents();
+    const auto now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ui::DrawFrame(ui, session, queue, {dt, pad.read()});
+    ImGui::Render();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    glViewport(0, 0, fw, fh);
+    const ImVec4 bg = ImGui::ColorConvertU32ToFloat4(ui::kGroundColor);
+    glClearColor(bg.x, bg.y, bg.z, 1.f);  // the viewport's ground: cheaper than a full-screen quad
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    const double ui_s = std::chrono::duration<double>(Clock::now() - now).count();
+    ui.run.ui_ms += 0.05 * (1e3 * ui_s - ui.run.ui_ms);
+    if (ui.screenshot_requested) {
+      ui.screenshot_requested = false;
+      const std::string path = ui::ScreenshotPath(ui.screenshot_dir);
+      const std::string e = ui::WritePng(path, ui::ReadFramebuffer(fw, fh), fw, fh);
+      ui.log(e.empty() ? "screenshot: " + path : "screenshot failed: " + e);
+    }
+    const auto swap0 = Clock::now();
+    glfwSwapBuffers(window);
+    ui.run.present_ms +=
+        0.05 * (1e3 * std::chrono::duration<double>(Clock::now() - swap0).count() - ui.run.present_ms);
+    ui::AdvanceFrame(ui, session, queue, dt);
+    if (!opt.dump_state.empty() && std::chrono::duration<double>(Clock::now() - last_dump).count() > 0.1) {
+      WriteDump(opt.dump_state, ui, session);
+      last_dump = Clock::now();
+    }
+    if (opt.quit_after > 0. && std::chrono::duration<double>(Clock::now() - start).count() > opt.quit_after)
+      break;
+  }
+  if (!opt.dump_state.empty()) WriteDump(opt.dump_state, ui, session);
+  int ww = 0, wh = 0;
+  glfwGetWindowSize(window, &ww, &wh);
+  SaveWindowSize(cfg, ww, wh);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  g_error_sink = nullptr;
+  return 0;
+}
+
+}  // namespace snakesim::app

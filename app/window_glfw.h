@@ -1,0 +1,21 @@
+#pragma once
+// The interactive window: GLFW + OpenGL 3.3 core, Dear ImGui, and the loop
+//   poll → ui::DrawFrame → render → (screenshot) → swap → ui::AdvanceFrame (requests, then sim steps).
+#include <string>
+
+namespace snakesim::app {
+
+struct GuiOptions {
+  std::string scenario = "default";
+  std::string dump_state;     // write the state JSON here every 0.1 s and at exit ("" = never)
+  double quit_after = 0.;     // quit after this many wall seconds (0 = never)
+  int width = 0, height = 0;  // window size (0 = the saved one, else 1280×800)
+  bool paused = false;        // start paused
+};
+
+constexpr int kNoDisplay = -100;  // RunWindow could not open a window: no display, or no OpenGL 3.3
+
+// The exit code, or kNoDisplay (with *why set) when there is no window to open.
+int RunWindow(const GuiOptions& options, std::string* why);
+
+}  // namespace snakesim::app

@@ -1,0 +1,27 @@
+#pragma once
+// Drawing helpers on ImGui draw lists (so that the window and the headless renderer draw the same pixels).
+#include <imgui.h>
+
+#include <Eigen/Core>
+
+namespace snakesim::ui {
+
+inline ImVec2 ToIm(const Eigen::Vector2d& v) {
+  return ImVec2(static_cast<float>(v.x()), static_cast<float>(v.y()));
+}
+inline Eigen::Vector2d FromIm(const ImVec2& v) { return Eigen::Vector2d(v.x, v.y); }
+
+// A polyline drawn as dashes of `dash` pixels separated by `gap` pixels, continuous across vertices.
+void AddDashedPolyline(ImDrawList* dl, const ImVec2* pts, int count, ImU32 col, float thickness, float dash,
+                       float gap);
+// An arrow from `from` to `to` with a filled head of size `head` pixels.
+void AddArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 col, float thickness, float head);
+// A capsule (stadium) between a and b of radius r, with an outline.
+void AddCapsule(ImDrawList* dl, ImVec2 a, ImVec2 b, float r, ImU32 fill, ImU32 outline, float outline_w);
+// Text with a dark halo, readable over any background.
+void AddTextShadowed(ImDrawList* dl, ImVec2 p, ImU32 col, const char* text);
+
+// Shortest "nice" step (1, 2 or 5 × 10^k) of at least `raw`.
+double NiceStep(double raw);
+
+}  // namespace snakesim::ui

@@ -1,0 +1,14 @@
+#pragma once
+// One frame of the app's loop after the UI has drawn: apply the posted requests, then advance the run by
+// the frame's wall time × the speed in fixed control steps, within a wall-time budget. Shared by the
+// window and the headless renderer, and plain C++ (tests call it).
+#include "ui/requests.h"
+#include "ui/session.h"
+#include "ui/ui_state.h"
+
+namespace snakesim::ui {
+
+// real_dt: wall time since the last frame [s] (capped, so that a stalled window does not jump ahead).
+void AdvanceFrame(UiState& ui, Session& session, RequestQueue& queue, double real_dt);
+
+}  // namespace snakesim::ui

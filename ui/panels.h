@@ -1,0 +1,34 @@
+#pragma once
+// The panels around the viewport. Each reads the session, edits UiState and posts requests; none changes
+// the simulation directly.
+#include <string>
+#include <vector>
+
+#include "ui/requests.h"
+#include "ui/session.h"
+#include "ui/steering.h"
+#include "ui/ui_state.h"
+
+namespace snakesim::ui {
+
+// Keyboard shortcuts and steering (when no text field has the keyboard).
+void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt);
+
+// Run control along the top: play/pause, step, reset, speed, time, real-time factor, FPS.
+void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q);
+// Divergence, "cannot keep up" and the last message, over the viewport.
+void DrawStatus(UiState& ui, const Session& s);
+// The control panel on the right.
+void DrawControls(UiState& ui, const Session& s, RequestQueue& q);
+void SteeringSection(UiState& ui, const Session& s, RequestQueue& q);
+void JointsSection(UiState& ui, const Session& s, RequestQueue& q);
+void GainsSection(UiState& ui, const Session& s, RequestQueue& q);
+void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q);
+void ViewSection(UiState& ui, const Session& s);
+void ExportSection(UiState& ui, const Session& s, RequestQueue& q);
+// The live plots along the bottom.
+void DrawPlots(UiState& ui, const Session& s);
+// F1: every key and mouse binding.
+void DrawHelp(UiState& ui);
+
+}  // namespace snakesim::ui

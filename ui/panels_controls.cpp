@@ -1,0 +1,144 @@
+// The control panel: its window, the steering and the joints sections.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/panels.h"
+
+namespace snakesim::ui {
+
+void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
+  if (!ui.show_controls) {
+    ui.controls_rect = {};
+    return;
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  const float w = 370.f * static_cast<float>(ui.content_scale);
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - w, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(w, io.DisplaySize.y), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Controls", &ui.show_controls);
+  const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
+  ui.controls_rect = {p.x, p.y, sz.x, sz.y};
+  ImGui::TextWrapped("%s", s.scenario().name.c_str());
+  if (!s.scenario().description.empty() && ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", s.scenario().description.c_str());
+  ImGui::TextDisabled("%s plant, %s controller, %s estimator", ToString(s.scenario().plant.type),
+                      s.controller_name().c_str(), s.estimator_name().c_str());
+  ImGui::Spacing();
+  if (ImGui::CollapsingHeader("Steering", ImGuiTreeNodeFlags_DefaultOpen)) SteeringSection(ui, s, q);
+  if (ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) JointsSection(ui, s, q);
+  if (ImGui::CollapsingHeader("Gains")) GainsSection(ui, s, q);
+  if (ImGui::CollapsingHeader("Scenario, plant, friction")) ScenarioSection(ui, s, q);
+  if (ImGui::CollapsingHeader("View")) ViewSection(ui, s);
+  if (ImGui::CollapsingHeader("Export")) ExportSection(ui, s, q);
+  ImGui::End();
+}
+
+void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
+  const bool op = s.reference_mode() == ReferenceMode::kOperator;
+  if (ImGui::RadioButton("operator", op) && !op) q.post(UseOperator{s.operator_command()});
+  ImGui::SameLine();
+  if (ImGui::RadioButton("scripted", !op) && op) q.post(UseScripted{s.scripted_source()});
+  ImGui::SameLine();
+  ImGui::TextDisabled("(O)");
+  const auto& src = s.sources();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##source", src[s.scripted_source()].label.c_str())) {
+    for (int i = 0; i < static_cast<int>(src.size()); ++i)
+      if (ImGui::Selectable(src[i].label.c_str(), !op && i == s.scripted_source())) q.post(UseScripted{i});
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("a scripted reference, restarted at the head's pose when chosen");
+  if (op) {
+    const OperatorReference* r = s.operator_reference();
+    OperatorCommand c = r && r->target_mode() ? r->command() : s.operator_command();
+    const double zero = 0., umax = ui.steering.max_speed, wmax = ui.steering.max_turn, wmin = -wmax;
+    bool changed = ImGui::SliderScalar("speed u", ImGuiDataType_Double, &c.speed, &zero, &umax, "%.3f m/s");
+    changed |= ImGui::SliderScalar("turn ω", ImGuiDataType_Double, &c.turn_rate, &wmin, &wmax, "%+.3f rad/s");
+    if (changed) q.post(SetOperatorCommand{c});
+    if (r && r->target_mode()) {
+      ImGui::Text("steering to (%.2f, %.2f) m", r->target().x(), r->target().y());
+      ImGui::SameLine();
+      if (ImGui::SmallButton("clear (T)")) q.post(ClearTarget{});
+    } else {
+      ImGui::TextDisabled("W/S speed, A/D turn, X stop; right-click: target");
+    }
+  } else {
+    ImGui::TextDisabled("steering keys or a right-click take over");
+  }
+  const RefSample& ref = s.sim().last_row().ref;
+  const Eigen::Vector3d w = s.head_pose();
+  ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
+  ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - w(0), ref.w(1) - w(1)),
+              std::remainder(ref.w(2) - w(2), 2. * M_PI));
+}
+
+void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
+  const int joints = s.scenario().robot.n - 1;
+  const State& x = s.sim().true_state();
+  const Eigen::VectorXd& tau = s.sim().last_row().tau;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY;
+  const float rows_h =
+      ImGui::GetFrameHeightWithSpacing() * (static_cast<float>(std::min(joints, 12)) + 0.6f) +
+      ImGui::GetTextLineHeightWithSpacing();
+  if (ImGui::BeginTable("joints", 4, flags, ImVec2(0, rows_h))) {
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("joint");
+    ImGui::TableSetupColumn("failed");
+    ImGui::TableSetupColumn("φ [°]");
+    ImGui::TableSetupColumn("τ [N m]");
+    ImGui::TableHeadersRow();
+    for (int j = 0; j < joints; ++j) {
+      ImGui::TableNextRow();
+      ImGui::PushID(j);
+      const bool failed = s.joint_failed(j);
+      if (j == ui.hovered_joint) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(90, 90, 40, 160));
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", j + 1);
+      ImGui::TableNextColumn();
+      bool f = failed;
+      if (ImGui::Checkbox("##failed", &f)) q.post(SetJointFailed{j, f});
+      ImGui::TableNextColumn();
+      if (failed)
+        ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%+7.1f", x.q(3 + j) * 180. / M_PI);
+      else
+        ImGui::Text("%+7.1f", x.q(3 + j) * 180. / M_PI);
+      ImGui::TableNextColumn();
+      ImGui::Text("%+8.4f", tau.size() > j ? tau(j) : 0.);
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  if (ImGui::SmallButton("repair all"))
+    for (int j = 0; j < joints; ++j) q.post(SetJointFailed{j, false});
+  ImGui::Separator();
+  ImGui::TextDisabled("schedule");
+  ui.schedule_joint = std::clamp(ui.schedule_joint, 0, std::max(0, joints - 1));
+  int shown = ui.schedule_joint + 1;
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.f);
+  if (ImGui::InputInt("##joint", &shown)) ui.schedule_joint = std::clamp(shown - 1, 0, joints - 1);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.f);
+  ImGui::InputDouble("s##at", &ui.schedule_at, 1., 10., "%.2f");
+  ImGui::SameLine();
+  ImGui::Checkbox("fail", &ui.schedule_fail);
+  ImGui::SameLine();
+  if (ImGui::Button("add"))
+    q.post(ScheduleFailure{ui.schedule_joint, std::max(0., ui.schedule_at), ui.schedule_fail});
+  const auto& sch = s.schedule();
+  for (int i = 0; i < static_cast<int>(sch.size()); ++i) {
+    ImGui::PushID(1000 + i);
+    ImGui::BulletText("%s joint %d at %.2f s%s", sch[i].fail ? "fail" : "repair", sch[i].joint + 1, sch[i].at,
+                      sch[i].done ? "  (done)" : "");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) q.post(CancelScheduled{i});
+    ImGui::PopID();
+  }
+  for (const FailureSpec& f : s.scenario().failures)
+    ImGui::TextDisabled("scenario: joint %d failed from %.1f s", f.joint + 1, f.at);
+}
+
+}  // namespace snakesim::ui

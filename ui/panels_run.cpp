@@ -1,0 +1,145 @@
+// Keys, the run-control toolbar and the status banners.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/commands.h"
+#include "ui/keys.h"
+#include "ui/panels.h"
+
+namespace snakesim::ui {
+
+namespace {
+bool Pressed(int k) { return ImGui::IsKeyPressed(k, false); }
+bool Down(int k) { return ImGui::IsKeyDown(k); }
+
+void Remember(ScreenRect* r) {
+  const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+  *r = {p.x, p.y, s.x, s.y};
+}
+}  // namespace
+
+void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) {
+    SteerFrame({}, pad, dt, ui.steering, ui.steering_state, s, q);
+    return;
+  }
+  if (Pressed(key::kF1)) ui.show_help = !ui.show_help;
+  if (Pressed(key::kEscape)) ui.show_help = false;
+  if (Pressed(key::kF12)) ui.screenshot_requested = true;
+  if (io.KeyCtrl) {
+    if (Pressed(key::kQ)) ui.quit_requested = true;
+    if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir});
+    return;  // Ctrl+letter is never a plain shortcut
+  }
+  if (Pressed(key::kSpace) && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
+  if ((Pressed(key::kN) || Pressed(key::kPeriod)) && !ui.run.playing) q.post(StepOnce{});
+  if (Pressed(key::kR)) q.post(ResetRun{});
+  if (Pressed(key::kLeftBracket)) ui.run.speed = std::max(0.05, ui.run.speed * 0.5);
+  if (Pressed(key::kRightBracket)) ui.run.speed = std::min(20., ui.run.speed * 2.);
+  if (Pressed(key::kF)) ui.view_options.follow_head = !ui.view_options.follow_head;
+  if (Pressed(key::kC) || Pressed(key::kHome)) ui.fit_requested = true;
+  if (Pressed(key::kTab)) ui.show_controls = !ui.show_controls;
+  if (Pressed(key::kP)) ui.show_plots = !ui.show_plots;
+  if (Pressed(key::kT)) q.post(ClearTarget{});
+  if (Pressed(key::kO)) {
+    if (s.reference_mode() == ReferenceMode::kOperator)
+      q.post(UseScripted{s.scripted_source()});
+    else
+      q.post(UseOperator{s.operator_command()});
+  }
+  const int joints = s.scenario().robot.n - 1;
+  for (int k = key::k1; k <= key::k9; ++k)
+    if (Pressed(k) && k - key::k1 < joints) q.post(ToggleJoint{k - key::k1});
+  if (pad.start) ui.run.playing = !ui.run.playing;
+  SteerKeys keys;
+  keys.forward = Down(key::kW) || Down(key::kUp);
+  keys.back = Down(key::kS) || Down(key::kDown);
+  keys.left = Down(key::kA) || Down(key::kLeft);
+  keys.right = Down(key::kD) || Down(key::kRight);
+  keys.stop = Pressed(key::kX);
+  SteerFrame(keys, pad, dt, ui.steering, ui.steering_state, s, q);
+}
+
+void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float right = ui.show_controls && ui.controls_rect.w > 0 ? ui.controls_rect.x : io.DisplaySize.x;
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(std::max(200.f, right), 0));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("##toolbar", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing);
+  Remember(&ui.toolbar_rect);
+  const bool diverged = s.sim().diverged();
+  ImGui::BeginDisabled(diverged);
+  if (ImGui::Button(ui.run.playing ? "Pause" : " Play ", ImVec2(ImGui::GetFontSize() * 4.f, 0)))
+    ui.run.playing = !ui.run.playing;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(ui.run.playing || diverged);
+  if (ImGui::Button("Step")) q.post(StepOnce{});
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) q.post(ResetRun{});
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.f);
+  const double lo = 0.05, hi = 20.;
+  ImGui::SliderScalar("##speed", ImGuiDataType_Double, &ui.run.speed, &lo, &hi, "speed %.2fx",
+                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("sim seconds per wall second ([ and ] halve and double it)");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("1x")) ui.run.speed = 1.;
+  ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
+  ImGui::Text("t = %8.3f s", s.sim().time());
+  ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
+  const bool lagging = ui.run.playing && ui.run.lagging > 0.3;
+  if (lagging)
+    ImGui::TextColored(ImVec4(1.f, 0.75f, 0.2f, 1.f), "%.2fx real time (asked %.2fx)", ui.run.rtf,
+                       ui.run.speed);
+  else
+    ImGui::Text("%.2fx real time", ui.run.playing ? ui.run.rtf : 0.);
+  if (lagging && ImGui::IsItemHovered())
+    ImGui::SetTooltip("This machine cannot step the simulation at the requested speed: it runs slower.");
+  ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
+  ImGui::TextDisabled("%4.0f FPS  %5.1f ms", ui.run.fps, ui.run.frame_ms);
+  const char* help = "F1 help";
+  const float w = ImGui::CalcTextSize(help).x;
+  if (ImGui::GetContentRegionAvail().x > w + 2.f * ImGui::GetFontSize()) {
+    ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - w);
+    ImGui::TextDisabled("%s", help);
+  }
+  ImGui::End();
+}
+
+void DrawStatus(UiState& ui, const Session& s) {
+  Eigen::Vector2d lo, hi;
+  ViewArea(ui, &lo, &hi);
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const float fs = ImGui::GetFontSize();
+  float y = static_cast<float>(lo.y()) + 0.6f * fs;
+  const float cx = static_cast<float>(0.5 * (lo.x() + hi.x()));
+  auto banner = [&](const std::string& text, ImU32 bg) {
+    const ImVec2 sz = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 a(cx - 0.5f * sz.x - fs, y), b(cx + 0.5f * sz.x + fs, y + sz.y + 0.8f * fs);
+    dl->AddRectFilled(a, b, bg, 4.f);
+    dl->AddText(ImVec2(a.x + fs, a.y + 0.4f * fs), IM_COL32(255, 255, 255, 255), text.c_str());
+    y = b.y + 0.4f * fs;
+  };
+  if (s.sim().diverged())
+    banner("Simulation diverged: " + s.sim().divergence_message() +
+               ". Paused: R resets, or change the parameters.",
+           IM_COL32(170, 30, 30, 235));
+  else if (!ui.run.playing)
+    banner("paused  (Space plays, N steps)", IM_COL32(60, 65, 75, 220));
+  if (ui.run.playing && ui.run.lagging > 0.3)
+    banner("cannot keep up: running at " + std::to_string(ui.run.rtf).substr(0, 4) +
+               "x instead of the requested " + std::to_string(ui.run.speed).substr(0, 4) + "x",
+           IM_COL32(150, 100, 10, 230));
+  if (!ui.messages.empty() && ui.wall_time - ui.messages.back().wall_time < 4.)
+    banner(ui.messages.back().text, IM_COL32(40, 90, 140, 220));
+}
+
+}  // namespace snakesim::ui

@@ -1,0 +1,249 @@
+#include "ui/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ui/draw_util.h"
+
+namespace snakesim::ui {
+
+namespace {
+
+std::string TickLabel(double v, double step) {
+  char buf[32];
+  if (std::abs(v) < step * 1e-6) return "0";
+  const double a = std::abs(step);
+  if (a >= 1e5 || a < 1e-4)
+    std::snprintf(buf, sizeof buf, "%.2g", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, static_cast<int>(-std::floor(std::log10(a) + 1e-9))),
+                  v);
+  return buf;
+}
+
+// Index range [i0, i1) of a sorted series covering [x0, x1], with one point either side for continuity.
+void VisibleRange(const PlotSeries& s, double x0, double x1, bool sorted, int* i0, int* i1) {
+  if (!sorted) {
+    *i0 = 0;
+    *i1 = s.count;
+    return;
+  }
+  *i0 = std::max(0, static_cast<int>(std::lower_bound(s.x, s.x + s.count, x0) - s.x) - 1);
+  *i1 = std::min(s.count, static_cast<int>(std::upper_bound(s.x, s.x + s.count, x1) - s.x) + 1);
+}
+
+struct Mapper {
+  double x0, x1, y0, y1;
+  ImVec2 p0, p1;
+  ImVec2 operator()(double x, double y) const {
+    return ImVec2(static_cast<float>(p0.x + (x - x0) / (x1 - x0) * (p1.x - p0.x)),
+                  static_cast<float>(p1.y - (y - y0) / (y1 - y0) * (p1.y - p0.y)));
+  }
+};
+
+void Flush(ImDrawList* dl, std::vector<ImVec2>& pts, const PlotSeries& s) {
+  if (pts.size() >= 2) {
+    if (s.dashed)
+      AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), s.color, s.thickness, 6.f, 4.f);
+    else
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), s.color, 0, s.thickness);
+  }
+  pts.clear();
+}
+
+// Draws one series; a sorted series with more points than 2× the pixel width keeps each column's min/max.
+void DrawSeries(ImDrawList* dl, const PlotSeries& s, const Mapper& m, bool sorted) {
+  int i0, i1;
+  VisibleRange(s, m.x0, m.x1, sorted, &i0, &i1);
+  std::vector<ImVec2> pts;
+  const float width = m.p1.x - m.p0.x;
+  const bool reduce = sorted && (i1 - i0) > 2 * static_cast<int>(width);
+  if (!reduce) {
+    const int stride = std::max(1, (i1 - i0) / 8000);
+    for (int i = i0; i < i1; i += stride) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        Flush(dl, pts, s);
+        continue;
+      }
+      pts.push_back(m(s.x[i], s.y[i]));
+    }
+    Flush(dl, pts, s);
+    return;
+  }
+  int col = -1, imin = -1, imax = -1;
+  auto emit = [&]() {
+    if (imin < 0) return;
+    const int a = std::min(imin, imax), b = std::max(imin, imax);
+    pts.push_back(m(s.x[a], s.y[a]));
+    if (b != a) pts.push_back(m(s.x[b], s.y[b]));
+  };
+  for (int i = i0; i < i1; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+      emit();
+      imin = imax = -1;
+      Flush(dl, pts, s);
+      continue;
+    }
+    const int c = static_cast<int>(m(s.x[i], 0.).x);
+    if (c != col) {
+      emit();
+      col = c;
+      imin = imax = i;
+    } else {
+      if (s.y[i] < s.y[imin]) imin = i;
+      if (s.y[i] > s.y[imax]) imax = i;
+    }
+  }
+  emit();
+  Flush(dl, pts, s);
+}
+
+void DataRange(const std::vector<PlotSeries>& series, bool sorted, double x0, double x1, bool use_x,
+               double* lo, double* hi, bool want_x) {
+  for (const PlotSeries& s : series) {
+    int i0 = 0, i1 = s.count;
+    if (use_x) VisibleRange(s, x0, x1, sorted, &i0, &i1);
+    for (int i = i0; i < i1; ++i) {
+      const double v = want_x ? s.x[i] : s.y[i];
+      if (use_x && sorted && (s.x[i] < x0 || s.x[i] > x1)) continue;
+      if (!std::isfinite(v)) continue;
+      *lo = std::min(*lo, v);
+      *hi = std::max(*hi, v);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
+  std::vector<double> t;
+  if (!(hi > lo) || max_ticks < 1) return t;
+  const double step = NiceStep((hi - lo) / max_ticks);
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) t.push_back(v);
+  return t;
+}
+
+ImU32 SeriesColor(int i, int alpha) {
+  static constexpr unsigned char kPalette[][3] = {
+      {86, 180, 233}, {230, 159, 0},   {0, 200, 140},   {240, 228, 66},  {204, 121, 167},
+      {213, 94, 0},   {160, 160, 255}, {180, 220, 120}, {255, 120, 120}, {120, 220, 220}};
+  const auto& c = kPalette[static_cast<unsigned>(i) % 10];
+  return IM_COL32(c[0], c[1], c[2], alpha);
+}
+
+void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
+              const std::vector<PlotSeries>& series) {
+  ImFont* font = ImGui::GetFont();
+  const float fs = ImGui::GetFontSize() * o.font_scale;
+  dl->AddRectFilled(p0, p1, o.background, 3.f);
+  // Ranges: x as given or from all data; y from the data within the x range.
+  double x0 = o.x_min, x1 = o.x_max;
+  if (std::isnan(x0) || std::isnan(x1)) {
+    double lo = 1e300, hi = -1e300;
+    DataRange(series, o.x_sorted, 0., 0., false, &lo, &hi, true);
+    if (std::isnan(x0)) x0 = lo <= hi ? lo : 0.;
+    if (std::isnan(x1)) x1 = lo <= hi ? hi : 1.;
+  }
+  if (!(x1 > x0)) x1 = x0 + 1.;
+  double y0 = o.y_min, y1 = o.y_max;
+  if (std::isnan(y0) || std::isnan(y1)) {
+    double lo = 1e300, hi = -1e300;
+    DataRange(series, o.x_sorted, x0, x1, true, &lo, &hi, false);
+    if (lo > hi) lo = 0., hi = 1.;
+    const double span = std::max({hi - lo, o.y_min_span, 1e-6 * std::max(std::abs(lo), std::abs(hi))});
+    const double mid = 0.5 * (lo + hi);
+    if (std::isnan(y0)) y0 = mid - 0.55 * span;
+    if (std::isnan(y1)) y1 = mid + 0.55 * span;
+  }
+  if (!(y1 > y0)) y1 = y0 + 1.;
+  // Layout: header row (title, y label), y tick labels on the left, x tick labels below.
+  const float pad = 4.f;
+  const float header = o.title.empty() && o.y_label.empty() ? 0.f : fs + pad;
+  std::vector<double> yt =
+      NiceTicks(y0, y1, std::max(2, static_cast<int>((p1.y - p0.y - header) / (2.6f * fs))));
+  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.;
+  float label_w = 0.f;
+  for (double v : yt)
+    label_w = std::max(label_w, font->CalcTextSizeA(fs, 1e9f, 0.f, TickLabel(v, ystep).c_str()).x);
+  ImVec2 a(p0.x + label_w + 2 * pad, p0.y + header + pad), b(p1.x - pad, p1.y - fs - 2 * pad);
+  if (b.x - a.x < 20.f || b.y - a.y < 10.f) return;
+  if (o.equal_aspect) {  // widen the tighter axis so that one metre is as long on both
+    const double sx = (x1 - x0) / (b.x - a.x), sy = (y1 - y0) / (b.y - a.y);
+    if (sx > sy) {
+      const double c = 0.5 * (y0 + y1), h = 0.5 * sx * (b.y - a.y);
+      y0 = c - h, y1 = c + h;
+    } else {
+      const double c = 0.5 * (x0 + x1), h = 0.5 * sy * (b.x - a.x);
+      x0 = c - h, x1 = c + h;
+    }
+    yt = NiceTicks(y0, y1, std::max(2, static_cast<int>((b.y - a.y) / (2.6f * fs))));
+  }
+  const Mapper m{x0, x1, y0, y1, a, b};
+  const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.;
+  for (double v : yt) {
+    const float y = m(x0, v).y;
+    dl->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), o.grid);
+    const std::string s = TickLabel(v, ys);
+    const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
+    dl->AddText(font, fs, ImVec2(a.x - pad - w, y - 0.5f * fs), o.text, s.c_str());
+  }
+  const float xlabel_w = o.x_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.x_label.c_str()).x;
+  const std::vector<double> xt = NiceTicks(x0, x1, std::max(2, static_cast<int>((b.x - a.x) / (5.f * fs))));
+  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.;
+  for (double v : xt) {
+    const float x = m(v, y0).x;
+    dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), o.grid);
+    const std::string s = TickLabel(v, xs);
+    const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
+    if (x + 0.5f * w < b.x - xlabel_w - 2 * pad)
+      dl->AddText(font, fs, ImVec2(x - 0.5f * w, b.y + pad), o.text, s.c_str());
+  }
+  if (!o.x_label.empty()) dl->AddText(font, fs, ImVec2(b.x - xlabel_w, b.y + pad), o.text, o.x_label.c_str());
+  dl->AddRect(a, b, o.frame);
+  float hx = p0.x + pad;
+  if (!o.title.empty()) {
+    dl->AddText(font, fs, ImVec2(hx, p0.y + pad), IM_COL32(235, 238, 245, 255), o.title.c_str());
+    hx += font->CalcTextSizeA(fs, 1e9f, 0.f, o.title.c_str()).x + 2 * pad;
+  }
+  if (!o.y_label.empty()) dl->AddText(font, fs, ImVec2(hx, p0.y + pad), o.text, o.y_label.c_str());
+  dl->PushClipRect(a, b, true);
+  for (const PlotSeries& s : series)
+    if (s.count > 0) DrawSeries(dl, s, m, o.x_sorted);
+  if (o.legend) {
+    float w = 0.f;
+    int rows = 0;
+    for (const PlotSeries& s : series)
+      if (!s.label.empty()) w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x), ++rows;
+    if (rows > 0) {
+      const float sample = 1.6f * fs, rh = fs + 2.f;
+      const ImVec2 l0(b.x - w - sample - 4 * pad, a.y + pad), l1(b.x - pad, a.y + 2 * pad + rows * rh);
+      dl->AddRectFilled(l0, l1, IM_COL32(16, 18, 22, 200), 3.f);
+      float y = l0.y + pad;
+      for (const PlotSeries& s : series) {
+        if (s.label.empty()) continue;
+        const ImVec2 la(l0.x + pad, y + 0.5f * fs), lb(l0.x + pad + sample, y + 0.5f * fs);
+        if (s.dashed) {
+          const ImVec2 seg[2] = {la, lb};
+          AddDashedPolyline(dl, seg, 2, s.color, s.thickness, 5.f, 3.f);
+        } else {
+          dl->AddLine(la, lb, s.color, s.thickness);
+        }
+        dl->AddText(font, fs, ImVec2(lb.x + pad, y), o.text, s.label.c_str());
+        y += rh;
+      }
+    }
+  }
+  dl->PopClipRect();
+}
+
+void Plot(const char* id, ImVec2 size, const PlotOptions& options, const std::vector<PlotSeries>& series) {
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (size.x <= 0.f) size.x = std::max(50.f, avail.x + size.x);
+  if (size.y <= 0.f) size.y = std::max(50.f, avail.y + size.y);
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton(id, size);
+  DrawPlot(ImGui::GetWindowDrawList(), p0, ImVec2(p0.x + size.x, p0.y + size.y), options, series);
+}
+
+}  // namespace snakesim::ui

@@ -1,0 +1,20 @@
+#include "ui/registry.h"
+
+#include "io/scenario_file.h"
+
+namespace snakesim::ui {
+
+std::vector<ScriptedSource> RegisteredReferences(const std::string& exclude) {
+  std::vector<ScriptedSource> out;
+  for (const std::string& name : ListScenarios()) {
+    if (name == exclude) continue;
+    try {
+      out.push_back({"reference of " + name, LoadScenario(ResolveScenarioPath(name))});
+    } catch (const std::exception&) {
+      // A scenario that does not load is reported where it is run, not here.
+    }
+  }
+  return out;
+}
+
+}  // namespace snakesim::ui

@@ -1,0 +1,195 @@
+// DrawScene (ui/viewport.h): everything in world coordinates, back to front.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "sim/snake_dynamics.h"
+#include "ui/commands.h"
+#include "ui/draw_util.h"
+#include "ui/scene.h"
+#include "ui/viewport.h"
+
+namespace snakesim::ui {
+
+namespace {
+
+namespace col {
+constexpr ImU32 kGridMinor = IM_COL32(38, 42, 48, 255);
+constexpr ImU32 kGridMajor = IM_COL32(52, 57, 65, 255);
+constexpr ImU32 kAxis = IM_COL32(78, 84, 96, 255);
+constexpr ImU32 kTrail = IM_COL32(120, 200, 255, 110);
+constexpr ImU32 kRefAhead = IM_COL32(255, 170, 60, 230);
+constexpr ImU32 kRefBehind = IM_COL32(255, 170, 60, 110);
+constexpr ImU32 kLink = IM_COL32(90, 160, 210, 255);
+constexpr ImU32 kHeadLink = IM_COL32(70, 200, 170, 255);
+constexpr ImU32 kLinkOutline = IM_COL32(15, 25, 35, 255);
+constexpr ImU32 kJoint = IM_COL32(225, 232, 240, 255);
+constexpr ImU32 kFailed = IM_COL32(235, 50, 50, 255);
+constexpr ImU32 kHover = IM_COL32(255, 255, 120, 255);
+constexpr ImU32 kGhost = IM_COL32(255, 255, 255, 70);
+constexpr ImU32 kFriction = IM_COL32(130, 230, 120, 220);
+constexpr ImU32 kTarget = IM_COL32(240, 90, 220, 255);
+constexpr ImU32 kText = IM_COL32(220, 225, 232, 255);
+}  // namespace col
+
+void DrawGrid(ImDrawList* dl, const ViewTransform& v) {
+  const double minor = NiceStep(28. / v.pixels_per_meter);
+  const double major = NiceStep(minor * 4.5);
+  const Eigen::Vector2d w0 = v.to_world(v.origin + Eigen::Vector2d(0, v.size.y()));
+  const Eigen::Vector2d w1 = v.to_world(v.origin + Eigen::Vector2d(v.size.x(), 0));
+  for (int pass = 0; pass < 2; ++pass) {
+    const double step = pass == 0 ? minor : major;
+    const ImU32 c = pass == 0 ? col::kGridMinor : col::kGridMajor;
+    for (double x = std::floor(w0.x() / step) * step; x <= w1.x(); x += step) {
+      const float sx = static_cast<float>(v.to_screen({x, 0.}).x());
+      dl->AddLine(ImVec2(sx, v.origin.y()), ImVec2(sx, v.origin.y() + v.size.y()), c);
+    }
+    for (double y = std::floor(w0.y() / step) * step; y <= w1.y(); y += step) {
+      const float sy = static_cast<float>(v.to_screen({0., y}).y());
+      dl->AddLine(ImVec2(v.origin.x(), sy), ImVec2(v.origin.x() + v.size.x(), sy), c);
+    }
+  }
+  const ImVec2 o = ToIm(v.to_screen({0., 0.}));
+  dl->AddLine(ImVec2(o.x, v.origin.y()), ImVec2(o.x, v.origin.y() + v.size.y()), col::kAxis, 1.5f);
+  dl->AddLine(ImVec2(v.origin.x(), o.y), ImVec2(v.origin.x() + v.size.x(), o.y), col::kAxis, 1.5f);
+}
+
+void DrawScaleBar(ImDrawList* dl, const ViewTransform& v, ImVec2 at, float scale) {
+  const double len = NiceStep(110. * scale / v.pixels_per_meter);
+  const float px = static_cast<float>(v.to_pixels(len));
+  char label[32];
+  if (len >= 1.)
+    std::snprintf(label, sizeof label, "%g m", len);
+  else if (len >= 0.01)
+    std::snprintf(label, sizeof label, "%g cm", len * 100.);
+  else
+    std::snprintf(label, sizeof label, "%g mm", len * 1000.);
+  const float h = 5.f * scale;
+  dl->AddRectFilled(ImVec2(at.x - 6, at.y - 22 * scale), ImVec2(at.x + px + 6, at.y + h + 4),
+                    IM_COL32(0, 0, 0, 110), 3.f);
+  dl->AddLine(ImVec2(at.x, at.y + h), ImVec2(at.x + px, at.y + h), col::kText, 2.f);
+  dl->AddLine(ImVec2(at.x, at.y), ImVec2(at.x, at.y + h), col::kText, 2.f);
+  dl->AddLine(ImVec2(at.x + px, at.y), ImVec2(at.x + px, at.y + h), col::kText, 2.f);
+  const float tw = ImGui::CalcTextSize(label).x;
+  dl->AddText(ImVec2(at.x + 0.5f * (px - tw), at.y - 18 * scale), col::kText, label);
+}
+
+std::vector<ImVec2> ScreenPath(const ViewTransform& v, const std::vector<double>& x,
+                               const std::vector<double>& y, std::size_t from) {
+  std::vector<ImVec2> pts;
+  const std::size_t n = x.size() - std::min(from, x.size());
+  const std::size_t stride = std::max<std::size_t>(1, n / 3000);
+  for (std::size_t i = from; i < x.size(); i += stride) pts.push_back(ToIm(v.to_screen({x[i], y[i]})));
+  return pts;
+}
+
+void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, const UiState& ui,
+               const Session& s, bool ghost) {
+  const float r = std::max(3.f, static_cast<float>(v.to_pixels(0.014)));
+  for (std::size_t i = g.links.size(); i-- > 0;) {
+    const LinkSegment& L = g.links[i];
+    if (ghost)
+      AddCapsule(dl, ToIm(v.to_screen(L.tail)), ToIm(v.to_screen(L.head)), r, IM_COL32(255, 255, 255, 25),
+                 col::kGhost, 1.5f);
+    else
+      AddCapsule(dl, ToIm(v.to_screen(L.tail)), ToIm(v.to_screen(L.head)), r,
+                 i == 0 ? col::kHeadLink : col::kLink, col::kLinkOutline, 1.5f);
+  }
+  if (ghost) return;
+  // The head: a nose at p_h and two eyes, facing θ_1.
+  const Eigen::Vector2d e(std::cos(g.heading), std::sin(g.heading)), n(-e.y(), e.x());
+  const double rw = r / v.pixels_per_meter;
+  for (int side : {-1, 1})
+    dl->AddCircleFilled(ToIm(v.to_screen(g.head - 1.6 * rw * e + side * 0.5 * rw * n)),
+                        std::max(1.5f, 0.28f * r), IM_COL32(10, 20, 25, 255));
+  const float jr = std::max(2.5f, 0.55f * r);
+  for (std::size_t j = 0; j < g.joints.size(); ++j) {
+    const ImVec2 p = ToIm(v.to_screen(g.joints[j]));
+    const bool hovered = static_cast<int>(j) == ui.hovered_joint;
+    if (s.joint_failed(static_cast<int>(j))) {
+      const float fr = std::max(6.f, 1.25f * r), c = 0.75f * fr;
+      dl->AddCircleFilled(p, fr, col::kFailed);
+      dl->AddLine(ImVec2(p.x - c, p.y - c), ImVec2(p.x + c, p.y + c), IM_COL32(255, 255, 255, 255), 2.5f);
+      dl->AddLine(ImVec2(p.x - c, p.y + c), ImVec2(p.x + c, p.y - c), IM_COL32(255, 255, 255, 255), 2.5f);
+      dl->AddCircle(p, fr + 2.f, IM_COL32(120, 0, 0, 255), 0, 1.5f);
+    } else {
+      dl->AddCircleFilled(p, jr, col::kJoint);
+      dl->AddCircle(p, jr, col::kLinkOutline, 0, 1.f);
+    }
+    if (hovered) {
+      dl->AddCircle(p, std::max(jr, 1.25f * r) + 4.f, col::kHover, 0, 2.f);
+      char label[24];
+      std::snprintf(label, sizeof label, "%zu", j + 1);
+      AddTextShadowed(dl, ImVec2(p.x + r + 6.f, p.y - r - 14.f), col::kHover, label);
+    }
+  }
+}
+
+}  // namespace
+
+void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_background) {
+  const ViewTransform& v = ui.view;
+  const ViewOptions& o = ui.view_options;
+  const float sc = static_cast<float>(ui.content_scale);
+  const ImVec2 d0 = ToIm(v.origin), d1 = ToIm(v.origin + v.size);
+  if (fill_background) dl->AddRectFilled(d0, d1, kGroundColor);
+  if (o.show_grid) DrawGrid(dl, v);
+  const History& h = s.history();
+  const double t = s.sim().time();
+  if (o.show_trail && !h.empty()) {
+    const auto pts = ScreenPath(v, h.x_h, h.y_h, h.first_at_or_after(t - o.trail_seconds));
+    if (pts.size() > 1) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col::kTrail, 0, 2.f * sc);
+  }
+  if (o.show_reference) {
+    if (!h.empty()) {
+      const auto pts = ScreenPath(v, h.xr, h.yr, h.first_at_or_after(t - o.trail_seconds));
+      AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), col::kRefBehind, 1.5f * sc, 6.f * sc,
+                        5.f * sc);
+    }
+    std::vector<ImVec2> ahead;
+    for (const Eigen::Vector3d& w : s.preview(o.ahead_seconds, 120))
+      ahead.push_back(ToIm(v.to_screen(w.head<2>())));
+    AddDashedPolyline(dl, ahead.data(), static_cast<int>(ahead.size()), col::kRefAhead, 2.f * sc, 8.f * sc,
+                      5.f * sc);
+  }
+  const OperatorReference* op = s.operator_reference();
+  if (op && op->target_mode()) {
+    const ImVec2 p = ToIm(v.to_screen(op->target()));
+    const float r = 9.f * sc;
+    dl->AddCircle(p, r, col::kTarget, 0, 2.f);
+    dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
+    dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
+  }
+  const RobotParams& robot = s.scenario().robot;
+  const State& x = s.sim().true_state();
+  const TraceRow& row = s.sim().last_row();
+  if (o.show_ghost && row.estimate.q.size() == x.q.size() &&
+      s.sim().scenario().estimator != EstimatorKind::kTruth)
+    DrawSnake(dl, v, SnakeGeometryOf(robot, row.estimate), ui, s, true);
+  const SnakeGeometry g = SnakeGeometryOf(robot, x);
+  DrawSnake(dl, v, g, ui, s, false);
+  if (o.show_friction) {
+    const auto fr = LinkFriction<double>(robot, s.scenario().plant_friction, x.q, x.qd);
+    for (std::size_t i = 0; i < g.links.size(); ++i) {
+      const Eigen::Vector2d c = 0.5 * (g.links[i].tail + g.links[i].head);
+      const Eigen::Vector2d f = fr.F.col(static_cast<Eigen::Index>(i));
+      AddArrow(dl, ToIm(v.to_screen(c)), ToIm(v.to_screen(c + o.friction_scale * f)), col::kFriction, 2.f,
+               8.f * sc);
+    }
+  }
+  if (o.show_reference && row.ref.w.allFinite() && s.rows() > 0) {
+    const Eigen::Vector3d& w = row.ref.w;
+    const Eigen::Vector2d e(std::cos(w(2)), std::sin(w(2)));
+    const ImVec2 p = ToIm(v.to_screen(w.head<2>()));
+    const ImVec2 q = ToIm(v.to_screen(w.head<2>()) + 34. * sc * Eigen::Vector2d(e.x(), -e.y()));
+    dl->AddCircleFilled(p, 4.f * sc, col::kRefAhead);
+    AddArrow(dl, p, q, col::kRefAhead, 2.5f * sc, 11.f * sc);
+  }
+  Eigen::Vector2d lo, hi;
+  ViewArea(ui, &lo, &hi);
+  DrawScaleBar(dl, v, ImVec2(static_cast<float>(lo.x()) + 20.f * sc, static_cast<float>(hi.y()) - 22.f * sc),
+               sc);
+}
+
+}  // namespace snakesim::ui

@@ -1,0 +1,52 @@
+#include "ui/state_dump.h"
+
+#include <nlohmann/json.hpp>
+
+#include "ui/commands.h"
+
+namespace snakesim::ui {
+
+std::string StateJson(const UiState& ui, const Session& s, double fb_scale) {
+  nlohmann::ordered_json j;
+  const Simulation& sim = s.sim();
+  j["scenario"] = s.scenario().name;
+  j["t"] = sim.time();
+  j["steps"] = sim.steps();
+  j["playing"] = ui.run.playing;
+  j["speed"] = ui.run.speed;
+  j["diverged"] = sim.diverged();
+  j["divergence"] = sim.divergence_message();
+  const Eigen::Vector3d w = s.head_pose();
+  j["head"] = {w(0), w(1), w(2)};
+  const RefSample& r = sim.last_row().ref;
+  j["reference"] = {r.w(0), r.w(1), r.w(2)};
+  j["reference_mode"] = s.reference_mode() == ReferenceMode::kOperator ? "operator" : "scripted";
+  j["reference_name"] =
+      s.reference_mode() == ReferenceMode::kOperator ? "operator" : s.sources()[s.scripted_source()].label;
+  const OperatorCommand& c = s.operator_command();
+  j["operator"] = {{"speed", c.speed},
+                   {"turn_rate", c.turn_rate},
+                   {"target_mode", s.operator_reference() && s.operator_reference()->target_mode()}};
+  const ControllerGains g = s.gains();
+  j["gains"] = {{"K_w1", {g.K_w1(0), g.K_w1(1), g.K_w1(2)}}, {"K_w2", {g.K_w2(0), g.K_w2(1), g.K_w2(2)}}};
+  nlohmann::json failed = nlohmann::json::array(), screen = nlohmann::json::array();
+  for (int k = 0; k < s.scenario().robot.n - 1; ++k) failed.push_back(s.joint_failed(k));
+  for (const Eigen::Vector2d& p : JointScreenPositions(ui.view, s))
+    screen.push_back({p.x() / fb_scale, p.y() / fb_scale});
+  j["failed"] = failed;
+  j["joints_screen"] = screen;
+  j["hovered_joint"] = ui.hovered_joint;
+  j["rows"] = s.rows();
+  j["fps"] = ui.run.fps;
+  j["frame_ms"] = ui.run.frame_ms;
+  j["sim_ms"] = ui.run.sim_ms;
+  j["ui_ms"] = ui.run.ui_ms;
+  j["present_ms"] = ui.run.present_ms;
+  j["rtf"] = ui.run.rtf;
+  nlohmann::json msgs = nlohmann::json::array();
+  for (const auto& m : ui.messages) msgs.push_back(m.text);
+  j["messages"] = msgs;
+  return j.dump(1) + "\n";
+}
+
+}  // namespace snakesim::ui

@@ -1,0 +1,113 @@
+#include "ui/viewport.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "ui/commands.h"
+#include "ui/draw_util.h"
+
+namespace snakesim::ui {
+
+namespace {
+
+constexpr double kClickSlop = 5.;  // pixels a press may move and still count as a click
+
+bool NearTarget(const UiState& ui, const Session& s, ImVec2 mouse) {
+  const OperatorReference* r = s.operator_reference();
+  if (!r || !r->target_mode()) return false;
+  return (ui.view.to_screen(r->target()) - FromIm(mouse)).norm() < 12. * ui.content_scale;
+}
+
+void JointTooltip(const Session& s, int j) {
+  const State& x = s.sim().true_state();
+  const TraceRow& row = s.sim().last_row();
+  const double phi = x.q(3 + j);
+  const double tau = row.tau.size() > j ? row.tau(j) : 0.;
+  const bool failed = s.joint_failed(j);
+  ImGui::BeginTooltip();
+  ImGui::Text("Joint %d  (%s)", j + 1, failed ? "FAILED" : "active");
+  ImGui::Separator();
+  ImGui::Text("φ = %+.1f°  (%+.3f rad)", phi * 180. / M_PI, phi);
+  ImGui::Text("τ = %+.4f N m", tau);
+  ImGui::TextDisabled("click to %s", failed ? "repair" : "fail");
+  ImGui::EndTooltip();
+}
+
+void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 mouse = io.MousePos;
+  const Eigen::Vector2d m = FromIm(mouse);
+  const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
+  const bool mouse_valid = ImGui::IsMousePosValid(&mouse);
+  ui.hovered_joint = hovered && mouse_valid && ui.drag == DragKind::kNone
+                         ? JointUnderPoint(ui.view, g.joints, m, JointPickRadius(ui.view, ui.content_scale))
+                         : (ui.drag == DragKind::kJoint ? ui.drag_joint : -1);
+  if (hovered && io.MouseWheel != 0.f) {
+    const Eigen::Vector2d about = ui.view_options.follow_head ? ui.view.origin + 0.5 * ui.view.size : m;
+    ui.view.zoom_about(about, std::pow(1.2, io.MouseWheel));
+  }
+  if (hovered && ui.drag == DragKind::kNone) {
+    if (ImGui::IsMouseClicked(0)) {
+      ui.drag_distance = 0.;
+      if (ui.hovered_joint >= 0) {
+        ui.drag = DragKind::kJoint;
+        ui.drag_joint = ui.hovered_joint;
+      } else {
+        ui.drag = NearTarget(ui, s, mouse) ? DragKind::kTarget : DragKind::kPan;
+      }
+    } else if (ImGui::IsMouseClicked(1)) {
+      ui.drag = DragKind::kTarget;
+      TargetAt(ui.view, m, q);
+    } else if (ImGui::IsMouseClicked(2)) {
+      ui.drag = DragKind::kPan;
+    }
+  }
+  if (ui.drag == DragKind::kNone) return;
+  const Eigen::Vector2d d = FromIm(io.MouseDelta);
+  if (ImGui::IsMousePosValid(&mouse)) ui.drag_distance += d.norm();
+  if (ui.drag == DragKind::kJoint && ui.drag_distance > kClickSlop) ui.drag = DragKind::kPan;
+  if (ui.drag == DragKind::kPan && ui.drag_distance > 0.) {
+    ui.view.pan_pixels(d);
+    if (ui.drag_distance > kClickSlop) ui.view_options.follow_head = false;
+  }
+  if (ui.drag == DragKind::kTarget && d.squaredNorm() > 0.) TargetAt(ui.view, m, q);
+  if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) {
+    if (ui.drag == DragKind::kJoint) q.post(ToggleJoint{ui.drag_joint});
+    ui.drag = DragKind::kNone;
+    ui.drag_joint = -1;
+  }
+}
+
+}  // namespace
+
+void DrawViewport(UiState& ui, const Session& s, RequestQueue& q) {
+  ImGuiIO& io = ImGui::GetIO();
+  ui.view.origin = Eigen::Vector2d::Zero();
+  ui.view.size = Eigen::Vector2d(io.DisplaySize.x, io.DisplaySize.y);
+  UpdateView(ui, s);
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(io.DisplaySize);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.f);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBackground |
+                                 ImGuiWindowFlags_NoScrollWithMouse;
+  ImGui::Begin("##viewport", nullptr, flags);
+  ImGui::PopStyleVar(3);
+  ImGui::SetCursorScreenPos(ImVec2(0, 0));
+  ImGui::InvisibleButton("##scene", io.DisplaySize,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  const bool hovered = ImGui::IsItemHovered();
+  HandleInput(ui, s, q, hovered);
+  DrawScene(ImGui::GetWindowDrawList(), ui, s, false);
+  if (ui.hovered_joint >= 0 && ui.drag != DragKind::kPan)
+    JointTooltip(s, ui.hovered_joint);
+  else if (hovered && ui.drag == DragKind::kNone && NearTarget(ui, s, io.MousePos))
+    ImGui::SetTooltip("target: drag to move");
+  ImGui::End();
+}
+
+}  // namespace snakesim::ui
