@@ -199,6 +199,49 @@ void ReadFailures(JsonReader& top, Scenario& s) {
   }
 }
 
+// estimator: {"type": "truth" | "ekf", and with "ekf" the fields of EkfOptions (sim/ekf.h)}.
+void ReadEstimator(JsonReader& r, Scenario& s) {
+  const std::string type = r.choice("type", "truth", {"truth", "ekf"});
+  s.estimator = type == "ekf" ? EstimatorKind::kEkf : EstimatorKind::kTruth;
+  if (s.estimator == EstimatorKind::kTruth) {
+    for (const char* key : {"sigma_tau", "sigma_meas", "initial_std_pos", "initial_std_angle",
+                            "initial_std_vel", "initial_std_rate", "process_noise_pos", "process_noise_angle",
+                            "process_noise_vel", "process_noise_rate", "max_substep", "transition",
+                            "jacobian", "covariance_update", "wrap_angle_innovation"})
+      if (r.has(key)) r.fail(key, "is only read with estimator.type 'ekf'");
+    r.finish();
+    return;
+  }
+  EkfOptions& k = s.ekf;
+  k.sigma_tau = r.number("sigma_tau", k.sigma_tau, 0., 1e3);
+  k.sigma_meas = r.number("sigma_meas", k.sigma_meas, 0., 1e3, true);
+  k.initial_std_pos = r.number("initial_std_pos", k.initial_std_pos, 0., 1e3, true);
+  k.initial_std_angle = r.number("initial_std_angle", k.initial_std_angle, 0., 1e3, true);
+  k.initial_std_vel = r.number("initial_std_vel", k.initial_std_vel, 0., 1e3, true);
+  k.initial_std_rate = r.number("initial_std_rate", k.initial_std_rate, 0., 1e3, true);
+  k.process_noise_pos = r.number("process_noise_pos", k.process_noise_pos, 0., 1e3);
+  k.process_noise_angle = r.number("process_noise_angle", k.process_noise_angle, 0., 1e3);
+  k.process_noise_vel = r.number("process_noise_vel", k.process_noise_vel, 0., 1e3);
+  k.process_noise_rate = r.number("process_noise_rate", k.process_noise_rate, 0., 1e3);
+  k.max_substep = r.number("max_substep", k.max_substep, 1e-6, 1., false);
+  k.transition = r.choice("transition", "euler", {"euler", "rk4"}) == "rk4" ? TransitionJacobian::kRk4
+                                                                            : TransitionJacobian::kEuler;
+  k.jacobian = r.choice("jacobian", "analytic", {"analytic", "autodiff"}) == "autodiff"
+                   ? JacobianMethod::kAutoDiff
+                   : JacobianMethod::kAnalytic;
+  k.covariance_update = r.choice("covariance_update", "standard", {"standard", "joseph"}) == "joseph"
+                            ? CovarianceUpdate::kJoseph
+                            : CovarianceUpdate::kStandard;
+  k.wrap_angle_innovation = r.boolean("wrap_angle_innovation", k.wrap_angle_innovation);
+  r.finish();
+}
+
+void ReadNoise(JsonReader& r, Scenario& s) {
+  s.noise.torque_sigma = r.number("torque_sigma", s.noise.torque_sigma, 0., 1e3);
+  s.noise.measurement_sigma = r.number("measurement_sigma", s.noise.measurement_sigma, 0., 1e3);
+  r.finish();
+}
+
 }  // namespace
 
 Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
@@ -220,6 +263,8 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
   if (auto o = r.object("initial")) ReadInitial(*o, s);
   if (auto o = r.object("reference")) ReadReference(*o, s);
   ReadFailures(r, s);
+  if (auto o = r.object("estimator")) ReadEstimator(*o, s);
+  if (auto o = r.object("noise")) ReadNoise(*o, s);
   if (auto p = r.object("paper")) {
     // Only names of metrics (sim/metrics.h): reading each one marks it known, finish() rejects the rest.
     for (const std::string& key : MetricNames()) {

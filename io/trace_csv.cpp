@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace snakesim {
 
 std::vector<std::string> TraceColumns(int n) {
@@ -12,6 +14,12 @@ std::vector<std::string> TraceColumns(int n) {
   for (int i = 1; i < n; ++i) c.push_back(fmt::format("tau_{}", i));
   for (const char* s : {"xr_h", "yr_h", "thetar_h", "V", "tau_norm"}) c.push_back(s);
   for (int i = 1; i < n; ++i) c.push_back(fmt::format("failed_{}", i));
+  // The estimate the controller used (= the truth with the truth estimator), appended so that the columns
+  // above keep their positions.
+  for (const char* s : {"xhat_h", "yhat_h", "thetahat_1"}) c.push_back(s);
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("phihat_{}", i));
+  for (const char* s : {"dxhat_h", "dyhat_h", "dthetahat_1"}) c.push_back(s);
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("dphihat_{}", i));
   return c;
 }
 
@@ -33,6 +41,8 @@ std::string TraceLine(const TraceRow& r) {
   put(r.tau_norm);
   for (size_t i = 0; i < r.failed.size(); ++i)
     fmt::format_to(std::back_inserter(b), "{},", r.failed[i] ? 1 : 0);
+  for (Eigen::Index i = 0; i < r.x.q.size(); ++i) put(i < r.estimate.q.size() ? r.estimate.q(i) : NAN);
+  for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) put(i < r.estimate.qd.size() ? r.estimate.qd(i) : NAN);
   b.resize(b.size() - 1);
   b.push_back('\n');
   return fmt::to_string(b);

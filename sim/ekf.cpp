@@ -1,7 +1,9 @@
 #include "sim/ekf.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace snakesim {
 
@@ -82,6 +84,20 @@ State SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurem
   t_prev_ = t;
   correct(y);
   return estimate();
+}
+
+std::string SnakeEkf::failure() const {
+  if (!filter_.x().allFinite()) return "EKF diverged: non-finite estimate";
+  if (!filter_.P().allFinite()) return "EKF diverged: non-finite covariance";
+  // P is symmetrised after every step, so LLT sees the matrix itself.
+  const Eigen::LLT<Eigen::MatrixXd> llt(filter_.P());
+  if (llt.info() != Eigen::Success) {
+    std::ostringstream m;
+    m << "EKF diverged: covariance P lost positive definiteness (min diagonal "
+      << filter_.P().diagonal().minCoeff() << ")";
+    return m.str();
+  }
+  return "";
 }
 
 }  // namespace snakesim

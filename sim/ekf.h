@@ -77,6 +77,8 @@ class SnakeEkf : public Estimator {
   // Predicts over t − t_prev under tau_prev, then corrects with y. `truth` is not read.
   State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State& truth) override;
   std::string name() const override { return "ekf"; }
+  // Non-finite η̂ or P, or P not positive definite (Cholesky fails): the filter has diverged.
+  std::string failure() const override;
 
   // The two halves, for tests and tools.
   void predict(const Eigen::VectorXd& tau, double T_c);

@@ -10,7 +10,7 @@
 namespace snakesim {
 
 struct Measurement {
-  Eigen::VectorXd q;  // measured q (noisy); entries of unmeasured joints are meaningless
+  Eigen::VectorXd q;       // measured q (noisy); entries of unmeasured joints are meaningless
   JointMask phi_measured;  // φ_i measured? (a failed joint's angle is lost, paper Sec. IV)
 };
 
@@ -20,14 +20,20 @@ class Estimator {
   virtual void reset(const State& x0) = 0;
   // tau_prev: the torque commanded over the period that just ended; truth: the plant's state, which only a
   // truth estimator may read.
-  virtual State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State& truth) = 0;
+  virtual State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y,
+                       const State& truth) = 0;
   virtual std::string name() const = 0;
+  // "" while the estimate is usable, else why not (e.g. a covariance that lost positive definiteness); the
+  // Simulation stops the run as diverged with this message.
+  virtual std::string failure() const { return ""; }
 };
 
 class TruthEstimator : public Estimator {
  public:
   void reset(const State&) override {}
-  State update(double, const Eigen::VectorXd&, const Measurement&, const State& truth) override { return truth; }
+  State update(double, const Eigen::VectorXd&, const Measurement&, const State& truth) override {
+    return truth;
+  }
   std::string name() const override { return "truth"; }
 };
 

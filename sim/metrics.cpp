@@ -61,6 +61,15 @@ void MetricsAccumulator::add(const TraceRow& row) {
   }
   if (row.t >= 10.) max_eth_10_ = std::max(max_eth_10_, eth_);
 
+  if (row.estimate.q.size() == row.x.q.size()) {
+    sum_est_pos2_ += (row.estimate.q.head(2) - row.x.q.head(2)).squaredNorm();
+    for (int i = 3; i < row.x.q.size(); ++i) {
+      const double e = WrapAngle(row.estimate.q(i) - row.x.q(i));
+      sum_est_phi2_ += e * e;
+      ++est_phi_count_;
+    }
+    ++est_rows_;
+  }
   if (ever_failed_.size() < row.failed.size()) ever_failed_.resize(row.failed.size(), false);
   for (size_t i = 0; i < row.failed.size(); ++i)
     if (row.failed[i]) ever_failed_[i] = true;
@@ -91,6 +100,8 @@ const std::vector<std::string>& MetricNames() {
                                                  "final_x_h",
                                                  "final_y_h",
                                                  "final_theta_1",
+                                                 "rms_est_err_pos",
+                                                 "rms_est_err_phi",
                                                  "diverged_at"};
   return names;
 }
@@ -133,6 +144,8 @@ Metrics MetricsAccumulator::finish(double tf, const State& xf, long steps, bool 
   m.set("final_x_h", xf.q(0));
   m.set("final_y_h", xf.q(1));
   m.set("final_theta_1", xf.q(2));
+  m.set("rms_est_err_pos", est_rows_ > 0 ? std::sqrt(sum_est_pos2_ / est_rows_) : nan);
+  m.set("rms_est_err_phi", est_phi_count_ > 0 ? std::sqrt(sum_est_phi2_ / est_phi_count_) : nan);
   for (size_t i = 0; i < ever_failed_.size(); ++i)
     if (ever_failed_[i]) m.failed_joints.push_back(static_cast<int>(i) + 1);
   m.diverged = diverged;

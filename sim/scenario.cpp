@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace snakesim {
 
@@ -76,6 +77,31 @@ std::string ValidateScenario(const Scenario& s) {
       e << "failures: joint " << f.joint + 1 << " does not exist (joints are 1.." << r.n - 1 << ")";
     else if (!(f.until > f.at))
       e << "failures: joint " << f.joint + 1 << ": until must be later than at";
+  }
+  const NoiseSpec& nz = s.noise;
+  if (!e.str().empty()) {
+  } else if (!(nz.torque_sigma >= 0.) || !std::isfinite(nz.torque_sigma))
+    e << "noise.torque_sigma = " << nz.torque_sigma << ": must be >= 0";
+  else if (!(nz.measurement_sigma >= 0.) || !std::isfinite(nz.measurement_sigma))
+    e << "noise.measurement_sigma = " << nz.measurement_sigma << ": must be >= 0";
+  else if (s.estimator == EstimatorKind::kEkf) {
+    const EkfOptions& k = s.ekf;
+    // R = σ_y² I must be invertible and P₀ positive definite; the process noise may be 0.
+    for (const auto& [key, v] : {std::pair<const char*, double>{"sigma_meas", k.sigma_meas},
+                                 {"initial_std_pos", k.initial_std_pos},
+                                 {"initial_std_angle", k.initial_std_angle},
+                                 {"initial_std_vel", k.initial_std_vel},
+                                 {"initial_std_rate", k.initial_std_rate},
+                                 {"max_substep", k.max_substep}})
+      if (e.str().empty() && !(v > 0. && std::isfinite(v)))
+        e << "estimator." << key << " = " << v << ": must be > 0";
+    for (const auto& [key, v] : {std::pair<const char*, double>{"sigma_tau", k.sigma_tau},
+                                 {"process_noise_pos", k.process_noise_pos},
+                                 {"process_noise_angle", k.process_noise_angle},
+                                 {"process_noise_vel", k.process_noise_vel},
+                                 {"process_noise_rate", k.process_noise_rate}})
+      if (e.str().empty() && !(v >= 0. && std::isfinite(v)))
+        e << "estimator." << key << " = " << v << ": must be >= 0";
   }
   return e.str();
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/controller_gains.h"
+#include "sim/ekf.h"
 #include "sim/gait_controller.h"
 #include "sim/plant.h"
 #include "sim/robot.h"
@@ -56,7 +57,18 @@ struct FailureSpec {
   double until = std::numeric_limits<double>::infinity();
 };
 
-enum class EstimatorKind { kTruth };
+// What the controller sees: the true state (kTruth) or the EKF's estimate from noisy q (kEkf, paper Sec. V).
+enum class EstimatorKind { kTruth, kEkf };
+
+// Noise of the world and the sensors (paper Sec. V: σ_τ = 1e-3 N m, σ_y = 1e-2 m or rad), independent of the
+// estimator: the plant receives τ + w, w ~ N(0, torque_sigma² I) drawn once per control step and held over
+// its plant steps (failed joints get none, they stay passive); the sensors report q + v, v ~ N(0,
+// measurement_sigma² I). A truth estimator ignores the measurement, so with it only the torque noise acts.
+// Zero (the default): no noise. Both streams come from one generator seeded with Scenario::seed.
+struct NoiseSpec {
+  double torque_sigma = 0.;       // [N m]
+  double measurement_sigma = 0.;  // [m] on x_h, y_h, [rad] on θ_1, φ_i
+};
 
 struct Scenario {
   std::string name = "default";
@@ -76,6 +88,8 @@ struct Scenario {
   ReferenceSpec reference;
   std::vector<FailureSpec> failures;
   EstimatorKind estimator = EstimatorKind::kTruth;
+  EkfOptions ekf;  // kEkf; the filter's model uses controller_friction
+  NoiseSpec noise;
   unsigned seed = 1;
   // Figures the paper reports for this case (metric name → value), shown beside the measured ones.
   std::vector<std::pair<std::string, double>> paper;

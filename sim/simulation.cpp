@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "sim/cost_descent_controller.h"
+#include "sim/ekf.h"
 #include "sim/operator_reference.h"
 #include "sim/references.h"
 #include "sim/snake_model.h"
@@ -45,7 +46,12 @@ std::unique_ptr<Reference> MakeReference(const Scenario& s) {
   return nullptr;
 }
 
-std::unique_ptr<Estimator> MakeEstimator(const Scenario&) { return std::make_unique<TruthEstimator>(); }
+std::unique_ptr<Estimator> MakeEstimator(const Scenario& s) {
+  // The EKF's model is the controller's: the controller's friction (Table I), not the plant's (Case 3).
+  if (s.estimator == EstimatorKind::kEkf)
+    return std::make_unique<SnakeEkf>(s.robot, s.controller_friction, s.ekf);
+  return std::make_unique<TruthEstimator>();
+}
 
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) { reset(); }
 Simulation::~Simulation() = default;
@@ -68,6 +74,8 @@ void Simulation::reset() {
   failed_.assign(joints, false);
   override_.assign(joints, -1);
   divergence_.clear();
+  rng_.seed(scenario_.seed);
+  normal_.reset();
   last_ = TraceRow{};
   update_failures();
 }
@@ -106,6 +114,8 @@ std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau)
   return m.str();
 }
 
+double Simulation::gaussian(double sigma) { return sigma > 0. ? sigma * normal_(rng_) : 0.; }
+
 bool Simulation::step() {
   if (diverged()) return false;
   update_failures();
@@ -113,9 +123,19 @@ bool Simulation::step() {
   const RefSample ref = reference_->sample(t_);
   Measurement y;
   y.q = x_.q;
+  for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += gaussian(scenario_.noise.measurement_sigma);
   y.phi_measured.resize(failed_.size());
   for (size_t i = 0; i < failed_.size(); ++i) y.phi_measured[i] = !failed_[i];
   const State xhat = estimator_->update(t_, tau_prev_, y, x_);
+  divergence_ = estimator_->failure();
+  if (divergence_.empty() && (!xhat.q.allFinite() || !xhat.qd.allFinite()))
+    divergence_ = "non-finite estimate from the " + estimator_->name() + " estimator";
+  if (!divergence_.empty()) {
+    std::ostringstream m;
+    m << divergence_ << " at t = " << t_ << " s";
+    divergence_ = m.str();
+    return false;
+  }
   ControlOutput u = controller_->compute(t_, xhat, ref, failed_);
   for (size_t i = 0; i < failed_.size(); ++i)
     if (failed_[i]) u.tau(i) = 0.;  // a failed joint is passive, whatever the controller says
@@ -124,14 +144,20 @@ bool Simulation::step() {
   // plant
   ActuatorCommand cmd;
   cmd.tau = u.tau;
+  // Torque noise, one draw per joint and control step (failed joints draw too, so that failing a joint does
+  // not shift the other joints' noise, but stay at exactly 0).
+  for (Eigen::Index i = 0; i < cmd.tau.size(); ++i) {
+    const double w = gaussian(scenario_.noise.torque_sigma);
+    if (!failed_[i]) cmd.tau(i) += w;
+  }
   if (scenario_.plant.actuation == Actuation::kServo) {
     // Velocity servos (paper Sec. VI): each motor tracks the joint velocity that the controller's model
     // predicts at the end of the control period under τ, φ̇ + T_c φ̈ with q̈ = H⁻¹(Eτ − h) (eq. 3), with at
     // most |τ_i| of torque — so a failed joint (τ_i = 0) stays passive.
     const int nj = static_cast<int>(u.tau.size());
-    const Eigen::VectorXd qdd = servo_model_->qdd(xhat.q, xhat.qd, u.tau);
+    const Eigen::VectorXd qdd = servo_model_->qdd(xhat.q, xhat.qd, cmd.tau);
     cmd.servo_speed = xhat.qd.tail(nj) + (substeps_ * scenario_.plant.dt) * qdd.tail(nj);
-    cmd.servo_max_torque = u.tau.cwiseAbs();
+    cmd.servo_max_torque = cmd.tau.cwiseAbs();
   }
   Eigen::VectorXd applied = Eigen::VectorXd::Zero(u.tau.size());
   const double dt = scenario_.plant.dt;

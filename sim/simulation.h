@@ -4,7 +4,11 @@
 // The row logged for a control step holds the true state at its start time t, the estimate and the
 // reference used, and the torque actually applied during [t, t + T_c) (mean over the plant steps).
 // Requests from outside (fail a joint, ...) are applied between control steps, never mid-step.
+// Noise (Scenario::noise, paper Sec. V): the measurement y = q + v is drawn before the estimate, the torque
+// noise w after the control, from one generator seeded with Scenario::seed (recreated by reset()); the plant
+// receives τ + w held over the control period, the estimator is told the commanded τ.
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -70,6 +74,7 @@ class Simulation {
  private:
   void update_failures();
   std::string check_finite(const State& x, const Eigen::VectorXd& tau) const;
+  double gaussian(double sigma);  // one N(0, σ²) draw from rng_ (no draw when σ = 0)
 
   Scenario scenario_;
   std::unique_ptr<Plant> plant_;
@@ -87,6 +92,8 @@ class Simulation {
   std::vector<int> override_;  // −1: follow the schedule, 0: active, 1: failed
   TraceRow last_;
   std::string divergence_;
+  std::mt19937_64 rng_;  // both noise streams, from scenario_.seed
+  std::normal_distribution<double> normal_;
 };
 
 // Builders shared by every executable: a scenario's controller and reference.
