@@ -98,7 +98,7 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
     }
   }
   for (const auto& [part, pts] : growth) out.push_back({"exponent." + part, GrowthExponent(pts), ""});
-  out.push_back({"rtf_case1_truth", RealTimeFactor("case1_right_turn", 20., o), "x", 150., true});
+  out.push_back({"rtf_case1_truth", RealTimeFactor("case1_right_turn_truth", 20., o), "x", 150., true});
   return out;
 }
 

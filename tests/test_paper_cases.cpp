@@ -1,4 +1,5 @@
-// Closed-loop runs of the paper's scenarios with the true state, on both plants (100 s each):
+// Closed-loop runs of the paper's scenarios with the true state (the _truth variants), on both plants (100 s
+// each; the EKF runs with noise are in tests/test_estimation.cpp):
 //   Case 1 and Case 2 right turn track within 2× the paper's errors (the figures are in each scenario file's
 //   "paper" object) with bounded torque; a constant operator command traces a circle of radius u/ω.
 #include <gtest/gtest.h>
@@ -57,10 +58,10 @@ TEST_P(PaperRightTurn, TracksWithinTwiceThePaperErrors) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, PaperRightTurn,
-                         ::testing::Values(Case{"case1_right_turn", PlantType::kBox2d},
-                                           Case{"case1_right_turn", PlantType::kModel},
-                                           Case{"case2_right_turn", PlantType::kBox2d},
-                                           Case{"case2_right_turn", PlantType::kModel}),
+                         ::testing::Values(Case{"case1_right_turn_truth", PlantType::kBox2d},
+                                           Case{"case1_right_turn_truth", PlantType::kModel},
+                                           Case{"case2_right_turn_truth", PlantType::kBox2d},
+                                           Case{"case2_right_turn_truth", PlantType::kModel}),
                          [](const auto& info) {
                            return std::string(info.param.scenario) + "_" + ToString(info.param.plant);
                          });

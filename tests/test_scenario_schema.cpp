@@ -53,15 +53,28 @@ TEST(ScenarioSchema, EveryRegisteredScenarioParses) {
 }
 
 TEST(ScenarioSchema, PaperCasesAreWhatTheirNamesSay) {
-  for (const char* name : {"case1_right_turn", "case1_sine", "case2_right_turn", "case2_sine",
-                           "case1_initial_error_right_turn", "case1_initial_error_sine"}) {
+  for (const char* name :
+       {"case1_right_turn", "case1_sine", "case2_right_turn", "case2_sine", "case1_initial_error_right_turn",
+        "case1_initial_error_sine", "case3_right_turn", "case3_sine", "case1_right_turn_truth",
+        "case1_sine_truth", "case2_right_turn_truth", "case2_sine_truth",
+        "case1_initial_error_right_turn_truth", "case1_initial_error_sine_truth"}) {
     const Scenario s = LoadScenario(ResolveScenarioPath(name));
     const std::string n = name;
     SCOPED_TRACE(n);
     EXPECT_EQ(s.name, n);
     EXPECT_EQ(s.controller, ControllerKind::kCostDescent);
     EXPECT_EQ(s.plant.type, PlantType::kBox2d);
-    EXPECT_EQ(s.estimator, EstimatorKind::kTruth);
+    // The paper's runs: EKF with its noise (Sec. V); the _truth variants: true state, no noise.
+    const bool truth = n.find("_truth") != std::string::npos;
+    EXPECT_EQ(s.estimator, truth ? EstimatorKind::kTruth : EstimatorKind::kEkf);
+    EXPECT_EQ(s.noise.torque_sigma, truth ? 0. : 1e-3);
+    EXPECT_EQ(s.noise.measurement_sigma, truth ? 0. : 1e-2);
+    // Case 3: the plant on Table II, the controller's (and EKF's) model on Table I.
+    const bool case3 = n.rfind("case3", 0) == 0;
+    EXPECT_EQ(s.plant_friction.c_n, case3 ? 8.0 : 10.0);
+    EXPECT_EQ(s.plant_friction.mu_n, case3 ? 0.15 : 0.);
+    EXPECT_EQ(s.controller_friction.c_n, 10.0);
+    EXPECT_EQ(s.controller_friction.mu_n, 0.);
     EXPECT_FALSE(s.paper.empty());
     const bool sine = n.find("sine") != std::string::npos,
                eq18 = n.find("initial_error") != std::string::npos;
@@ -73,7 +86,7 @@ TEST(ScenarioSchema, PaperCasesAreWhatTheirNamesSay) {
     if (sine) {
       EXPECT_EQ(s.reference.vx, 0.05);
     }
-    if (n.rfind("case2", 0) == 0) {
+    if (n.rfind("case2", 0) == 0 || case3) {
       ASSERT_EQ(s.failures.size(), 1u);
       EXPECT_EQ(s.failures[0].joint, 4);  // joint 5
       EXPECT_EQ(s.failures[0].at, 0.);
