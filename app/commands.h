@@ -1,11 +1,30 @@
 #pragma once
 // The snakesim subcommands. Each registers its CLI11 options and returns the exit code when run.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <functional>
+#include <string>
 
 namespace snakesim::app {
 
 using Action = std::function<int()>;
+
+// A check for numeric options: CLI::Range lets NaN through (every comparison with NaN is false), and inf
+// where the range is unbounded. Use as ->check(FiniteNumber() & CLI::Range(lo, hi)).
+inline CLI::Validator FiniteNumber() {
+  return CLI::Validator(
+      [](std::string& v) {
+        try {
+          size_t used = 0;
+          const double x = std::stod(v, &used);
+          if (used != v.size()) return std::string("must be a number");
+          return std::isfinite(x) ? std::string() : std::string("must be a finite number");
+        } catch (const std::exception&) {
+          return std::string("must be a number");
+        }
+      },
+      "FINITE");
+}
 
 // `snakesim run SCENARIO [--plant box2d|model] [--duration S] [--out DIR]`
 Action AddRunCommand(CLI::App& app);
@@ -15,6 +34,8 @@ Action AddSweepCommand(CLI::App& app);
 Action AddTableCommand(CLI::App& app);
 // `snakesim bench [--json FILE] [--quick]`
 Action AddBenchCommand(CLI::App& app);
+// `snakesim soak [--sim-hours H] [--seed S] [--scenario NAME] [--estimator ekf|truth] [--event-period S]`
+Action AddSoakCommand(CLI::App& app);
 // What `snakesim` with no subcommand does (the window, or the default scenario headless without a display).
 int RunDefault();
 

@@ -19,10 +19,41 @@ int EditDistance(const std::string& a, const std::string& b) {
 }
 
 namespace {
+constexpr size_t kShownMax = 60;
+
+// Compact JSON text of v, stopping once past kShownMax characters and at depth 8: a value may be nested a
+// million levels deep (dump() recurses through every level and overflows the stack) or hold a whole file.
+void Brief(const nlohmann::json& v, std::string& out, int depth) {
+  if (!v.is_structured()) {
+    out += v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    return;
+  }
+  const bool array = v.is_array();
+  if (depth >= 8 && !v.empty()) {
+    out += array ? "[...]" : "{...}";
+    return;
+  }
+  out += array ? '[' : '{';
+  for (auto it = v.begin(); it != v.end() && out.size() <= kShownMax; ++it) {
+    if (it != v.begin()) out += ',';
+    if (!array)
+      out += nlohmann::json(it.key()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + ':';
+    Brief(*it, out, depth + 1);
+  }
+  out += array ? ']' : '}';
+}
+
+std::string Clip(const std::string& s) {
+  if (s.size() <= kShownMax) return s;
+  size_t cut = kShownMax - 3;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 char
+  return s.substr(0, cut) + "...";
+}
+
 std::string Shown(const nlohmann::json& v) {
-  std::string s = v.dump();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
+  std::string s;
+  Brief(v, s, 0);
+  return Clip(s);
 }
 std::string Num(double x) {
   std::ostringstream o;
@@ -34,8 +65,8 @@ std::string Num(double x) {
 JsonReader::JsonReader(const nlohmann::json& j, std::string path, std::string file)
     : j_(j), path_(std::move(path)), file_(std::move(file)) {
   if (!j_.is_object()) {
-    throw InputError(file_ + ": " + (path_.empty() ? std::string("the file") : "'" + path_ + "'") + " = " +
-                     Shown(j_) + ": must be a JSON object");
+    throw InputError(file_ + ": " + (path_.empty() ? std::string("the file") : path_) + " = " + Shown(j_) +
+                     ": must be a JSON object");
   }
 }
 
@@ -132,18 +163,23 @@ std::vector<JsonReader> JsonReader::objects(const std::string& key) {
   if (!has(key)) return out;
   const nlohmann::json& v = at(key);
   if (!v.is_array()) fail(key, "must be an array of objects");
-  for (size_t i = 0; i < v.size(); ++i) out.emplace_back(v[i], key_path(key) + "[" + std::to_string(i) + "]", file_);
+  for (size_t i = 0; i < v.size(); ++i)
+    out.emplace_back(v[i], key_path(key) + "[" + std::to_string(i) + "]", file_);
   return out;
 }
 
 void JsonReader::finish() const {
   for (auto it = j_.begin(); it != j_.end(); ++it) {
     if (used_.count(it.key())) continue;
-    std::string msg = file_ + ": unknown key '" + key_path(it.key()) + "'";
+    std::string msg = file_ + ": unknown key '" + key_path(Clip(it.key())) + "'";
     // Suggest the nearest key this object knows (every key it asked for, present or not).
     std::string best;
     int best_d = 1 << 30;
     for (const std::string& k : used_) {
+      // The length difference bounds the distance from below: no O(|a| |b|) work on a huge key.
+      if (static_cast<int>(std::max(k.size(), it.key().size()) - std::min(k.size(), it.key().size())) >=
+          best_d)
+        continue;
       const int d = EditDistance(it.key(), k);
       if (d < best_d) best_d = d, best = k;
     }

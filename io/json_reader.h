@@ -25,6 +25,7 @@ class JsonReader {
   JsonReader(const nlohmann::json& j, std::string path, std::string file);
 
   bool has(const std::string& key) const { return j_.contains(key); }
+  bool was_read(const std::string& key) const { return used_.count(key) > 0; }
   // Numbers within [lo, hi] (inclusive unless the open_* flag is set).
   double number(const std::string& key, double def, double lo, double hi, bool open_lo = false);
   int integer(const std::string& key, int def, int lo, int hi);

@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 #include "sim/metrics.h"
 
@@ -33,12 +36,21 @@ void ReadRobot(JsonReader& r, RobotParams& p) {
   const std::string variant = r.choice("inertia_variant", "rod", {"rod", "table1_literal"});
   if (variant == "table1_literal") p.J = RobotParams::TableILiteral().J;
   p.n = r.integer("n", p.n, 2, 1000);
-  p.l = 0.5 * r.number("link_length", 2. * p.l, 0., kInf, true);
-  p.m = r.number("mass", p.m, 0., kInf, true);
-  p.J = r.number("inertia", p.J, 0., kInf, true);
+  // Upper bounds keep Box2D's float bodies valid (it asserts on a non-finite position; sim/scenario.cpp).
+  p.l = 0.5 * r.number("link_length", 2. * p.l, 0., kMaxLinkLength, true);
+  p.m = r.number("mass", p.m, 0., kMaxLinkMass, true);
+  p.J = r.number("inertia", p.J, 0., kMaxLinkMass * kMaxLinkLength * kMaxLinkLength, true);
   p.com_offset = r.number("com_offset", p.com_offset, -kInf, kInf);
   if (std::abs(p.com_offset) >= p.l)
     r.fail("com_offset", "must lie within the link: |com_offset| < link_length / 2");
+  if (p.J < kMinInertiaRatio * p.m * p.l * p.l) {
+    std::ostringstream what;
+    if (!r.has("inertia")) what << "(the default, " << p.J << ") ";
+    what << "must be >= " << kMinInertiaRatio
+         << " m (link_length / 2)^2 = " << kMinInertiaRatio * p.m * p.l * p.l
+         << " (a uniform rod has m (link_length / 2)^2 / 3)";
+    r.fail("inertia", what.str());
+  }
   r.finish();
 }
 
@@ -183,6 +195,20 @@ void ReadReference(JsonReader& r, Scenario& s) {
       f.turn_rate = r.number("turn_rate", f.turn_rate, -1e3, 1e3);
       break;
   }
+  // A key of another reference type: say which types read it, rather than "unknown key".
+  static const std::vector<std::pair<std::string, std::string>> kReadBy = {
+      {"heading", "straight, circle, operator"},
+      {"speed", "straight, right_turn, circle, operator"},
+      {"turn_time", "right_turn"},
+      {"vx", "sine, sine_sec6"},
+      {"L", "sine_sec6"},
+      {"b", "sine_sec6"},
+      {"radius", "circle"},
+      {"direction", "circle"},
+      {"turn_rate", "operator"}};
+  for (const auto& [key, types] : kReadBy)
+    if (r.has(key) && !r.was_read(key))
+      r.fail(key, "is only read with reference.type " + types + " (this one is '" + type + "')");
   r.finish();
 }
 
@@ -276,22 +302,38 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
   r.finish();
   if (s.control_period > 0.) {
     const double ratio = s.control_period / s.plant.dt;
-    if (std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1.)
-      throw InputError(file + ": controller.period = " + std::to_string(s.control_period) +
-                       ": must be a whole multiple of plant.dt = " + std::to_string(s.plant.dt));
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1.) {
+      std::ostringstream m;  // not std::to_string, which shows 1e-7 as 0.000000
+      m << file << ": controller.period = " << s.control_period
+        << ": must be a whole multiple of plant.dt = " << s.plant.dt;
+      throw InputError(m.str());
+    }
   }
   const std::string err = ValidateScenario(s);
   if (!err.empty()) throw InputError(file + ": " + err);
   return s;
 }
 
+namespace {
+// nlohmann's parse errors quote the whole token read so far ("last read: '…'"), which can be most of the
+// file: keep its end, where the error is.
+std::string ShortJsonError(std::string what) {
+  const std::string tag = "last read: '";
+  const size_t p = what.find(tag);
+  if (p == std::string::npos || what.size() - p - tag.size() <= 60) return what;
+  size_t tail = what.size() - 50;
+  while (tail < what.size() && (static_cast<unsigned char>(what[tail]) & 0xC0) == 0x80) ++tail;  // UTF-8
+  return what.substr(0, p + tag.size()) + "..." + what.substr(tail);
+}
+}  // namespace
+
 nlohmann::json LoadScenarioJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open scenario file");
   try {
     return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
+    throw InputError(path + ": not valid JSON: " + ShortJsonError(e.what()));
   }
 }
 

@@ -38,12 +38,17 @@ std::string ValidateScenario(const Scenario& s) {
   const RobotParams& r = s.robot;
   if (r.n < 2)
     e << "robot.n = " << r.n << ": need at least 2 links";
-  else if (!(r.l > 0.))
-    e << "robot.link_length = " << 2. * r.l << ": must be > 0";
-  else if (!(r.m > 0.))
-    e << "robot.mass = " << r.m << ": must be > 0";
-  else if (!(r.J > 0.))
-    e << "robot.inertia = " << r.J << ": must be > 0";
+  else if (r.n > 1000)
+    e << "robot.n = " << r.n << ": at most 1000 links";
+  else if (!(r.l > 0.) || 2. * r.l > kMaxLinkLength)
+    e << "robot.link_length = " << 2. * r.l << ": must be > 0 and <= " << kMaxLinkLength;
+  else if (!(r.m > 0.) || r.m > kMaxLinkMass)
+    e << "robot.mass = " << r.m << ": must be > 0 and <= " << kMaxLinkMass;
+  else if (!(r.J >= kMinInertiaRatio * r.m * r.l * r.l) || !std::isfinite(r.J))
+    e << "robot.inertia = " << r.J << ": must be >= " << kMinInertiaRatio
+      << " m (link_length / 2)^2 = " << kMinInertiaRatio * r.m * r.l * r.l;
+  else if (!(std::abs(r.com_offset) < r.l))
+    e << "robot.com_offset = " << r.com_offset << ": must lie within the link (|com_offset| < " << r.l << ")";
   else if (!(s.plant.dt > 0.))
     e << "plant.dt = " << s.plant.dt << ": must be > 0";
   else if (!(s.duration >= 0.))

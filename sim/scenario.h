@@ -104,6 +104,12 @@ struct Scenario {
 // q(0) of the scenario (q̇(0) = 0).
 State InitialStateOf(const Scenario& s);
 
+// Bounds on the robot that keep both plants meaningful: Box2D holds bodies in float and asserts on a
+// non-finite position, and on a non-positive inertia about the centre of mass once com_offset moves it.
+constexpr double kMaxLinkLength = 10.;     // 2l [m]
+constexpr double kMaxLinkMass = 1e4;       // m [kg]
+constexpr double kMinInertiaRatio = 1e-5;  // J >= this × m l² (a uniform rod: 1/3)
+
 // Checks a scenario's values for consistency; returns "" or a message naming the offending field.
 std::string ValidateScenario(const Scenario& s);
 

@@ -1,5 +1,6 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -99,13 +100,21 @@ void Simulation::update_failures() {
 }
 
 std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau) const {
+  // An exploding state need not overflow: Box2D caps each body's motion per step (2 m, π/2 rad), so a blown-up
+  // chain spins at ~π/dt rad/s for ever with finite numbers. Hence a velocity limit that shrinks with the
+  // step (more than 1 m or 1 rad per plant step is not being integrated any more) and one on the joints'
+  // winding (a healthy |φ_i| stays within a few rad).
+  const double v_max = std::min(1e3, 1. / scenario_.plant.dt);
+  const int n = x.links();
   std::ostringstream m;
   if (!x.q.allFinite() || !x.qd.allFinite())
     m << "non-finite state";
   else if (!tau.allFinite())
     m << "non-finite torque";
-  else if (x.qd.cwiseAbs().maxCoeff() > 1e3)
-    m << "exploding velocity (|q̇| = " << x.qd.cwiseAbs().maxCoeff() << ")";
+  else if (x.qd.cwiseAbs().maxCoeff() > v_max)
+    m << "exploding velocity (|q̇| = " << x.qd.cwiseAbs().maxCoeff() << " > " << v_max << ")";
+  else if (n > 1 && x.q.tail(n - 1).cwiseAbs().maxCoeff() > 100.)
+    m << "exploding joint angle (|φ| = " << x.q.tail(n - 1).cwiseAbs().maxCoeff() << " rad)";
   else if (x.q.head(2).cwiseAbs().maxCoeff() > 1e5)
     m << "head beyond 100 km";
   else
