@@ -5,3 +5,4 @@ target_compile_options(snakesim PRIVATE ${SNAKESIM_WARNINGS})
 target_compile_definitions(snakesim PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The interactive window (ui/ and GLFW); OSMesa for the headless renderer. No libGL: GL goes through imgl3w.
 target_link_libraries(snakesim PRIVATE snakesim_ui glfw)
+target_link_libraries(snakesim PRIVATE snakesim_bench)

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   actions.push_back(snakesim::app::AddRunCommand(app));
   actions.push_back(snakesim::app::AddSweepCommand(app));
   actions.push_back(snakesim::app::AddTableCommand(app));
+  actions.push_back(snakesim::app::AddBenchCommand(app));
   actions.push_back(snakesim::app::AddSoakCommand(app));
   actions.push_back(snakesim::app::AddGuiCommand(app));
   try {
