@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -43,12 +44,10 @@ struct Memory {
 Memory ReadMemory() {
   Memory m;
   std::ifstream in("/proc/self/status");
-  std::string key;
-  long value = 0;
-  std::string unit;
-  while (in >> key >> value >> unit) {
-    if (key == "VmHWM:") m.hwm_kb = value;
-    if (key == "VmRSS:") m.rss_kb = value;
+  std::string line;
+  while (std::getline(in, line)) {  // "VmHWM:\t   12345 kB"
+    if (line.rfind("VmHWM:", 0) == 0) m.hwm_kb = std::atol(line.c_str() + 6);
+    if (line.rfind("VmRSS:", 0) == 0) m.rss_kb = std::atol(line.c_str() + 6);
   }
   return m;
 }

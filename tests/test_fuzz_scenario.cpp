@@ -75,6 +75,15 @@ std::string Invalid(const Scenario& s) {
   // origin, heading, L, b: NaN is the "default" sentinel; ±∞ is never meant.
   for (double x : {r.origin.x(), r.origin.y(), r.heading, r.L, r.b})
     if (std::isinf(x)) e << "infinite reference field; ";
+  for (double x : {s.noise.torque_sigma, s.noise.measurement_sigma})
+    if (!(x >= 0.) || !std::isfinite(x)) e << "noise sigma = " << x << "; ";
+  const EkfOptions& k = s.ekf;
+  for (double x :
+       {k.sigma_tau, k.process_noise_pos, k.process_noise_angle, k.process_noise_vel, k.process_noise_rate})
+    if (!(x >= 0.) || !std::isfinite(x)) e << "EKF noise = " << x << "; ";
+  for (double x : {k.sigma_meas, k.initial_std_pos, k.initial_std_angle, k.initial_std_vel,
+                   k.initial_std_rate, k.max_substep})
+    if (!(x > 0.) || !std::isfinite(x)) e << "EKF option = " << x << " (must be > 0); ";
   for (const FailureSpec& f : s.failures)
     if (f.joint < 0 || f.joint >= s.robot.n - 1 || !(f.until > f.at) || !std::isfinite(f.at))
       e << "bad failure; ";
@@ -91,7 +100,11 @@ struct Tally {
 void ShortRun(const Scenario& s, Tally& tally, const std::string& what) {
   const double t_end = std::min(s.duration, 0.05);
   const double plant_steps = std::max(t_end, s.control_dt()) / s.plant.dt;
-  if (s.robot.n > 40 || plant_steps > 4000.) {  // affordable only: the extremes test covers big n, small dt
+  const double ekf_steps = s.estimator == EstimatorKind::kEkf
+                               ? std::ceil(std::max(t_end, s.control_dt()) / s.ekf.max_substep)
+                               : 0.;  // RK4 substeps of the EKF's predictions
+  // Affordable runs only (the extremes test covers big n and small steps).
+  if (s.robot.n > 40 || plant_steps > 4000. || ekf_steps > 4000.) {
     ++tally.skipped_runs;
     return;
   }
