@@ -67,7 +67,8 @@ Action AddSweepCommand(CLI::App& app) {
   c->add_option("--out", args->out, "Output directory")->capture_default_str();
   c->add_option("--plant", args->plant, "Override the scenario's plant")
       ->check(CLI::IsMember({"box2d", "model"}));
-  c->add_option("--duration", args->duration, "Override the duration [s]")->check(CLI::Range(0., 1e7));
+  c->add_option("--duration", args->duration, "Override the duration [s]")
+      ->check(FiniteNumber() & CLI::Range(0., 1e7));
   c->add_option("--jobs", args->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
   c->add_flag("--traces", args->traces,
               "Also write each run's trace.csv and metrics.json under DIR/runs/NNN/");

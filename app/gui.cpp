@@ -27,7 +27,7 @@ Action AddGuiCommand(CLI::App& app) {
   c->add_option("--dump-state", opt->dump_state,
                 "Write the session state as JSON to FILE every 0.1 s and at exit");
   c->add_option("--quit-after", opt->quit_after, "Quit after this many wall-clock seconds")
-      ->check(CLI::Range(0., 1e7));
+      ->check(FiniteNumber() & CLI::Range(0., 1e7));
   c->add_option("--width", opt->width, "Window width (default: the saved size, or 1280)")
       ->check(CLI::Range(0, 16384));
   c->add_option("--height", opt->height, "Window height (default: the saved size, or 800)")
