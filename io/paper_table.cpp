@@ -35,9 +35,9 @@ const std::vector<std::string>& TableMetrics() {
 
 std::string TableMarkdown(const std::vector<TableRow>& rows) {
   static const std::vector<std::string> heads = {
-      "max e_x [m]",    "max e_y [m]",  "max e_θ [rad]", "t of max e_θ [s]", "max e_θ, t ≥ 10 s [rad]",
-      "mean e_θ [rad]", "mean e_y [m]", "e_p (19)",      "e_o (20)",         "max ‖τ‖ [N m]",
-      "max |φ| [rad]"};
+      "max e_x [m]",      "max e_y [m]",  "max e_θ [rad]", "t of max e_θ [s]", "max e_θ, t ≥ 10 s [rad]",
+      "mean e_θ [rad]",   "mean e_y [m]", "e_p (19)",      "e_o (20)",         "max ‖τ‖ [N m]",
+      "max \\|φ\\| [rad]"};
   std::string out = "| scenario | plant |";
   for (const std::string& h : heads) out += " " + h + " |";
   out += "\n|---|---|";
