@@ -25,7 +25,8 @@ Action AddGuiCommand(CLI::App& app) {
       app.add_subcommand("gui", "Open the interactive simulator (the default without a subcommand)");
   c->add_option("scenario", opt->scenario, "Scenario file or registered name")->capture_default_str();
   c->add_option("--dump-state", opt->dump_state,
-                "Write the session state as JSON to FILE every 0.1 s and at exit");
+                "Write the session state to FILE every 0.1 s and at exit (JSON if FILE ends in .json, else "
+                "key-value lines)");
   c->add_option("--quit-after", opt->quit_after, "Quit after this many wall-clock seconds")
       ->check(FiniteNumber() & CLI::Range(0., 1e7));
   c->add_option("--width", opt->width, "Window width (default: the saved size, or 1280)")

@@ -5,10 +5,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
+#include <ctime>
 #include <iostream>
 
 #include "app/user_config.h"
+#include "app/window_input.h"
 #include "imgui_impl_glfw.h"
 #include "imgui_impl_opengl3.h"
 #include "imgui_impl_opengl3_loader.h"
@@ -36,6 +37,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 struct GlfwError {
   std::string last;
 };
@@ -62,7 +69,8 @@ struct GamepadReader {
 
 void WriteDump(const std::string& path, const ui::UiState& ui, const ui::Session& s) {
   try {
-    WriteFileAtomically(path, ui::StateJson(ui, s));
+    const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+    WriteFileAtomically(path, json ? ui::StateJson(ui, s) : ui::StateText(ui, s));
   } catch (const std::exception& e) {
     std::cerr << "snakesim: cannot write the state dump: " << e.what() << "\n";
   }
@@ -113,6 +121,8 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   io.IniFilename = cfg.imgui_ini.empty() ? nullptr : cfg.imgui_ini.c_str();
   ui::SetupStyle(scale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  KeyRelay keys;
+  keys.install(window);
   ImGui_ImplOpenGL3_Init("#version 330");
 
   ui::Session session(scenario, ui::RegisteredReferences(scenario.name));
@@ -126,7 +136,9 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   GamepadReader pad;
   const auto start = Clock::now();
   auto last = start, last_dump = start;
+  double last_cpu = ProcessCpuSeconds();
   while (!glfwWindowShouldClose(window) && !ui.quit_requested) {
+    keys.before_events(window);
     glfwPollEvents();
     const auto now = Clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
@@ -156,6 +168,9 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     ui.run.present_ms +=
         0.05 * (1e3 * std::chrono::duration<double>(Clock::now() - swap0).count() - ui.run.present_ms);
     ui::AdvanceFrame(ui, session, queue, dt);
+    const double cpu = ProcessCpuSeconds();
+    ui.run.cpu_ms += 0.05 * (1e3 * (cpu - last_cpu) - ui.run.cpu_ms);
+    last_cpu = cpu;
     if (!opt.dump_state.empty() && std::chrono::duration<double>(Clock::now() - last_dump).count() > 0.1) {
       WriteDump(opt.dump_state, ui, session);
       last_dump = Clock::now();

@@ -102,13 +102,17 @@ void UpdateView(UiState& ui, const Session& s) {
       blo = blo.cwiseMin(w.head<2>());
       bhi = bhi.cwiseMax(w.head<2>());
     }
+    // At least a square of the robot's length, so that it fits whatever shape it takes next.
+    const double L = s.scenario().robot.total_length();
     const Eigen::Vector2d c = 0.5 * (blo + bhi);
-    const Eigen::Vector2d half = (0.5 * (bhi - blo)).cwiseMax(Eigen::Vector2d(0.5, 0.3));
+    const Eigen::Vector2d half = (0.5 * (bhi - blo)).cwiseMax(Eigen::Vector2d(0.55 * L, 0.45 * L));
     ui.view.fit(c - half, c + half, lo, hi, 30. * ui.content_scale);
     ui.fit_requested = false;
   } else if (ui.view_options.follow_head && ui.drag != DragKind::kPan) {
-    // Keep the body's centre in the middle of the free area.
-    ui.view.center_in(0.5 * (g.lo + g.hi), lo, hi);
+    // Keep the robot's centre of mass (the mean of the link centres) in the middle of the free area.
+    Eigen::Vector2d com = Eigen::Vector2d::Zero();
+    for (const LinkSegment& l : g.links) com += 0.5 * (l.tail + l.head);
+    ui.view.center_in(com / std::max<std::size_t>(1, g.links.size()), lo, hi);
   }
 }
 

@@ -26,12 +26,14 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::TextDisabled("%s plant, %s controller, %s estimator", ToString(s.scenario().plant.type),
                       s.controller_name().c_str(), s.estimator_name().c_str());
   ImGui::Spacing();
+  ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.f);  // room for the labels on the right
   if (ImGui::CollapsingHeader("Steering", ImGuiTreeNodeFlags_DefaultOpen)) SteeringSection(ui, s, q);
   if (ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) JointsSection(ui, s, q);
   if (ImGui::CollapsingHeader("Gains")) GainsSection(ui, s, q);
   if (ImGui::CollapsingHeader("Scenario, plant, friction")) ScenarioSection(ui, s, q);
   if (ImGui::CollapsingHeader("View")) ViewSection(ui, s);
   if (ImGui::CollapsingHeader("Export")) ExportSection(ui, s, q);
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 

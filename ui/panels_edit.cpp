@@ -28,7 +28,9 @@ void GainsSection(UiState&, const Session& s, RequestQueue& q) {
                        s.controller_name().c_str());
   ImGui::BeginDisabled(!s.gains_supported());
   bool ch = false;
-  ImGui::TextDisabled("paper eq. 9: x, y, θ entries; changes act on the next control step");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("paper eqs. 9, 15: (x, y, θ) entries; a change acts on the next control step");
+  ImGui::PopStyleColor();
   ch |= DragD3("K_w1", g.K_w1.data(), 0.02f, 0., 1e4);
   ch |= DragD3("K_w2", g.K_w2.data(), 1.f, 0., 1e6);
   Eigen::VectorXd k = g.K_phi_for(n);

@@ -9,7 +9,8 @@ namespace snakesim::ui {
 
 void ViewSection(UiState& ui, const Session& s) {
   ViewOptions& o = ui.view_options;
-  ImGui::Checkbox("follow the head (F)", &o.follow_head);
+  ImGui::Checkbox("follow the robot (F)", &o.follow_head);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("keeps the robot's centre of mass in the middle of the view");
   ImGui::SameLine();
   if (ImGui::Button("fit (C)")) ui.fit_requested = true;
   ImGui::Checkbox("grid", &o.show_grid);

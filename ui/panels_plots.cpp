@@ -88,7 +88,7 @@ void DrawPlots(UiState& ui, const Session& s) {
   const History& h = s.history();
   if (ImGui::BeginTabBar("plots")) {
     const float fs = ImGui::GetFontSize();
-    auto height = [&]() { return std::max(60.f, ImGui::GetContentRegionAvail().y - fs * 1.9f); };
+    auto height = [&]() { return std::max(60.f, ImGui::GetContentRegionAvail().y - 2.f); };
     auto window_slider = [&]() {
       ImGui::SetNextItemWidth(fs * 10.f);
       const double lo = 2., hi = 600.;

@@ -183,7 +183,7 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
   const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.;
   for (double v : yt) {
     const float y = m(x0, v).y;
-    dl->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), o.grid);
+    dl->AddRectFilled(ImVec2(a.x, std::floor(y)), ImVec2(b.x, std::floor(y) + 1.f), o.grid);  // no AA needed
     const std::string s = TickLabel(v, ys);
     const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
     dl->AddText(font, fs, ImVec2(a.x - pad - w, y - 0.5f * fs), o.text, s.c_str());
@@ -193,7 +193,7 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
   const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.;
   for (double v : xt) {
     const float x = m(v, y0).x;
-    dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), o.grid);
+    dl->AddRectFilled(ImVec2(std::floor(x), a.y), ImVec2(std::floor(x) + 1.f, b.y), o.grid);
     const std::string s = TickLabel(v, xs);
     const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
     if (x + 0.5f * w < b.x - xlabel_w - 2 * pad)

@@ -33,26 +33,32 @@ constexpr ImU32 kTarget = IM_COL32(240, 90, 220, 255);
 constexpr ImU32 kText = IM_COL32(220, 225, 232, 255);
 }  // namespace col
 
+// Grid lines as 1-pixel rectangles: axis-aligned lines need no anti-aliasing, and llvmpipe fills two
+// triangles per line much faster than the anti-aliased strips.
 void DrawGrid(ImDrawList* dl, const ViewTransform& v) {
   const double minor = NiceStep(28. / v.pixels_per_meter);
   const double major = NiceStep(minor * 4.5);
   const Eigen::Vector2d w0 = v.to_world(v.origin + Eigen::Vector2d(0, v.size.y()));
   const Eigen::Vector2d w1 = v.to_world(v.origin + Eigen::Vector2d(v.size.x(), 0));
+  const float x0 = static_cast<float>(v.origin.x()), y0 = static_cast<float>(v.origin.y());
+  const float x1 = static_cast<float>(v.origin.x() + v.size.x()),
+              y1 = static_cast<float>(v.origin.y() + v.size.y());
+  auto vline = [&](double wx, float w, ImU32 c) {
+    const float sx = std::floor(static_cast<float>(v.to_screen({wx, 0.}).x()));
+    dl->AddRectFilled(ImVec2(sx, y0), ImVec2(sx + w, y1), c);
+  };
+  auto hline = [&](double wy, float w, ImU32 c) {
+    const float sy = std::floor(static_cast<float>(v.to_screen({0., wy}).y()));
+    dl->AddRectFilled(ImVec2(x0, sy), ImVec2(x1, sy + w), c);
+  };
   for (int pass = 0; pass < 2; ++pass) {
     const double step = pass == 0 ? minor : major;
     const ImU32 c = pass == 0 ? col::kGridMinor : col::kGridMajor;
-    for (double x = std::floor(w0.x() / step) * step; x <= w1.x(); x += step) {
-      const float sx = static_cast<float>(v.to_screen({x, 0.}).x());
-      dl->AddLine(ImVec2(sx, v.origin.y()), ImVec2(sx, v.origin.y() + v.size.y()), c);
-    }
-    for (double y = std::floor(w0.y() / step) * step; y <= w1.y(); y += step) {
-      const float sy = static_cast<float>(v.to_screen({0., y}).y());
-      dl->AddLine(ImVec2(v.origin.x(), sy), ImVec2(v.origin.x() + v.size.x(), sy), c);
-    }
+    for (double x = std::floor(w0.x() / step) * step; x <= w1.x(); x += step) vline(x, 1.f, c);
+    for (double y = std::floor(w0.y() / step) * step; y <= w1.y(); y += step) hline(y, 1.f, c);
   }
-  const ImVec2 o = ToIm(v.to_screen({0., 0.}));
-  dl->AddLine(ImVec2(o.x, v.origin.y()), ImVec2(o.x, v.origin.y() + v.size.y()), col::kAxis, 1.5f);
-  dl->AddLine(ImVec2(v.origin.x(), o.y), ImVec2(v.origin.x() + v.size.x(), o.y), col::kAxis, 1.5f);
+  vline(0., 2.f, col::kAxis);
+  hline(0., 2.f, col::kAxis);
 }
 
 void DrawScaleBar(ImDrawList* dl, const ViewTransform& v, ImVec2 at, float scale) {

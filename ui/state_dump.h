@@ -9,6 +9,11 @@
 
 namespace snakesim::ui {
 
-std::string StateJson(const UiState& ui, const Session& s, double framebuffer_scale = 1.);
+std::string StateJson(const UiState& ui, const Session& s);
+// The same as "key value …" lines (for shell scripts: awk '$1 == "t" { print $2 }'):
+//   t, steps, playing, diverged, head x y θ, reference x y θ, reference_mode, operator_speed,
+//   operator_turn_rate, failed f_1 … f_{n−1}, hovered_joint k (1-based, 0 = none), joint k x y (window
+//   pixels, one line per joint, 1-based), rows, fps, frame_ms, ui_ms, present_ms, sim_ms, rtf.
+std::string StateText(const UiState& ui, const Session& s);
 
 }  // namespace snakesim::ui

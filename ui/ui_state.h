@@ -21,6 +21,7 @@ struct RunState {
   double sim_ms = 0.;      // wall time spent stepping per frame (smoothed)
   double ui_ms = 0.;       // wall time building and submitting the UI per frame (smoothed; set by the app)
   double present_ms = 0.;  // wall time in the buffer swap (llvmpipe rasterises there; set by the app)
+  double cpu_ms = 0.;      // process CPU time per frame, all threads (llvmpipe's too; set by the app)
   bool diverged_noted = false;
 };
 
