@@ -4,5 +4,5 @@ target_link_libraries(snakesim PRIVATE snakesim_io snakesim_sim CLI11::CLI11 fmt
 target_compile_options(snakesim PRIVATE ${SNAKESIM_WARNINGS})
 target_compile_definitions(snakesim PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The interactive window (ui/ and GLFW); OSMesa for the headless renderer. No libGL: GL goes through imgl3w.
-target_link_libraries(snakesim PRIVATE snakesim_ui glfw)
+target_link_libraries(snakesim PRIVATE snakesim_headless snakesim_ui glfw)
 target_link_libraries(snakesim PRIVATE snakesim_bench)

@@ -8,6 +8,8 @@
 namespace snakesim::app {
 
 Action AddGuiCommand(CLI::App& app);
+// `snakesim render`: the UI rendered headless (OSMesa) into a PNG (app/cmd_render.cpp).
+Action AddRenderCommand(CLI::App& app);
 // No subcommand: the window with the default scenario, or the headless default run without a display.
 int RunGuiOrHeadless();
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   actions.push_back(snakesim::app::AddBenchCommand(app));
   actions.push_back(snakesim::app::AddSoakCommand(app));
   actions.push_back(snakesim::app::AddGuiCommand(app));
+  actions.push_back(snakesim::app::AddRenderCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

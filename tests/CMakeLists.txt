@@ -6,6 +6,8 @@ target_compile_options(snakesim_tests PRIVATE ${SNAKESIM_WARNINGS})
 target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SNAKESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(snakesim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The headless renderer (OSMesa) for the screenshot tests (tests/test_ui_screenshots.cpp).
+target_link_libraries(snakesim_tests PRIVATE snakesim_headless)
 # The interactive window end to end, under Xvfb when there is no display (tests/e2e_gui.sh).
 add_test(NAME e2e_gui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_gui.sh $<TARGET_FILE:snakesim>
                               ${CMAKE_CURRENT_BINARY_DIR}/e2e_gui)

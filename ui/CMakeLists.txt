@@ -19,7 +19,7 @@ add_library(snakesim_imgui_backends OBJECT
   ${SNAKESIM_IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
   ${SNAKESIM_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
   backends/gl_loader.cpp)
-target_include_directories(snakesim_imgui_backends PUBLIC /usr/include/imgui/backends)
+target_include_directories(snakesim_imgui_backends PUBLIC /usr/include/imgui/backends PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(snakesim_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GLFW_INCLUDE_NONE)
 set_source_files_properties(${SNAKESIM_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERTIES
   COMPILE_OPTIONS "-include;imgui_impl_opengl3_loader.h")
@@ -31,3 +31,10 @@ add_library(snakesim_ui STATIC ${SNAKESIM_UI_SOURCES})
 target_link_libraries(snakesim_ui PUBLIC snakesim_sim snakesim_io PkgConfig::IMGUI
                                          snakesim_imgui_backends)
 target_compile_options(snakesim_ui PRIVATE ${SNAKESIM_WARNINGS})
+
+# Headless rendering (OSMesa): the same frame function into an offscreen context, for `snakesim render`
+# and the screenshot tests. A library of its own so that the tests link it; the window stays in app/.
+file(GLOB SNAKESIM_HEADLESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/headless/*.cpp)
+add_library(snakesim_headless STATIC ${SNAKESIM_HEADLESS_SOURCES})
+target_link_libraries(snakesim_headless PUBLIC snakesim_ui PkgConfig::OSMESA)
+target_compile_options(snakesim_headless PRIVATE ${SNAKESIM_WARNINGS})

@@ -105,7 +105,7 @@ void UpdateView(UiState& ui, const Session& s) {
     // At least a square of the robot's length, so that it fits whatever shape it takes next.
     const double L = s.scenario().robot.total_length();
     const Eigen::Vector2d c = 0.5 * (blo + bhi);
-    const Eigen::Vector2d half = (0.5 * (bhi - blo)).cwiseMax(Eigen::Vector2d(0.55 * L, 0.45 * L));
+    const Eigen::Vector2d half = (0.5 * (bhi - blo)).cwiseMax(Eigen::Vector2d(0.5 * L, 0.5 * L));
     ui.view.fit(c - half, c + half, lo, hi, 30. * ui.content_scale);
     ui.fit_requested = false;
   } else if (ui.view_options.follow_head && ui.drag != DragKind::kPan) {

@@ -8,6 +8,17 @@
 
 namespace snakesim::ui {
 
+namespace {
+// A section header; UiState::open_sections (the renderer's --open) opens exactly the listed ones.
+bool Section(const UiState& ui, const char* label, const char* key, bool default_open) {
+  if (!ui.open_sections.empty())
+    ImGui::SetNextItemOpen(
+        std::find(ui.open_sections.begin(), ui.open_sections.end(), key) != ui.open_sections.end(),
+        ImGuiCond_Always);
+  return ImGui::CollapsingHeader(label, default_open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+}
+}  // namespace
+
 void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
   if (!ui.show_controls) {
     ui.controls_rect = {};
@@ -27,12 +38,13 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
                       s.controller_name().c_str(), s.estimator_name().c_str());
   ImGui::Spacing();
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.f);  // room for the labels on the right
-  if (ImGui::CollapsingHeader("Steering", ImGuiTreeNodeFlags_DefaultOpen)) SteeringSection(ui, s, q);
-  if (ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) JointsSection(ui, s, q);
-  if (ImGui::CollapsingHeader("Gains")) GainsSection(ui, s, q);
-  if (ImGui::CollapsingHeader("Scenario, plant, friction")) ScenarioSection(ui, s, q);
-  if (ImGui::CollapsingHeader("View")) ViewSection(ui, s);
-  if (ImGui::CollapsingHeader("Export")) ExportSection(ui, s, q);
+  if (Section(ui, "Steering", "steering", true)) SteeringSection(ui, s, q);
+  if (Section(ui, "Joints", "joints", true)) JointsSection(ui, s, q);
+  if (Section(ui, "Gains", "gains", false)) GainsSection(ui, s, q);
+  if (Section(ui, "Scenario, plant, friction", "scenario", false)) ScenarioSection(ui, s, q);
+  if (Section(ui, "View", "view", false)) ViewSection(ui, s);
+  if (Section(ui, "Export", "export", false)) ExportSection(ui, s, q);
+  ui.open_sections.clear();
   ImGui::PopItemWidth();
   ImGui::End();
 }

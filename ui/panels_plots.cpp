@@ -69,6 +69,10 @@ void Row(const UiState& ui, const Session& s, float height,
   (void)ui;
 }
 
+ImGuiTabItemFlags Selected(const UiState& ui, const char* key) {
+  return ui.select_plot_tab == key ? ImGuiTabItemFlags_SetSelected : 0;
+}
+
 }  // namespace
 
 void DrawPlots(UiState& ui, const Session& s) {
@@ -95,7 +99,7 @@ void DrawPlots(UiState& ui, const Session& s) {
       ImGui::SliderScalar("window", ImGuiDataType_Double, &ui.plot_window, &lo, &hi, "%.0f s",
                           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     };
-    if (ImGui::BeginTabItem("tracking")) {
+    if (ImGui::BeginTabItem("tracking", nullptr, Selected(ui, "tracking"))) {
       window_slider();
       Row(ui, s, height(),
           {{TimeAxes(ui, s, "x_h", "[m]"),
@@ -106,7 +110,7 @@ void DrawPlots(UiState& ui, const Session& s) {
             {Series(h, h.thetar, "θ_h^r", kRefColor, true), Series(h, h.theta_h, "θ_h", SeriesColor(0))}}});
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("errors")) {
+    if (ImGui::BeginTabItem("errors", nullptr, Selected(ui, "errors"))) {
       window_slider();
       Row(ui, s, height(),
           {{TimeAxes(ui, s, "position error", "‖p^r − p_h‖ [m]"), {Series(h, h.e_pos, "", SeriesColor(2))}},
@@ -114,7 +118,7 @@ void DrawPlots(UiState& ui, const Session& s) {
             {Series(h, h.e_theta, "", SeriesColor(4))}}});
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("cost, torque")) {
+    if (ImGui::BeginTabItem("cost, torque", nullptr, Selected(ui, "cost"))) {
       window_slider();
       const int joints = static_cast<int>(h.tau.size());
       ImGui::SameLine();
@@ -147,6 +151,7 @@ void DrawPlots(UiState& ui, const Session& s) {
     }
     ImGui::EndTabBar();
   }
+  ui.select_plot_tab.clear();
   ImGui::End();
 }
 

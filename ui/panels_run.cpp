@@ -64,6 +64,10 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
 }
 
 void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
+  if (!ui.show_toolbar) {
+    ui.toolbar_rect = {};
+    return;
+  }
   const ImGuiIO& io = ImGui::GetIO();
   const float right = ui.show_controls && ui.controls_rect.w > 0 ? ui.controls_rect.x : io.DisplaySize.x;
   ImGui::SetNextWindowPos(ImVec2(0, 0));

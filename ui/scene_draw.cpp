@@ -96,7 +96,7 @@ void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, c
   for (std::size_t i = g.links.size(); i-- > 0;) {
     const LinkSegment& L = g.links[i];
     if (ghost)
-      AddCapsule(dl, ToIm(v.to_screen(L.tail)), ToIm(v.to_screen(L.head)), r, IM_COL32(255, 255, 255, 25),
+      AddCapsule(dl, ToIm(v.to_screen(L.tail)), ToIm(v.to_screen(L.head)), r, IM_COL32(255, 255, 255, 40),
                  col::kGhost, 1.5f);
     else
       AddCapsule(dl, ToIm(v.to_screen(L.tail)), ToIm(v.to_screen(L.head)), r,
@@ -170,11 +170,12 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   const RobotParams& robot = s.scenario().robot;
   const State& x = s.sim().true_state();
   const TraceRow& row = s.sim().last_row();
+  const SnakeGeometry g = SnakeGeometryOf(robot, x);
+  DrawSnake(dl, v, g, ui, s, false);
+  // The estimate over the truth, translucent: where they differ the ghost stands out.
   if (o.show_ghost && row.estimate.q.size() == x.q.size() &&
       s.sim().scenario().estimator != EstimatorKind::kTruth)
     DrawSnake(dl, v, SnakeGeometryOf(robot, row.estimate), ui, s, true);
-  const SnakeGeometry g = SnakeGeometryOf(robot, x);
-  DrawSnake(dl, v, g, ui, s, false);
   if (o.show_friction) {
     const auto fr = LinkFriction<double>(robot, s.scenario().plant_friction, x.q, x.qd);
     for (std::size_t i = 0; i < g.links.size(); ++i) {

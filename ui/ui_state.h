@@ -59,7 +59,10 @@ struct UiState {
   bool fit_requested = true;  // fit the robot on the first frame
 
   // Panels
+  bool show_toolbar = true;
   bool show_help = false;
+  std::vector<std::string> open_sections;  // if set: open exactly these control sections next frame
+  std::string select_plot_tab;             // if set: select this plots tab next frame
   bool show_controls = true;
   bool show_plots = true;
   ScreenRect controls_rect, plots_rect, toolbar_rect;  // last frame's, to keep the view clear of panels

@@ -2,3 +2,11 @@
 // or OSMesa's proc-address function after a context is made current (ui/gl.h).
 #define IMGL3W_IMPL
 #include "imgui_impl_opengl3_loader.h"
+
+#include "ui/gl_loader.h"
+
+namespace snakesim::ui {
+
+bool LoadGl(GlGetProcAddress get) { return imgl3wInit2(reinterpret_cast<GL3WGetProcAddressProc>(get)) == 0; }
+
+}  // namespace snakesim::ui
