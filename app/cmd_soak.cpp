@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -162,11 +162,9 @@ int DoSoak(const SoakArgs& a) {
   Simulation sim(s);
   Events events(sim, a.seed);
   std::mt19937_64 timing(a.seed ^ 0x5eedULL);
-  std::cout << fmt::format(
-      "snakesim soak: {} h simulated of {} (n = {}, box2d, cost_descent, {} estimator), an event every ~{} "
-      "s, "
-      "seed {}\n",
-      a.sim_hours, s.name, s.robot.n, sim.estimator().name(), a.event_period, a.seed);
+  std::cout << fmt::format("snakesim soak: {} h simulated of {} (n = {}, box2d, cost_descent, {} estimator)",
+                           a.sim_hours, s.name, s.robot.n, sim.estimator().name())
+            << fmt::format(", an event every ~{} s, seed {}\n", a.event_period, a.seed);
   const auto wall0 = std::chrono::steady_clock::now();
   const auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -253,5 +253,20 @@ TEST(Extremes, SnakesimRunExitCodes) {
   EXPECT_EQ(rc("run " + dir + "/bad.json"), 2);
 }
 
+// `snakesim soak`, briefly: events every simulated second, all kinds, and a clean pass.
+TEST(Extremes, SoakSmoke) {
+  const std::string exe = std::string(SNAKESIM_BINARY_DIR) + "/app/snakesim";
+  if (!std::filesystem::exists(exe)) GTEST_SKIP() << exe << " not built";
+  const std::string log = TempDir("soak") + ".log";
+  const int st = std::system((exe + " soak --sim-hours 0.005 --event-period 1 > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream out;
+  out << in.rdbuf();
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << out.str();
+  EXPECT_NE(out.str().find("soak passed"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("non-finite values: 0"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("events: 0 joint failures"), std::string::npos) << out.str();
+}
+
 }  // namespace
 }  // namespace snakesim
