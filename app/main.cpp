@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   actions.push_back(snakesim::app::AddSoakCommand(app));
   actions.push_back(snakesim::app::AddGuiCommand(app));
   actions.push_back(snakesim::app::AddRenderCommand(app));
+  actions.push_back(snakesim::app::AddScriptCommand(app));
+  actions.push_back(snakesim::app::AddPlotCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <ctime>
 #include <iostream>
+#include <limits>
+#include <memory>
 
 #include "app/user_config.h"
 #include "app/window_input.h"
@@ -16,10 +18,12 @@
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "ui/frame.h"
+#include "ui/headless/script_run.h"
 #include "ui/keys.h"
 #include "ui/loop.h"
 #include "ui/registry.h"
 #include "ui/screenshot.h"
+#include "ui/script.h"
 #include "ui/state_dump.h"
 #include "ui/style.h"
 #include "ui/viewport.h"
@@ -80,6 +84,8 @@ void WriteDump(const std::string& path, const ui::UiState& ui, const ui::Session
 
 int RunWindow(const GuiOptions& opt, std::string* why) {
   // Load first: a bad scenario is an input error whether or not there is a display.
+  std::unique_ptr<ui::ScriptPlayer> player;
+  if (!opt.script.empty()) player = std::make_unique<ui::ScriptPlayer>(ui::LoadScript(opt.script));
   const Scenario scenario = LoadScenario(ResolveScenarioPath(opt.scenario));
   GlfwError err;
   g_error_sink = &err;
@@ -137,14 +143,21 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   const auto start = Clock::now();
   auto last = start, last_dump = start;
   double last_cpu = ProcessCpuSeconds();
+  double script_t = 0.;
   while (!glfwWindowShouldClose(window) && !ui.quit_requested) {
     keys.before_events(window);
     glfwPollEvents();
     const auto now = Clock::now();
-    const double dt = std::chrono::duration<double>(now - last).count();
+    // A script runs on its own clock: the same frames, inputs and steps however fast the display is.
+    const double dt = player ? ui::ScriptPlayer::kFrame : std::chrono::duration<double>(now - last).count();
     last = now;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    if (player) {
+      if (player->done(script_t)) break;
+      player->before_frame(script_t, io, ui, session, queue);
+      script_t += ui::ScriptPlayer::kFrame;
+    }
     ImGui::NewFrame();
     ui::DrawFrame(ui, session, queue, {dt, pad.read()});
     ImGui::Render();
@@ -157,6 +170,11 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     const double ui_s = std::chrono::duration<double>(Clock::now() - now).count();
     ui.run.ui_ms += 0.05 * (1e3 * ui_s - ui.run.ui_ms);
+    for (const std::string& shot : player ? player->take_screenshots() : std::vector<std::string>{}) {
+      const std::string path = ui::ResolveOutput(opt.out_dir, shot);
+      const std::string e = ui::WritePng(path, ui::ReadFramebuffer(fw, fh), fw, fh);
+      std::cout << (e.empty() ? "wrote " + path : "snakesim: screenshot failed: " + e) << "\n";
+    }
     if (ui.screenshot_requested) {
       ui.screenshot_requested = false;
       const std::string path = ui::ScreenshotPath(ui.screenshot_dir);
@@ -167,7 +185,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     glfwSwapBuffers(window);
     ui.run.present_ms +=
         0.05 * (1e3 * std::chrono::duration<double>(Clock::now() - swap0).count() - ui.run.present_ms);
-    ui::AdvanceFrame(ui, session, queue, dt);
+    ui::AdvanceFrame(ui, session, queue, dt, player ? std::numeric_limits<double>::infinity() : -1.);
     const double cpu = ProcessCpuSeconds();
     ui.run.cpu_ms += 0.05 * (1e3 * (cpu - last_cpu) - ui.run.cpu_ms);
     last_cpu = cpu;
@@ -179,6 +197,11 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
       break;
   }
   if (!opt.dump_state.empty()) WriteDump(opt.dump_state, ui, session);
+  if (player && !opt.out_dir.empty()) {
+    std::string tp, mp;
+    const std::string e = session.export_to(opt.out_dir, &tp, &mp);
+    std::cout << (e.empty() ? "wrote " + tp + " and " + mp : "snakesim: export failed: " + e) << "\n";
+  }
   int ww = 0, wh = 0;
   glfwGetWindowSize(window, &ww, &wh);
   SaveWindowSize(cfg, ww, wh);

@@ -11,6 +11,8 @@ struct GuiOptions {
   double quit_after = 0.;     // quit after this many wall seconds (0 = never)
   int width = 0, height = 0;  // window size (0 = the saved one, else 1280×800)
   bool paused = false;        // start paused
+  std::string script;         // replay this script (ui/script.h) at a fixed 1/60 s per frame, then quit
+  std::string out_dir;        // the script's screenshots are relative to it; trace + metrics at the end
 };
 
 constexpr int kNoDisplay = -100;  // RunWindow could not open a window: no display, or no OpenGL 3.3

@@ -12,3 +12,7 @@ target_link_libraries(snakesim_tests PRIVATE snakesim_headless)
 add_test(NAME e2e_gui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_gui.sh $<TARGET_FILE:snakesim>
                               ${CMAKE_CURRENT_BINARY_DIR}/e2e_gui)
 set_tests_properties(e2e_gui PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+# The same script in the window and headless gives the same picture (tests/e2e_script_window.sh).
+add_test(NAME e2e_script_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_script_window.sh $<TARGET_FILE:snakesim>
+                                        ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_script_window)
+set_tests_properties(e2e_script_window PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)

@@ -107,8 +107,12 @@ void UpdateView(UiState& ui, const Session& s) {
     const Eigen::Vector2d c = 0.5 * (blo + bhi);
     const Eigen::Vector2d half = (0.5 * (bhi - blo)).cwiseMax(Eigen::Vector2d(0.5 * L, 0.5 * L));
     ui.view.fit(c - half, c + half, lo, hi, 30. * ui.content_scale);
-    ui.fit_requested = false;
-  } else if (ui.view_options.follow_head && ui.drag != DragKind::kPan) {
+    // The first frame has no panel rectangles yet: fit again once they are known.
+    const bool panels_known =
+        (!ui.show_controls || ui.controls_rect.w > 0) && (!ui.show_plots || ui.plots_rect.h > 0);
+    ui.fit_requested = !panels_known;
+  }
+  if (ui.view_options.follow_head && ui.drag != DragKind::kPan) {
     // Keep the robot's centre of mass (the mean of the link centres) in the middle of the free area.
     Eigen::Vector2d com = Eigen::Vector2d::Zero();
     for (const LinkSegment& l : g.links) com += 0.5 * (l.tail + l.head);

@@ -2,6 +2,8 @@
 // Key codes as ImGui 1.86 sees them: the GLFW backend stores GLFW key codes in io.KeysDown[], so the UI
 // uses GLFW's numbering (the app checks that these match GLFW's constants at compile time, and the
 // headless renderer sets io.KeysDown[] with the same codes). The help overlay lists kBindings.
+#include <string>
+
 namespace snakesim::ui::key {
 
 constexpr int kSpace = 32, kPeriod = 46;
@@ -11,6 +13,7 @@ constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kN = 78, kO = 79, kP 
 constexpr int kLeftBracket = 91, kRightBracket = 93;
 constexpr int kEscape = 256, kTab = 258, kRight = 262, kLeft = 263, kDown = 264, kUp = 265, kHome = 268;
 constexpr int kF1 = 290, kF12 = 301;
+constexpr int kLeftControl = 341;
 
 struct Binding {
   const char* keys;
@@ -42,5 +45,13 @@ inline constexpr Binding kBindings[] = {
     {"Ctrl+Q", "quit"},
     {"gamepad", "left stick: speed and turn; right stick x: turn; Start: play / pause"},
 };
+
+}  // namespace snakesim::ui::key
+
+namespace snakesim::ui::key {
+
+// A key by name, as scripts spell it: a … z, 0 … 9, space, period, up, down, left, right, home, tab,
+// escape, f1, f12, [ and ]. −1 if unknown.
+int FromName(const std::string& name);
 
 }  // namespace snakesim::ui::key

@@ -12,7 +12,7 @@ void UiState::log(const std::string& text) {
   while (messages.size() > 50) messages.pop_front();
 }
 
-void AdvanceFrame(UiState& ui, Session& session, RequestQueue& queue, double real_dt) {
+void AdvanceFrame(UiState& ui, Session& session, RequestQueue& queue, double real_dt, double budget_s) {
   const bool was_diverged = session.sim().diverged();
   for (const std::string& m : ApplyRequests(session, queue)) ui.log(m);
   if (was_diverged && !session.sim().diverged()) ui.run.diverged_noted = false;  // reset or rebuilt
@@ -41,7 +41,7 @@ void AdvanceFrame(UiState& ui, Session& session, RequestQueue& queue, double rea
     return;
   }
   // Stepping may use half the frame, within [4, 25] ms: the frame rate stays usable at high speeds.
-  const double budget = std::clamp(0.5 * real_dt, 0.004, 0.025);
+  const double budget = budget_s >= 0. ? budget_s : std::clamp(0.5 * real_dt, 0.004, 0.025);
   const auto t0 = std::chrono::steady_clock::now();
   const AdvanceResult res = session.advance(real_dt * r.speed, budget);
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -9,6 +9,8 @@
 namespace snakesim::ui {
 
 // real_dt: wall time since the last frame [s] (capped, so that a stalled window does not jump ahead).
-void AdvanceFrame(UiState& ui, Session& session, RequestQueue& queue, double real_dt);
+// budget_s: wall time the stepping may take; < 0 picks half the frame within [4, 25] ms, and infinity
+// makes the run deterministic (scripted sessions: every frame advances exactly real_dt × speed).
+void AdvanceFrame(UiState& ui, Session& session, RequestQueue& queue, double real_dt, double budget_s = -1.);
 
 }  // namespace snakesim::ui

@@ -42,12 +42,17 @@ struct Mapper {
   }
 };
 
-void Flush(ImDrawList* dl, std::vector<ImVec2>& pts, const PlotSeries& s) {
+// reduced: the min/max pairs reverse direction at every column, where a polyline's mitred joins break up;
+// separate segments draw them cleanly.
+void Flush(ImDrawList* dl, std::vector<ImVec2>& pts, const PlotSeries& s, bool reduced = false) {
   if (pts.size() >= 2) {
-    if (s.dashed)
+    if (s.dashed) {
       AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), s.color, s.thickness, 6.f, 4.f);
-    else
+    } else if (reduced) {
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) dl->AddLine(pts[i], pts[i + 1], s.color, s.thickness);
+    } else {
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), s.color, 0, s.thickness);
+    }
   }
   pts.clear();
 }
@@ -82,7 +87,7 @@ void DrawSeries(ImDrawList* dl, const PlotSeries& s, const Mapper& m, bool sorte
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
       emit();
       imin = imax = -1;
-      Flush(dl, pts, s);
+      Flush(dl, pts, s, true);
       continue;
     }
     const int c = static_cast<int>(m(s.x[i], 0.).x);
@@ -96,7 +101,7 @@ void DrawSeries(ImDrawList* dl, const PlotSeries& s, const Mapper& m, bool sorte
     }
   }
   emit();
-  Flush(dl, pts, s);
+  Flush(dl, pts, s, true);
 }
 
 void DataRange(const std::vector<PlotSeries>& series, bool sorted, double x0, double x1, bool use_x,
@@ -119,8 +124,12 @@ void DataRange(const std::vector<PlotSeries>& series, bool sorted, double x0, do
 std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
   std::vector<double> t;
   if (!(hi > lo) || max_ticks < 1) return t;
-  const double step = NiceStep((hi - lo) / max_ticks);
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) t.push_back(v);
+  // At least two ticks, so that an axis always shows its scale: a finer step if the first gives fewer.
+  for (int n = max_ticks; n <= 8 * max_ticks && t.size() < 2; n *= 2) {
+    t.clear();
+    const double step = NiceStep((hi - lo) / n);
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) t.push_back(v);
+  }
   return t;
 }
 
@@ -203,7 +212,7 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
   dl->AddRect(a, b, o.frame);
   float hx = p0.x + pad;
   if (!o.title.empty()) {
-    dl->AddText(font, fs, ImVec2(hx, p0.y + pad), IM_COL32(235, 238, 245, 255), o.title.c_str());
+    dl->AddText(font, fs, ImVec2(hx, p0.y + pad), o.title_color, o.title.c_str());
     hx += font->CalcTextSizeA(fs, 1e9f, 0.f, o.title.c_str()).x + 2 * pad;
   }
   if (!o.y_label.empty()) dl->AddText(font, fs, ImVec2(hx, p0.y + pad), o.text, o.y_label.c_str());
@@ -218,7 +227,7 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
     if (rows > 0) {
       const float sample = 1.6f * fs, rh = fs + 2.f;
       const ImVec2 l0(b.x - w - sample - 4 * pad, a.y + pad), l1(b.x - pad, a.y + 2 * pad + rows * rh);
-      dl->AddRectFilled(l0, l1, IM_COL32(16, 18, 22, 200), 3.f);
+      dl->AddRectFilled(l0, l1, o.legend_background, 3.f);
       float y = l0.y + pad;
       for (const PlotSeries& s : series) {
         if (s.label.empty()) continue;

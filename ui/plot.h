@@ -35,6 +35,16 @@ struct PlotOptions {
   ImU32 frame = IM_COL32(70, 75, 85, 255);
   ImU32 grid = IM_COL32(48, 52, 60, 255);
   ImU32 text = IM_COL32(200, 205, 215, 255);
+  ImU32 title_color = IM_COL32(235, 238, 245, 255);
+  ImU32 legend_background = IM_COL32(16, 18, 22, 200);
+
+  // Dark text on white, for report figures.
+  void light() {
+    background = IM_COL32(255, 255, 255, 255), frame = IM_COL32(120, 120, 120, 255);
+    grid = IM_COL32(225, 225, 225, 255), text = IM_COL32(40, 40, 40, 255),
+    title_color = IM_COL32(0, 0, 0, 255);
+    legend_background = IM_COL32(255, 255, 255, 220);
+  }
 };
 
 // Draws the plot in the screen rectangle [p0, p1].

@@ -1,9 +1,9 @@
 // The imgl3w OpenGL loader's implementation, compiled once. imgl3wInit2(proc) fills its table from GLFW's
 // or OSMesa's proc-address function after a context is made current (ui/gl.h).
 #define IMGL3W_IMPL
-#include "imgui_impl_opengl3_loader.h"
-
 #include "ui/gl_loader.h"
+
+#include "imgui_impl_opengl3_loader.h"
 
 namespace snakesim::ui {
 

@@ -41,7 +41,8 @@ ImGuiIO& HeadlessRenderer::io() {
   return ImGui::GetIO();
 }
 
-void HeadlessRenderer::frame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput& in) {
+void HeadlessRenderer::frame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput& in,
+                             bool rasterize) {
   if (!ok()) return;
   gl_->make_current();
   ImGui::SetCurrentContext(imgui_);
@@ -53,8 +54,27 @@ void HeadlessRenderer::frame(UiState& ui, const Session& s, RequestQueue& q, con
   ImGui::NewFrame();
   DrawFrame(ui, s, q, in);
   ImGui::Render();
+  if (!rasterize) return;
   glViewport(0, 0, width_, height_);
   const ImVec4 bg = ImGui::ColorConvertU32ToFloat4(kGroundColor);
+  glClearColor(bg.x, bg.y, bg.z, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void HeadlessRenderer::draw(const std::function<void(ImDrawList*)>& fn, ImU32 clear) {
+  if (!ok()) return;
+  gl_->make_current();
+  ImGui::SetCurrentContext(imgui_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
+  io.DeltaTime = 1.f / 60.f;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  fn(ImGui::GetBackgroundDrawList());
+  ImGui::Render();
+  glViewport(0, 0, width_, height_);
+  const ImVec4 bg = ImGui::ColorConvertU32ToFloat4(clear);
   glClearColor(bg.x, bg.y, bg.z, 1.f);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

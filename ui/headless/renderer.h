@@ -4,6 +4,7 @@
 // io().MouseDown[], io().KeysDown[] with ui/keys.h codes), set before each frame.
 #include <imgui.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,8 +28,11 @@ class HeadlessRenderer {
   float scale() const { return scale_; }
 
   // Draws and renders one frame of the UI (DrawFrame between NewFrame and Render). Requests are posted to
-  // q, as in the window: the caller applies them (ui::AdvanceFrame).
-  void frame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput& in);
+  // q, as in the window: the caller applies them (ui::AdvanceFrame). rasterize = false builds the frame
+  // (input, layout, requests) without drawing pixels: scripts only pay llvmpipe for their screenshots.
+  void frame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput& in, bool rasterize = true);
+  // A frame of custom drawing (figures): fn draws on the full-image background draw list.
+  void draw(const std::function<void(ImDrawList*)>& fn, ImU32 clear = IM_COL32(255, 255, 255, 255));
   // The last frame, RGBA, top row first.
   std::vector<unsigned char> pixels();
   ImGuiIO& io();
