@@ -51,7 +51,11 @@ void GainsSection(UiState&, const Session& s, RequestQueue& q) {
   ch |= DragD("v [rad/s]", &g.serpenoid.v, 0.01f, 0., 20.);
   ch |= DragD("T", &g.serpenoid.T, 0.01f, 0., 10.);
   ch |= DragD("control period [s]", &g.period, 0.0005f, 0., 1., "%.4f");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: every plant step (%.4g s)", s.scenario().plant.dt);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the controller's period (0: every plant step, %.4g s); the run steps at the scenario's "
+        "control period (Scenario section, %.4g s)",
+        s.scenario().plant.dt, s.scenario().control_dt());
   bool limited = std::isfinite(g.torque_limit);
   if (ImGui::Checkbox("torque limit", &limited)) {
     g.torque_limit = limited ? 2. : std::numeric_limits<double>::infinity();

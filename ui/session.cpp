@@ -23,6 +23,7 @@ Session::~Session() {
 }
 
 void Session::rebuild(const Scenario& s) {
+  if (sim_ && s.name != scenario_.name) live_gains_.reset();  // another scenario brings its own gains
   scenario_ = s;
   sources_[0].scenario = s;
   sim_ = std::make_unique<Simulation>(scenario_);

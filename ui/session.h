@@ -57,7 +57,8 @@ class Session {
   std::string estimator_name() const { return sim_->estimator().name(); }
   Simulation& sim() { return *sim_; }
 
-  // A new Simulation from s: t = 0, logs restart. Keeps the reference mode, live gains and the schedule.
+  // A new Simulation from s: t = 0, logs restart. Keeps the reference mode, the schedule and the live gains
+  // (those only while the scenario keeps its name: another scenario brings its own).
   void rebuild(const Scenario& s);
   void reset() { rebuild(scenario_); }
 
