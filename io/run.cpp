@@ -53,7 +53,7 @@ std::string MetricsJson(const Metrics& m, const Scenario& s) {
   j["source"] = s.source;
   j["plant"] = ToString(s.plant.type);
   j["n"] = s.robot.n;
-  j["estimator"] = s.estimator == EstimatorKind::kEkf ? "ekf" : "truth";
+  j["estimator"] = ToString(s.estimator);
   j["seed"] = s.seed;
   for (const auto& [k, v] : m.values) {
     if (std::isfinite(v))
@@ -78,9 +78,9 @@ std::string SummaryLine(const Metrics& m, const Scenario& s, double wall) {
       "; max err x {:.3f} m, y {:.3f} m, theta {:.3f} rad (t = {:.3g} s), mean err theta {:.4f} rad",
       m.get("max_err_x"), m.get("max_err_y"), m.get("max_err_theta"), m.get("t_max_err_theta"),
       m.get("mean_err_theta"));
-  if (s.estimator == EstimatorKind::kEkf)
-    line += fmt::format("; EKF rms est err pos {:.4f} m, phi {:.4f} rad", m.get("rms_est_err_pos"),
-                        m.get("rms_est_err_phi"));
+  if (s.estimator != EstimatorKind::kTruth)
+    line += fmt::format("; {} rms est err pos {:.4f} m, phi {:.4f} rad", ToString(s.estimator),
+                        m.get("rms_est_err_pos"), m.get("rms_est_err_phi"));
   if (!m.failed_joints.empty()) {
     line += "; failed joints";
     for (int j : m.failed_joints) line += fmt::format(" {}", j);

@@ -225,11 +225,19 @@ void ReadFailures(JsonReader& top, Scenario& s) {
   }
 }
 
-// estimator: {"type": "truth" | "ekf", and with "ekf" the fields of EkfOptions (sim/ekf.h)}.
+// estimator: {"type": "truth" | "ekf" | "pseudo_diff", with "ekf" the fields of EkfOptions (sim/ekf.h), with
+// "pseudo_diff" cutoff_hz (sim/pseudo_diff_estimator.h)}.
 void ReadEstimator(JsonReader& r, Scenario& s) {
-  const std::string type = r.choice("type", "truth", {"truth", "ekf"});
-  s.estimator = type == "ekf" ? EstimatorKind::kEkf : EstimatorKind::kTruth;
-  if (s.estimator == EstimatorKind::kTruth) {
+  const std::string type = r.choice("type", "truth", {"truth", "ekf", "pseudo_diff"});
+  s.estimator = type == "ekf"           ? EstimatorKind::kEkf
+                : type == "pseudo_diff" ? EstimatorKind::kPseudoDiff
+                                        : EstimatorKind::kTruth;
+  if (s.estimator != EstimatorKind::kPseudoDiff && r.has("cutoff_hz"))
+    r.fail("cutoff_hz", "is only read with estimator.type 'pseudo_diff'");
+  if (s.estimator == EstimatorKind::kPseudoDiff) {
+    s.pseudo_diff.cutoff_hz = r.number("cutoff_hz", s.pseudo_diff.cutoff_hz, 1e-3, 1e6);
+  }
+  if (s.estimator != EstimatorKind::kEkf) {
     for (const char* key : {"sigma_tau", "sigma_meas", "initial_std_pos", "initial_std_angle",
                             "initial_std_vel", "initial_std_rate", "process_noise_pos", "process_noise_angle",
                             "process_noise_vel", "process_noise_rate", "max_substep", "transition",

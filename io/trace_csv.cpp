@@ -20,6 +20,9 @@ std::vector<std::string> TraceColumns(int n) {
   for (int i = 1; i < n; ++i) c.push_back(fmt::format("phihat_{}", i));
   for (const char* s : {"dxhat_h", "dyhat_h", "dthetahat_1"}) c.push_back(s);
   for (int i = 1; i < n; ++i) c.push_back(fmt::format("dphihat_{}", i));
+  // The torque the controller commanded (eq. 7, after the torque limit, 0 on a failed joint), before the
+  // torque noise and, with servo actuation, before the motors (paper Fig. 14 compares it with tau_i).
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("tau_cmd_{}", i));
   return c;
 }
 
@@ -43,6 +46,7 @@ std::string TraceLine(const TraceRow& r) {
     fmt::format_to(std::back_inserter(b), "{},", r.failed[i] ? 1 : 0);
   for (Eigen::Index i = 0; i < r.x.q.size(); ++i) put(i < r.estimate.q.size() ? r.estimate.q(i) : NAN);
   for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) put(i < r.estimate.qd.size() ? r.estimate.qd(i) : NAN);
+  for (Eigen::Index i = 0; i < r.tau.size(); ++i) put(i < r.tau_cmd.size() ? r.tau_cmd(i) : NAN);
   b.resize(b.size() - 1);
   b.push_back('\n');
   return fmt::to_string(b);

@@ -1,7 +1,9 @@
 #pragma once
 // trace.csv: a header, then one row per control step (README "Trace columns"). Columns, in order:
 //   t, x_h, y_h, theta_1, phi_1..phi_{n-1}, dx_h, dy_h, dtheta_1, dphi_1..dphi_{n-1}, tau_1..tau_{n-1},
-//   xr_h, yr_h, thetar_h, V, tau_norm, failed_1..failed_{n-1}
+//   xr_h, yr_h, thetar_h, V, tau_norm, failed_1..failed_{n-1},
+//   xhat_h, yhat_h, thetahat_1, phihat_1..phihat_{n-1}, dxhat_h, dyhat_h, dthetahat_1,
+//   dphihat_1..dphihat_{n-1}, tau_cmd_1..tau_cmd_{n-1}
 // tau is the torque actually applied to the plant during the control step that starts at t. Values are
 // printed as the shortest decimal that reads back to the same double (full precision).
 #include <string>

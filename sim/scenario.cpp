@@ -6,6 +6,18 @@
 
 namespace snakesim {
 
+const char* ToString(EstimatorKind k) {
+  switch (k) {
+    case EstimatorKind::kEkf:
+      return "ekf";
+    case EstimatorKind::kPseudoDiff:
+      return "pseudo_diff";
+    case EstimatorKind::kTruth:
+      break;
+  }
+  return "truth";
+}
+
 State InitialStateOf(const Scenario& s) {
   const int n = s.robot.n;
   State x(n);
@@ -107,6 +119,9 @@ std::string ValidateScenario(const Scenario& s) {
                                  {"process_noise_rate", k.process_noise_rate}})
       if (e.str().empty() && !(v >= 0. && std::isfinite(v)))
         e << "estimator." << key << " = " << v << ": must be >= 0";
+  } else if (s.estimator == EstimatorKind::kPseudoDiff) {
+    const double fc = s.pseudo_diff.cutoff_hz;
+    if (!(fc > 0. && std::isfinite(fc))) e << "estimator.cutoff_hz = " << fc << ": must be > 0";
   }
   return e.str();
 }

@@ -12,6 +12,7 @@
 #include "sim/ekf.h"
 #include "sim/gait_controller.h"
 #include "sim/plant.h"
+#include "sim/pseudo_diff_estimator.h"
 #include "sim/robot.h"
 
 namespace snakesim {
@@ -57,8 +58,10 @@ struct FailureSpec {
   double until = std::numeric_limits<double>::infinity();
 };
 
-// What the controller sees: the true state (kTruth) or the EKF's estimate from noisy q (kEkf, paper Sec. V).
-enum class EstimatorKind { kTruth, kEkf };
+// What the controller sees: the true state (kTruth), the EKF's estimate from noisy q (kEkf, paper Sec. V) or
+// the measured q with a pseudo-differentiated q̇ (kPseudoDiff, paper Sec. VI).
+enum class EstimatorKind { kTruth, kEkf, kPseudoDiff };
+const char* ToString(EstimatorKind k);  // "truth", "ekf", "pseudo_diff" (the scenario file's names)
 
 // Noise of the world and the sensors (paper Sec. V: σ_τ = 1e-3 N m, σ_y = 1e-2 m or rad), independent of the
 // estimator: the plant receives τ + w, w ~ N(0, torque_sigma² I) drawn once per control step and held over
@@ -88,7 +91,8 @@ struct Scenario {
   ReferenceSpec reference;
   std::vector<FailureSpec> failures;
   EstimatorKind estimator = EstimatorKind::kTruth;
-  EkfOptions ekf;  // kEkf; the filter's model uses controller_friction
+  EkfOptions ekf;                 // kEkf; the filter's model uses controller_friction
+  PseudoDiffOptions pseudo_diff;  // kPseudoDiff
   NoiseSpec noise;
   unsigned seed = 1;
   // Figures the paper reports for this case (metric name → value), shown beside the measured ones.

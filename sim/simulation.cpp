@@ -7,6 +7,7 @@
 #include "sim/cost_descent_controller.h"
 #include "sim/ekf.h"
 #include "sim/operator_reference.h"
+#include "sim/pseudo_diff_estimator.h"
 #include "sim/references.h"
 #include "sim/snake_model.h"
 
@@ -51,6 +52,7 @@ std::unique_ptr<Estimator> MakeEstimator(const Scenario& s) {
   // The EKF's model is the controller's: the controller's friction (Table I), not the plant's (Case 3).
   if (s.estimator == EstimatorKind::kEkf)
     return std::make_unique<SnakeEkf>(s.robot, s.controller_friction, s.ekf);
+  if (s.estimator == EstimatorKind::kPseudoDiff) return std::make_unique<PseudoDiffEstimator>(s.pseudo_diff);
   return std::make_unique<TruthEstimator>();
 }
 

@@ -130,9 +130,10 @@ TEST(Estimation, FixedSeedRepeatsTheTraceByteForByteAndAnotherSeedChangesIt) {
 
 TEST(Estimation, TraceHasTheEstimateBesideTheTruth) {
   const std::vector<std::string> cols = TraceColumns(3);
-  const std::vector<std::string> tail(cols.end() - 10, cols.end());
+  const std::vector<std::string> tail(cols.end() - 12, cols.end());
   EXPECT_EQ(tail, (std::vector<std::string>{"xhat_h", "yhat_h", "thetahat_1", "phihat_1", "phihat_2",
-                                            "dxhat_h", "dyhat_h", "dthetahat_1", "dphihat_1", "dphihat_2"}));
+                                            "dxhat_h", "dyhat_h", "dthetahat_1", "dphihat_1", "dphihat_2",
+                                            "tau_cmd_1", "tau_cmd_2"}));
   Scenario s = Paper("case2_right_turn");
   s.duration = 0.5;
   Simulation sim(s);
@@ -146,7 +147,10 @@ TEST(Estimation, TraceHasTheEstimateBesideTheTruth) {
   const auto at = [&](const std::string& name) { return v[std::find(c.begin(), c.end(), name) - c.begin()]; };
   EXPECT_EQ(at("phihat_5"), sim.last_row().estimate.q(7));
   EXPECT_EQ(at("dxhat_h"), sim.last_row().estimate.qd(0));
-  EXPECT_NE(at("xhat_h"), at("x_h"));  // noisy measurements: the estimate is not the truth
+  EXPECT_EQ(at("tau_cmd_3"), sim.last_row().tau_cmd(2));
+  EXPECT_EQ(at("tau_cmd_5"), 0.);           // joint 5 failed: nothing commanded
+  EXPECT_NE(at("tau_cmd_3"), at("tau_3"));  // the plant receives the command plus torque noise
+  EXPECT_NE(at("xhat_h"), at("x_h"));       // noisy measurements: the estimate is not the truth
   EXPECT_NEAR(at("xhat_h"), at("x_h"), 0.02);
   EXPECT_NEAR(at("phihat_5"), at("phi_5"), 0.05);
 }
