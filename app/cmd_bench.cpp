@@ -1,5 +1,5 @@
-// `snakesim bench [--json FILE] [--quick]`: prints every benchmark figure with its target, and writes them
-// as one JSON object keyed by figure.
+// `snakesim bench [--json FILE] [--quick]`: prints every benchmark figure with its target and whether it is
+// met, and writes them as one JSON object keyed by figure (null for a figure that could not be measured).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "bench/frame_bench.h"
 #include "bench/loop_bench.h"
+#include "bench/reproduce_bench.h"
 #include "io/atomic_file.h"
 
 namespace snakesim::app {
@@ -22,29 +24,48 @@ int DoBench(const BenchArgs& a) {
   bench::BenchOptions o;
   if (a.quick) {
     o.repeats = 3;
-    o.batch_seconds = 0.05;
+    o.batch_seconds = 0.03;
     o.sizes = {5, 10, 20};
+    o.rtf_seconds = 2.;
+    o.frames = 3;
+    o.reproduce = false;
   }
-  std::cout << fmt::format("snakesim bench: medians of {} batches of >= {} s, one core\n", o.repeats,
-                           o.batch_seconds);
+  std::cout << fmt::format(
+      "snakesim bench: medians of {} batches of >= {} s of thread CPU time (one core); frames and reproduce "
+      "in wall time; load average {:.2f} at the start\n",
+      o.repeats, o.batch_seconds, bench::LoadAverage());
   std::vector<bench::Figure> figs = bench::LoopFigures(o);
+  for (bench::Figure& f : bench::FrameFigures(o)) figs.push_back(std::move(f));
+  figs.push_back(bench::ReproduceFigure(o));
+
   nlohmann::ordered_json j;
-  int missed = 0;
+  int missed = 0, missing = 0;
+  std::cout << fmt::format("{:<32} {:>12}        {:<12} {}\n", "figure", "measured", "target", "met?");
   for (const bench::Figure& f : figs) {
+    const std::string target =
+        f.target > 0. ? fmt::format("{} {:g}", f.higher_is_better ? ">=" : "<=", f.target) : "";
+    if (!f.missing.empty()) {
+      std::cout << fmt::format("{:<32} {:>12}        {:<12} {}\n", f.key, "missing", target, f.missing);
+      j[f.key] = nullptr;
+      ++missing;
+      continue;
+    }
     std::string verdict;
     if (f.target > 0.) {
       const bool ok = f.higher_is_better ? f.value >= f.target : f.value <= f.target;
-      verdict = fmt::format("  (target {} {}: {})", f.higher_is_better ? ">=" : "<=", f.target, ok ? "met" : "MISSED");
+      verdict = ok ? "met" : "MISSED";
       missed += ok ? 0 : 1;
     }
-    std::cout << fmt::format("{:<32} {:>12.4g} {}{}\n", f.key, f.value, f.unit, verdict);
+    std::cout << fmt::format("{:<32} {:>12.4g} {:<6} {:<12} {}\n", f.key, f.value, f.unit, target, verdict);
     j[f.key] = f.value;
   }
+  std::cout << fmt::format("load average {:.2f} at the end\n", bench::LoadAverage());
   if (!a.json.empty()) {
     WriteFileAtomically(a.json, j.dump(2) + "\n");
     std::cout << "wrote " << a.json << "\n";
   }
-  std::cout << (missed ? fmt::format("{} target(s) missed\n", missed) : std::string("all targets met\n"));
+  std::cout << (missed ? fmt::format("{} target(s) missed", missed) : std::string("all measured targets met"))
+            << (missing ? fmt::format(", {} figure(s) not measured\n", missing) : std::string("\n"));
   return 0;
 }
 }  // namespace
@@ -53,7 +74,7 @@ Action AddBenchCommand(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* c = app.add_subcommand("bench", "Measure per-step costs, real-time factors and frame times");
   c->add_option("--json", args->json, "Also write the figures to this JSON file");
-  c->add_flag("--quick", args->quick, "Fewer sizes and shorter batches (a smoke run)");
+  c->add_flag("--quick", args->quick, "Fewer sizes, shorter batches, no `reproduce` run (a smoke run)");
   return [c, args]() -> int { return c->parsed() ? DoBench(*args) : -1; };
 }
 

@@ -1,7 +1,13 @@
 #pragma once
 // The measurements behind `snakesim bench`: per-step cost of each part of the loop at several n, real-time
 // factors of whole scenarios, and the growth exponent of each cost with n. Each figure is the median over
-// repeats of a timed batch of steps (steady_clock), so one noisy repeat does not move it.
+// repeats of a timed batch of steps, so one noisy repeat does not move it.
+//
+// Clock: the CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID), not the wall clock. The targets are
+// for one core of a 2-core machine that other jobs share; a thread's CPU time is what one core spends on
+// it, whatever else is runnable, while wall time would charge it for the time it waited. Figures that use
+// other threads or processes (llvmpipe's rasteriser, `snakesim reproduce --jobs 2`) are wall time, and
+// the bench prints the load average beside them.
 #include <functional>
 #include <string>
 #include <utility>
@@ -15,17 +21,40 @@ struct Figure {
   std::string unit;
   double target = 0.;  // 0: none
   bool higher_is_better = false;
+  std::string missing;  // non-empty: could not be measured, and why (value meaningless; JSON null)
 };
+
+// A measured figure (no missing reason).
+inline Figure MakeFigure(std::string key, double value, std::string unit, double target = 0.,
+                         bool higher_is_better = false) {
+  Figure f;
+  f.key = std::move(key);
+  f.value = value;
+  f.unit = std::move(unit);
+  f.target = target;
+  f.higher_is_better = higher_is_better;
+  return f;
+}
 
 struct BenchOptions {
   int repeats = 5;             // batches per figure; the median is reported
-  double batch_seconds = 0.2;  // wall time of one batch (at least)
+  double batch_seconds = 0.2;  // CPU time of one batch (at least)
   std::vector<int> sizes = {5, 10, 20, 50, 100};
+  double rtf_seconds = 20.;  // simulated time of each real-time-factor run
+  int frames = 30;           // timed frames per repeat of the frame figures
+  bool reproduce = true;     // time `snakesim reproduce` (minutes)
 };
 
-// Median of `repeats` batches of `step` calls; each batch lasts at least batch_seconds. Returns µs/call.
+// CPU seconds used by the calling thread so far.
+double ThreadSeconds();
+// Wall seconds on a monotonic clock.
+double WallSeconds();
+// Median of `repeats` batches of `step` calls; each batch lasts at least batch_seconds of thread CPU
+// time. Returns µs/call.
 double MedianMicroseconds(const std::function<void()>& step, const BenchOptions& o);
 // Least-squares slope of log(cost) against log(n).
 double GrowthExponent(const std::vector<std::pair<int, double>>& n_cost);
+// The 1-minute load average (/proc/loadavg), or −1.
+double LoadAverage();
 
 }  // namespace snakesim::bench

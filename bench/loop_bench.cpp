@@ -1,21 +1,23 @@
 #include "bench/loop_bench.h"
 
-#include <chrono>
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <map>
 #include <memory>
 
 #include "io/scenario_file.h"
 #include "sim/cost_descent_controller.h"
+#include "sim/ekf.h"
 #include "sim/simulation.h"
 
 namespace snakesim::bench {
 
 namespace {
 
-// A cost-descent scenario of n links on the sine reference (paper eq. 17), started on a serpenoid shape.
-Scenario ScenarioOfSize(int n, PlantType plant) {
+// A cost-descent scenario of n links on the sine reference (paper eq. 17), started on a serpenoid shape;
+// plant and control step 1 ms.
+Scenario ScenarioOfSize(int n, PlantType plant, bool ekf) {
   Scenario s;
   s.name = fmt::format("bench_n{}", n);
   s.robot.n = n;
@@ -24,6 +26,11 @@ Scenario ScenarioOfSize(int n, PlantType plant) {
   s.reference.kind = ReferenceKind::kSine;
   s.initial.theta_1 = M_PI + M_PI / 6.;
   s.initial.shape = InitialShape::kSerpenoid;
+  if (ekf) {  // paper Sec. V
+    s.estimator = EstimatorKind::kEkf;
+    s.noise.torque_sigma = 1e-3;
+    s.noise.measurement_sigma = 1e-2;
+  }
   return s;
 }
 
@@ -35,19 +42,30 @@ std::unique_ptr<Simulation> WarmSimulation(const Scenario& s) {
   return sim;
 }
 
-double RealTimeFactor(const std::string& scenario, double seconds, const BenchOptions& o) {
+// Simulated seconds per CPU second of a whole scenario run (median over repeats).
+double RealTimeFactor(const std::string& scenario, const BenchOptions& o) {
   Scenario s = LoadScenario(ResolveScenarioPath(scenario));
   std::vector<double> rtf;
   for (int r = 0; r < std::max(1, o.repeats / 2); ++r) {
     Simulation sim(s);
-    const long steps = std::lround(seconds / s.control_dt());
-    const auto t0 = std::chrono::steady_clock::now();
+    const long steps = std::lround(o.rtf_seconds / s.control_dt());
+    const double t0 = ThreadSeconds();
     while (sim.steps() < steps && sim.step()) {
     }
-    rtf.push_back(sim.time() / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    rtf.push_back(sim.time() / (ThreadSeconds() - t0));
   }
   std::sort(rtf.begin(), rtf.end());
   return rtf[rtf.size() / 2];
+}
+
+// One closed-loop control step, restarting the run every 20 simulated seconds or when it diverges.
+double LoopMicroseconds(const Scenario& s, const BenchOptions& o) {
+  Simulation sim(s);
+  return MedianMicroseconds(
+      [&] {
+        if (!sim.step() || sim.time() > 20.) sim.reset();
+      },
+      o);
 }
 
 }  // namespace
@@ -55,12 +73,13 @@ double RealTimeFactor(const std::string& scenario, double seconds, const BenchOp
 std::vector<Figure> LoopFigures(const BenchOptions& o) {
   std::vector<Figure> out;
   std::map<std::string, std::vector<std::pair<int, double>>> growth;
-  auto add = [&](const std::string& part, int n, double us) {
-    out.push_back({fmt::format("step_us.{}.n{}", part, n), us, "us"});
+  auto add = [&](const std::string& part, int n, double us, double target = 0.) {
+    out.push_back(MakeFigure(fmt::format("step_us.{}.n{}", part, n), us, "us", target));
     growth[part].push_back({n, us});
   };
   for (int n : o.sizes) {
-    const Scenario sb = ScenarioOfSize(n, PlantType::kBox2d), sm = ScenarioOfSize(n, PlantType::kModel);
+    const Scenario sb = ScenarioOfSize(n, PlantType::kBox2d, false);
+    const Scenario sm = ScenarioOfSize(n, PlantType::kModel, false);
     const std::unique_ptr<Simulation> warm = WarmSimulation(sb);
     const State x = warm->true_state();
     ActuatorCommand cmd;
@@ -69,19 +88,25 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
       auto plant = MakePlant(sb.plant, sb.robot, sb.plant_friction);
       plant->reset(x);
       long k = 0;
-      add("plant_box2d", n, MedianMicroseconds([&] {
-            if (++k % 2000 == 0) plant->reset(x);
-            plant->step(cmd, sb.plant.dt);
-          }, o));
+      add("plant_box2d", n,
+          MedianMicroseconds(
+              [&] {
+                if (++k % 2000 == 0) plant->reset(x);
+                plant->step(cmd, sb.plant.dt);
+              },
+              o));
     }
     {
       auto plant = MakePlant(sm.plant, sm.robot, sm.plant_friction);
       plant->reset(x);
       long k = 0;
-      add("plant_model", n, MedianMicroseconds([&] {
-            if (++k % 2000 == 0) plant->reset(x);
-            plant->step(cmd, sm.plant.dt);
-          }, o));
+      add("plant_model", n,
+          MedianMicroseconds(
+              [&] {
+                if (++k % 2000 == 0) plant->reset(x);
+                plant->step(cmd, sm.plant.dt);
+              },
+              o));
     }
     {
       CostDescentController c(sb.robot, sb.controller_friction, sb.gains);
@@ -91,14 +116,35 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
       add("controller", n, MedianMicroseconds([&] { c.compute(t += 1e-9, x, ref, none); }, o));
     }
     {
-      Simulation sim(sb);
-      add("loop_truth", n, MedianMicroseconds([&] {
-            if (!sim.step() || sim.time() > 20.) sim.reset();
-          }, o));
+      // The filter follows a measurement a little off the state (a fixed draw of the paper's noise), so
+      // that the correction has work to do; restarted every 2 simulated seconds so that it stays near x.
+      SnakeEkf ekf(sb.robot, sb.controller_friction, EkfOptions{});
+      Measurement y;
+      y.q = x.q;
+      for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += 1e-2 * std::sin(1. + 7. * i);
+      y.phi_measured.assign(n - 1, true);
+      ekf.reset(x);
+      const Eigen::VectorXd tau = cmd.tau;
+      long k = 0;
+      double t = 0.;
+      add("ekf", n,
+          MedianMicroseconds(
+              [&] {
+                if (++k % 2000 == 0) {
+                  ekf.reset(x);
+                  t = 0.;
+                }
+                ekf.update(t += 1e-3, tau, y, x);
+              },
+              o));
     }
+    add("loop_truth", n, LoopMicroseconds(sb, o), n == 100 ? 1000. : 0.);
+    add("loop_ekf", n, LoopMicroseconds(ScenarioOfSize(n, PlantType::kBox2d, true), o), n == 20 ? 500. : 0.);
   }
-  for (const auto& [part, pts] : growth) out.push_back({"exponent." + part, GrowthExponent(pts), ""});
-  out.push_back({"rtf_case1_truth", RealTimeFactor("case1_right_turn_truth", 20., o), "x", 150., true});
+  for (const auto& [part, pts] : growth)
+    if (pts.size() >= 2) out.push_back(MakeFigure("exponent." + part, GrowthExponent(pts), ""));
+  out.push_back(MakeFigure("rtf_case1_truth", RealTimeFactor("case1_right_turn_truth", o), "x", 150., true));
+  out.push_back(MakeFigure("rtf_case3_ekf", RealTimeFactor("case3_right_turn", o), "x", 40., true));
   return out;
 }
 

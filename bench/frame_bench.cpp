@@ -1,0 +1,76 @@
+#include "bench/frame_bench.h"
+
+#include <algorithm>
+
+#include "io/scenario_file.h"
+#include "ui/headless/renderer.h"
+#include "ui/registry.h"
+
+namespace snakesim::bench {
+
+namespace {
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+std::vector<Figure> FrameFigures(const BenchOptions& o) {
+  const int width = 1280, height = 800;
+  const Scenario s = LoadScenario(ResolveScenarioPath("default"));
+  ui::Session session(s, ui::RegisteredReferences(s.name));
+  while (session.sim().time() < 10. && session.step()) {
+  }
+  ui::UiState state;
+  state.scenario_names = ListScenarios();
+  state.show_toolbar = state.show_controls = state.show_plots = true;
+  state.show_help = false;  // a modal over the rest; `render --panels all` leaves it closed too
+  const std::vector<std::string> sections = {"steering", "joints", "gains", "scenario", "view", "export"};
+  state.open_sections = sections;
+  state.fit_requested = true;
+
+  ui::HeadlessRenderer r(width, height);
+  if (!r.ok()) {
+    const std::string why = "headless renderer unavailable: " + r.error();
+    std::vector<Figure> out = {MakeFigure("frame_ms_headless", 0., "ms", 25.),
+                               MakeFigure("frame_ms_ui", 0., "ms")};
+    for (Figure& f : out) f.missing = why;
+    return out;
+  }
+  ui::RequestQueue q;
+  ui::FrameInput in;
+  in.dt = 1. / 60.;
+  auto frame = [&](bool rasterize) {
+    state.run.playing = false;  // a still frame: the same layout every time
+    r.frame(state, session, q, in, rasterize);
+    q.items.clear();
+  };
+  for (int k = 0; k < 3; ++k) {  // the first frames size the windows and open the sections
+    frame(true);
+    if (k == 0) {
+      state.open_sections = sections;
+      state.fit_requested = true;
+    }
+  }
+  r.pixels();
+
+  std::vector<double> full, ui_only;
+  const int frames = std::max(1, o.frames);
+  for (int rep = 0; rep < o.repeats; ++rep) {
+    const double w0 = WallSeconds();
+    for (int k = 0; k < frames; ++k) {
+      frame(true);
+      r.pixels();  // waits for llvmpipe to finish the frame
+    }
+    full.push_back(1e3 * (WallSeconds() - w0) / frames);
+    const double c0 = ThreadSeconds();
+    for (int k = 0; k < frames; ++k) frame(false);
+    ui_only.push_back(1e3 * (ThreadSeconds() - c0) / frames);
+  }
+  return {MakeFigure("frame_ms_headless", Median(full), "ms", 25.),
+          MakeFigure("frame_ms_ui", Median(ui_only), "ms")};
+}
+
+}  // namespace snakesim::bench

@@ -1,0 +1,46 @@
+// `snakesim bench --quick`: a smoke run that every figure of issue 7 is produced under its JSON key. No
+// timing is checked here (targets are for the bench, never for a timed unit test).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+TEST(Bench, QuickRunWritesEveryFigure) {
+  const std::string exe = std::string(SNAKESIM_BINARY_DIR) + "/app/snakesim";
+  if (!std::filesystem::exists(exe)) GTEST_SKIP() << exe << " not built";
+  const auto dir = std::filesystem::temp_directory_path() / "snakesim_bench_quick";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string json = (dir / "bench.json").string(), log = (dir / "bench.log").string();
+  const int st = std::system((exe + " bench --quick --json " + json + " > " + log + " 2>&1").c_str());
+  std::stringstream out;
+  out << std::ifstream(log).rdbuf();
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << out.str();
+  nlohmann::json j;
+  std::ifstream(json) >> j;
+  for (const char* part : {"plant_box2d", "plant_model", "controller", "ekf", "loop_truth", "loop_ekf"}) {
+    for (int n : {5, 10, 20}) {
+      const std::string key = "step_us." + std::string(part) + ".n" + std::to_string(n);
+      ASSERT_TRUE(j.contains(key)) << key << "\n" << out.str();
+      EXPECT_TRUE(j[key].is_number() && j[key].get<double>() > 0.) << key;
+    }
+    EXPECT_TRUE(j.contains("exponent." + std::string(part))) << part;
+  }
+  for (const char* key : {"rtf_case1_truth", "rtf_case3_ekf", "frame_ms_headless", "frame_ms_ui"}) {
+    ASSERT_TRUE(j.contains(key)) << key << "\n" << out.str();
+    EXPECT_TRUE(j[key].is_number() && j[key].get<double>() > 0.) << key << "\n" << out.str();
+  }
+  // --quick does not run `snakesim reproduce` (minutes): the key is there, null, and the table says why.
+  ASSERT_TRUE(j.contains("reproduce_s"));
+  EXPECT_TRUE(j["reproduce_s"].is_null());
+  EXPECT_NE(out.str().find("not run (--quick)"), std::string::npos) << out.str();
+}
+
+}  // namespace
