@@ -9,13 +9,14 @@ namespace snakesim {
 
 CostDescentController::CostDescentController(const RobotParams& robot, const FrictionParams& friction,
                                              const ControllerGains& gains)
-    : model_(robot, friction) {
+    // ldlt_ preallocated in place: Eigen's LDLT(size) leaves its ComputationInfo unset, and moving it into
+    // the member reads that (undefined behaviour, reported by UBSan).
+    : model_(robot, friction), ldlt_(robot.n + 2) {
   const int n = robot.n, k = n + 2;
   dphi_.resize(n - 1);
   rhs_.resize(k);
   H_.resize(k, k);
   HinvE_.resize(k, n - 1);
-  ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(k);
   set_gains(gains);
 }
 

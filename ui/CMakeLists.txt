@@ -23,6 +23,12 @@ target_include_directories(snakesim_imgui_backends PUBLIC /usr/include/imgui/bac
 target_compile_definitions(snakesim_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GLFW_INCLUDE_NONE)
 set_source_files_properties(${SNAKESIM_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERTIES
   COMPILE_OPTIONS "-include;imgui_impl_opengl3_loader.h")
+# Debian's imgui 1.86 (libimgui-dev 1.86+ds) loader declares `GL3WglProc ptr[53]` in a union with 54 procs
+# and imgl3wInit2 fills all 54 through ptr[i]: it works (the union is large enough), but index 53 is out of
+# bounds to UBSan. Not our code, so no bounds check in the file that compiles it.
+if(SNAKESIM_SANITIZE)
+  set_source_files_properties(backends/gl_loader.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=bounds")
+endif()
 target_link_libraries(snakesim_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 set_target_properties(snakesim_imgui_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
