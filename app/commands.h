@@ -36,6 +36,8 @@ Action AddTableCommand(CLI::App& app);
 Action AddBenchCommand(CLI::App& app);
 // `snakesim soak [--sim-hours H] [--seed S] [--scenario NAME] [--estimator ekf|truth] [--event-period S]`
 Action AddSoakCommand(CLI::App& app);
+// `snakesim reproduce [--out DIR] [--jobs N] [--quick]`
+Action AddReproduceCommand(CLI::App& app);
 // What `snakesim` with no subcommand does (the window, or the default scenario headless without a display).
 int RunDefault();
 

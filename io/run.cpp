@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -36,7 +37,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   while (sim.time() < t_end) {
     if (!sim.step()) break;
     acc.add(sim.last_row());
-    if (trace) trace->write(TraceLine(sim.last_row()));
+    if (trace && (sim.steps() - 1) % std::max(1, options.trace_every) == 0)
+      trace->write(TraceLine(sim.last_row()));
     if (options.on_step && !options.on_step(sim)) break;
     if (sim.diverged()) break;
   }

@@ -12,6 +12,7 @@ namespace snakesim {
 struct RunOptions {
   std::string out_dir;      // "" writes nothing
   bool write_trace = true;  // trace.csv next to metrics.json
+  int trace_every = 1;      // write every k-th control step's row (1: all); metrics always use every row
   // Called after every control step (for tests); return false to stop early.
   std::function<bool(const Simulation&)> on_step;
 };

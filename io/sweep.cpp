@@ -67,7 +67,10 @@ void SetValueAtPath(nlohmann::json& doc, const std::string& path, const nlohmann
 }
 
 void SetNumberAtPath(nlohmann::json& doc, const std::string& path, double value, const std::string& file) {
-  SetValueAtPath(doc, path, nlohmann::json(value), file);
+  // A whole value is written as a JSON integer, so that integer keys (seed, robot.n) can be swept too; the
+  // scenario reader accepts integers wherever it takes a number.
+  const bool whole = std::isfinite(value) && value == std::round(value) && std::abs(value) < 9e15;
+  SetValueAtPath(doc, path, whole ? nlohmann::json(static_cast<long long>(value)) : nlohmann::json(value), file);
 }
 
 std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text) {
@@ -85,7 +88,7 @@ std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text) 
 }
 
 std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scenarios, int jobs_wanted,
-                                              const std::string& runs_dir,
+                                              const std::vector<RunOptions>& options,
                                               const std::function<void(int, int)>& progress) {
   const int total = static_cast<int>(scenarios.size());
   std::vector<RunResult> results(total);
@@ -98,10 +101,8 @@ std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scena
   auto worker = [&]() {
     for (int k; (k = next++) < total;) {
       try {
-        RunOptions ro;
-        if (!runs_dir.empty())
-          ro.out_dir = (std::filesystem::path(runs_dir) / fmt::format("{:03d}", k)).string();
-        results[k] = RunScenario(scenarios[k], ro);
+        results[k] =
+            RunScenario(scenarios[k], k < static_cast<int>(options.size()) ? options[k] : RunOptions{});
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!error) error = std::current_exception();
@@ -117,6 +118,15 @@ std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scena
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
   return results;
+}
+
+std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scenarios, int jobs,
+                                              const std::string& runs_dir,
+                                              const std::function<void(int, int)>& progress) {
+  std::vector<RunOptions> options(runs_dir.empty() ? 0 : scenarios.size());
+  for (size_t k = 0; k < options.size(); ++k)
+    options[k].out_dir = (std::filesystem::path(runs_dir) / fmt::format("{:03d}", k)).string();
+  return RunScenariosInParallel(scenarios, jobs, options, progress);
 }
 
 std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& file, const SweepOptions& o) {

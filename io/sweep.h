@@ -36,6 +36,11 @@ std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text);
 std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scenarios, int jobs,
                                               const std::string& runs_dir = "",
                                               const std::function<void(int done, int total)>& progress = {});
+// The same with the options of each run (options[k] for run k; missing entries: RunOptions{}, nothing
+// written). on_step callbacks run on the worker threads.
+std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scenarios, int jobs,
+                                              const std::vector<RunOptions>& options,
+                                              const std::function<void(int done, int total)>& progress = {});
 
 struct SweepOptions {
   std::string param;  // dotted key path

@@ -16,3 +16,7 @@ set_tests_properties(e2e_gui PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME e2e_script_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_script_window.sh $<TARGET_FILE:snakesim>
                                         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_script_window)
 set_tests_properties(e2e_script_window PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
+# `snakesim reproduce --quick`: the report's sections, figures and CSVs (tests/e2e_reproduce.sh).
+add_test(NAME e2e_reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.sh $<TARGET_FILE:snakesim>
+                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_reproduce)
+set_tests_properties(e2e_reproduce PROPERTIES TIMEOUT 400)

@@ -33,6 +33,13 @@ TEST(Sweep, SetsAnyNumericKeyByItsDottedPath) {
   EXPECT_EQ(d["controller"]["gains"]["K_w2"][2], 7.);
   SetNumberAtPath(d, "initial.theta_1", 3., "f.json");  // missing objects are created
   EXPECT_EQ(d["initial"]["theta_1"], 3.);
+  // Whole values are written as integers, so that integer keys can be swept.
+  json e = {{"seed", 1}};
+  SetNumberAtPath(e, "seed", 4., "f.json");
+  EXPECT_TRUE(e["seed"].is_number_integer());
+  EXPECT_EQ(ParseScenario(e, "f.json").seed, 4u);
+  SetNumberAtPath(e, "robot.n", 6., "f.json");
+  EXPECT_EQ(ParseScenario(e, "f.json").robot.n, 6);
 
   auto message = [&d](const std::string& path) {
     try {
