@@ -68,12 +68,11 @@ std::string CaseNote(const std::string& name) {
 std::string SweepNote() {
   return "The paper's Fig. 11 values are not in its text; it says that performance tends to become worse as "
          "v_x increases and drops v_x = 0.145 as an outlier. Both e_p and e_o divide by L = |x_h(t_f)|, "
-         "which "
-         "grows like v_x t_f, so a tracking error that does not grow with v_x makes e_p and e_o fall like "
-         "1 / v_x at small v_x: compare the max e_x, max e_y columns, which are not normalised. The paper's "
-         "outlier, e_o = 7.03 × 10³, means a tiny L: that head ended near its starting x. The table's "
-         "outlier "
-         "count says whether any run here did the same.";
+         "which grows like v_x t_f, so a tracking error that does not grow with v_x makes e_p and e_o fall "
+         "like 1 / v_x at small v_x: compare the max e_x, max e_y columns, which are not normalised. The "
+         "paper's outlier, e_o = 7.03 × 10³, needs either a tiny L (with a wrapped heading error, |e_θ| ≤ π, "
+         "that head ended within about 7 cm of its starting x) or an unwrapped, spinning heading error; the "
+         "table's outlier count says whether any run here did either.";
 }
 
 std::string InertiaNote() {
