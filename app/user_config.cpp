@@ -1,6 +1,7 @@
 #include "app/user_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,14 @@ void SaveWindowSize(const UserConfig& c, int width, int height) {
   if (c.dir.empty() || width <= 0 || height <= 0) return;
   std::ofstream out(fs::path(c.dir) / "window.ini");
   out << "width " << width << "\nheight " << height << "\n";
+}
+
+void UnscaledWindowSize(int window_w, int window_h, int framebuffer_w, int framebuffer_h,
+                        double content_scale, int* w, int* h) {
+  const bool pixels = framebuffer_w <= window_w && framebuffer_h <= window_h;
+  const double k = pixels && content_scale > 1. ? content_scale : 1.;
+  *w = static_cast<int>(std::lround(window_w / k));
+  *h = static_cast<int>(std::lround(window_h / k));
 }
 
 }  // namespace snakesim::app

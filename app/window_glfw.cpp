@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <iostream>
 #include <limits>
@@ -18,6 +19,7 @@
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "ui/frame.h"
+#include "ui/gamepad.h"
 #include "ui/headless/script_run.h"
 #include "ui/keys.h"
 #include "ui/loop.h"
@@ -36,6 +38,15 @@ static_assert(ui::key::kSpace == GLFW_KEY_SPACE && ui::key::kA == GLFW_KEY_A && 
               ui::key::kLeft == GLFW_KEY_LEFT && ui::key::kEscape == GLFW_KEY_ESCAPE &&
               ui::key::kHome == GLFW_KEY_HOME && ui::key::kLeftBracket == GLFW_KEY_LEFT_BRACKET &&
               ui::key::kTab == GLFW_KEY_TAB);
+// ui/gamepad.h mirrors GLFW's gamepad layout.
+static_assert(ui::gamepad::kAxes == GLFW_GAMEPAD_AXIS_LAST + 1 &&
+              ui::gamepad::kButtons == GLFW_GAMEPAD_BUTTON_LAST + 1 &&
+              ui::gamepad::kAxisLeftX == GLFW_GAMEPAD_AXIS_LEFT_X &&
+              ui::gamepad::kAxisLeftY == GLFW_GAMEPAD_AXIS_LEFT_Y &&
+              ui::gamepad::kAxisRightX == GLFW_GAMEPAD_AXIS_RIGHT_X &&
+              ui::gamepad::kButtonB == GLFW_GAMEPAD_BUTTON_B &&
+              ui::gamepad::kButtonBack == GLFW_GAMEPAD_BUTTON_BACK &&
+              ui::gamepad::kButtonStart == GLFW_GAMEPAD_BUTTON_START && ui::gamepad::kPress == GLFW_PRESS);
 
 namespace {
 
@@ -47,27 +58,29 @@ double ProcessCpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+// HiDPI: the content scale of the monitor the window is on (1 on a normal screen).
+float ContentScale(GLFWwindow* window) {
+  float xs = 1.f, ys = 1.f;
+  glfwGetWindowContentScale(window, &xs, &ys);
+  return std::clamp(std::max(xs, ys), 1.f, 4.f);
+}
+
 struct GlfwError {
   std::string last;
 };
 GlfwError* g_error_sink = nullptr;  // GLFW's error callback takes no user pointer
 
+// The first gamepad GLFW knows (a joystick with a gamepad mapping), or none.
 struct GamepadReader {
-  bool prev_start = false;
+  ui::gamepad::Edges edges;
   ui::GamepadInput read() {
-    ui::GamepadInput in;
     for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST; ++jid) {
       GLFWgamepadstate st;
       if (!glfwJoystickIsGamepad(jid) || !glfwGetGamepadState(jid, &st)) continue;
-      in.present = true;
-      in.name = glfwGetGamepadName(jid);
-      for (int a = 0; a < 6; ++a) in.axes[a] = st.axes[a];
-      const bool start = st.buttons[GLFW_GAMEPAD_BUTTON_START] == GLFW_PRESS;
-      in.start = start && !prev_start;
-      prev_start = start;
-      break;
+      return ui::gamepad::FromState(st.axes, st.buttons, glfwGetGamepadName(jid), &edges);
     }
-    return in;
+    edges = {};
+    return {};
   }
 };
 
@@ -117,9 +130,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     glfwTerminate();
     return kNoDisplay;
   }
-  float xs = 1.f, ys = 1.f;
-  glfwGetWindowContentScale(window, &xs, &ys);
-  const float scale = std::clamp(std::max(xs, ys), 1.f, 4.f);
+  const float scale = ContentScale(window);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -134,6 +145,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   ui::Session session(scenario, ui::RegisteredReferences(scenario.name));
   ui::UiState ui;
   ui.content_scale = scale;
+  ui.config_dir = cfg.dir;
   ui.scenario_names = ListScenarios();
   ui.run.playing = !opt.paused;
   ui.log(std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + ", " +
@@ -151,6 +163,15 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     // A script runs on its own clock: the same frames, inputs and steps however fast the display is.
     const double dt = player ? ui::ScriptPlayer::kFrame : std::chrono::duration<double>(now - last).count();
     last = now;
+    if (const float sc = ContentScale(window); std::abs(sc - ui.content_scale) > 0.01) {
+      // Moved to a monitor with another scale (GLFW resizes the window): new sizes and a new font atlas.
+      ImGui_ImplOpenGL3_DestroyFontsTexture();
+      ui::SetupStyle(sc);
+      ImGui_ImplOpenGL3_CreateFontsTexture();
+      ui.content_scale = sc;
+      ui.fit_requested = true;
+      ui.log("content scale " + std::to_string(sc).substr(0, 4));
+    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (player) {
@@ -202,9 +223,11 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     const std::string e = session.export_to(opt.out_dir, &tp, &mp);
     std::cout << (e.empty() ? "wrote " + tp + " and " + mp : "snakesim: export failed: " + e) << "\n";
   }
-  int ww = 0, wh = 0;
+  int ww = 0, wh = 0, fw = 0, fh = 0, sw = 0, sh = 0;
   glfwGetWindowSize(window, &ww, &wh);
-  SaveWindowSize(cfg, ww, wh);
+  glfwGetFramebufferSize(window, &fw, &fh);
+  UnscaledWindowSize(ww, wh, fw, fh, ui.content_scale, &sw, &sh);
+  SaveWindowSize(cfg, sw, sh);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -8,6 +8,8 @@ target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT
 gtest_discover_tests(snakesim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The headless renderer (OSMesa) for the screenshot tests (tests/test_ui_screenshots.cpp).
 target_link_libraries(snakesim_tests PRIVATE snakesim_headless)
+# The per-user settings of the window (tests/test_ui_user_config.cpp).
+target_sources(snakesim_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/user_config.cpp)
 # The interactive window end to end, under Xvfb when there is no display (tests/e2e_gui.sh).
 add_test(NAME e2e_gui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_gui.sh $<TARGET_FILE:snakesim>
                               ${CMAKE_CURRENT_BINARY_DIR}/e2e_gui)
@@ -16,6 +18,11 @@ set_tests_properties(e2e_gui PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME e2e_script_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_script_window.sh $<TARGET_FILE:snakesim>
                                         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_script_window)
 set_tests_properties(e2e_script_window PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
+# The window's size and panel layout persist in the user config directory, unscaled on HiDPI
+# (tests/e2e_config.sh).
+add_test(NAME e2e_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_config.sh $<TARGET_FILE:snakesim>
+                                 ${CMAKE_CURRENT_BINARY_DIR}/e2e_config)
+set_tests_properties(e2e_config PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 # `snakesim reproduce --quick`: the report's sections, figures and CSVs (tests/e2e_reproduce.sh).
 add_test(NAME e2e_reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.sh $<TARGET_FILE:snakesim>
                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_reproduce)

@@ -7,6 +7,7 @@
 #include "io/scenario_file.h"
 #include "ui/commands.h"
 #include "ui/frame.h"
+#include "ui/gamepad.h"
 #include "ui/keys.h"
 #include "ui/loop.h"
 #include "ui/plot.h"
@@ -27,10 +28,10 @@ class HeadlessUi {
     io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
   }
   ~HeadlessUi() { ImGui::DestroyContext(ctx_); }
-  void frame(double dt = 1. / 60.) {
+  void frame(double dt = 1. / 60., const GamepadInput& pad = {}) {
     ImGui::GetIO().DeltaTime = static_cast<float>(dt);
     ImGui::NewFrame();
-    DrawFrame(ui, session, queue, {dt, {}});
+    DrawFrame(ui, session, queue, {dt, pad});
     ImGui::Render();
     AdvanceFrame(ui, session, queue, dt);
   }
@@ -117,6 +118,71 @@ TEST(UiFrame, SpacePausesAndHelpOpens) {
   h.io().KeysDown[key::kF1] = false;
   h.frame();
   EXPECT_TRUE(h.ui.show_help);
+}
+
+// GLFW's gamepad state as glfwGetGamepadState fills it: 6 axes, 15 buttons.
+struct PadState {
+  float axes[gamepad::kAxes] = {0, 0, 0, 0, -1, -1};  // triggers rest at −1
+  unsigned char buttons[gamepad::kButtons] = {};
+};
+
+TEST(UiGamepad, StateBecomesInputAndButtonsActOnThePress) {
+  gamepad::Edges edges;
+  PadState st;
+  st.axes[gamepad::kAxisLeftY] = -1.f;   // stick pushed forward
+  st.axes[gamepad::kAxisLeftX] = -0.5f;  // and to the left
+  st.buttons[gamepad::kButtonStart] = gamepad::kPress;
+  GamepadInput in = gamepad::FromState(st.axes, st.buttons, "test pad", &edges);
+  EXPECT_TRUE(in.present);
+  EXPECT_STREQ(in.name, "test pad");
+  EXPECT_TRUE(in.start);
+  EXPECT_FALSE(in.stop);
+  OperatorCommand c;
+  const SteeringLimits lim;
+  ASSERT_TRUE(CommandFromGamepad(in, lim, &c));
+  EXPECT_DOUBLE_EQ(c.speed, lim.max_speed);
+  EXPECT_NEAR(c.turn_rate, lim.max_turn * (0.5 - lim.dead_zone) / (1. - lim.dead_zone), 1e-6);  // left: > 0
+  // Held: no second press. Released and pressed again: a press.
+  EXPECT_FALSE(gamepad::FromState(st.axes, st.buttons, "", &edges).start);
+  st.buttons[gamepad::kButtonStart] = 0;
+  EXPECT_FALSE(gamepad::FromState(st.axes, st.buttons, "", &edges).start);
+  st.buttons[gamepad::kButtonStart] = gamepad::kPress;
+  st.buttons[gamepad::kButtonB] = gamepad::kPress;
+  in = gamepad::FromState(st.axes, st.buttons, nullptr, &edges);
+  EXPECT_TRUE(in.start);
+  EXPECT_TRUE(in.stop);
+  EXPECT_STREQ(in.name, "");
+  // Inside the dead zone the stick does nothing (the keys keep the say).
+  PadState idle;
+  idle.axes[gamepad::kAxisLeftX] = 0.1f;
+  EXPECT_FALSE(CommandFromGamepad(gamepad::FromState(idle.axes, idle.buttons, "", &edges), lim, &c));
+}
+
+TEST(UiFrame, AGamepadSteersLeftStopsAndPauses) {
+  HeadlessUi h;
+  h.frame();
+  const double w0 = h.session.sim().last_row().ref.w(2);
+  gamepad::Edges edges;
+  PadState st;
+  st.axes[gamepad::kAxisLeftY] = -0.8f;
+  st.axes[gamepad::kAxisRightX] = -1.f;  // the right stick turns too
+  for (int i = 0; i < 30; ++i) h.frame(1. / 30., gamepad::FromState(st.axes, st.buttons, "pad", &edges));
+  EXPECT_EQ(h.session.reference_mode(), ReferenceMode::kOperator);
+  EXPECT_NEAR(h.session.operator_command().turn_rate, h.ui.steering.max_turn, 1e-9);
+  EXPECT_GT(h.session.operator_command().speed, 0.1);
+  EXPECT_GT(h.session.sim().last_row().ref.w(2) - w0, 0.3);
+  // Stick released, B pressed: the operator stops.
+  PadState rest;
+  rest.buttons[gamepad::kButtonB] = gamepad::kPress;
+  h.frame(1. / 30., gamepad::FromState(rest.axes, rest.buttons, "pad", &edges));
+  h.frame(1. / 30., gamepad::FromState(rest.axes, rest.buttons, "pad", &edges));
+  EXPECT_EQ(h.session.operator_command().speed, 0.);
+  EXPECT_EQ(h.session.operator_command().turn_rate, 0.);
+  // Start pauses; held, it does not toggle again.
+  ASSERT_TRUE(h.ui.run.playing);
+  rest.buttons[gamepad::kButtonStart] = gamepad::kPress;
+  for (int i = 0; i < 3; ++i) h.frame(1. / 30., gamepad::FromState(rest.axes, rest.buttons, "pad", &edges));
+  EXPECT_FALSE(h.ui.run.playing);
 }
 
 TEST(UiPlot, NiceTicks) {

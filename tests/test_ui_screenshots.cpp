@@ -10,9 +10,13 @@
 // (softpipe) differs by a few % of pixels (stack.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+
 #include "io/scenario_file.h"
 #include "tests/screenshot_check.h"
 #include "ui/headless/render.h"
+#include "ui/scene.h"
 
 namespace snakesim::ui {
 namespace {
@@ -71,6 +75,46 @@ TEST(UiScreenshot, HelpAndGainsPanels) {
   o.help = true;
   o.open = {"gains", "scenario"};
   CheckScreenshot("help_gains", s, ui, o);
+}
+
+// Pixels of the friction arrows' green (130, 230, 120 at 86 % over the dark ground) in a (2r+1)² box.
+int FrictionPixels(const Image& im, int cx, int cy, int r) {
+  int n = 0;
+  for (int y = std::max(0, cy - r); y <= std::min(im.height - 1, cy + r); ++y)
+    for (int x = std::max(0, cx - r); x <= std::min(im.width - 1, cx + r); ++x) {
+      const unsigned char* c = &im.rgba[(static_cast<std::size_t>(y) * im.width + x) * 4];
+      if (c[1] > 150 && c[1] - c[0] > 50 && c[1] - c[2] > 60) ++n;
+    }
+  return n;
+}
+
+TEST(UiScreenshot, FrictionArrowsStartAtEveryMovingLinkWhenAsked) {
+  RenderOptions o;
+  o.at = 3.;
+  o.controls = false, o.plots = false;
+  for (const bool on : {false, true}) {
+    Session s(Load("default"));
+    UiState ui;
+    ui.view_options.show_friction = on;
+    std::string err;
+    const Image im = RenderSession(s, ui, o, &err);
+    ASSERT_FALSE(im.empty()) << err;
+    const int all = FrictionPixels(im, im.width / 2, im.height / 2, std::max(im.width, im.height));
+    const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
+    int links_with_arrows = 0;
+    for (const LinkSegment& l : g.links) {
+      const Eigen::Vector2d c = ui.view.to_screen(0.5 * (l.tail + l.head));
+      if (FrictionPixels(im, static_cast<int>(c.x()), static_cast<int>(c.y()), 4) > 0) ++links_with_arrows;
+    }
+    std::cout << "[ friction   ] " << (on ? "on" : "off") << ": " << all << " arrow pixels, "
+              << links_with_arrows << " of " << g.links.size() << " links with an arrow at their centre\n";
+    if (!on) {
+      EXPECT_EQ(all, 0);
+      continue;
+    }
+    EXPECT_GT(all, 100);
+    EXPECT_GE(links_with_arrows, static_cast<int>(g.links.size()) - 2);  // a link nearly at rest has none
+  }
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 // reference screenshots; bad scripts are rejected with FILE:LINE.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "io/json_reader.h"
 #include "io/scenario_file.h"
@@ -34,6 +37,13 @@ struct Replay {
   ScriptRunResult result;
 };
 
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
+
 // Pixels within 12 % of the failed joint's red in a (2r+1)² box around p.
 int RedPixelsAround(const Image& im, Eigen::Vector2d p, int r) {
   int n = 0;
@@ -53,7 +63,8 @@ TEST(UiScript, ClickToFailFailsTheJointAndDrawsItFailed) {
   EXPECT_TRUE(r.session.sim().failed()[4]);
   EXPECT_TRUE(r.session.sim().last_row().failed[4]);
   for (int j = 0; j < 9; ++j) {
-    if (j != 4) EXPECT_FALSE(r.session.sim().failed()[j]) << "joint " << j + 1;
+    if (j == 4) continue;
+    EXPECT_FALSE(r.session.sim().failed()[j]) << "joint " << j + 1;
   }
   // The robot kept moving after the failure (clicked at t = 2.2 s while paused, resumed at 2.4 s).
   const double moved = (r.head_at(3.5).head<2>() - r.head_at(2.0).head<2>()).norm();
@@ -87,6 +98,41 @@ TEST(UiScript, SteeringLeftTurnsTheReferenceAndTheHeadLeft) {
   EXPECT_GT(head_turn, 0.4) << "the head's mean heading turned " << head_turn << " rad";
   ASSERT_EQ(r.result.screenshots.size(), 1u);
   testing::ExpectMatchesReference("script_steer_left", LoadPng(r.result.screenshots[0]));
+}
+
+TEST(UiScript, AFailureScheduledFromTheJointsPanelFiresAtItsTime) {
+  Replay r("schedule_fail");
+  ASSERT_EQ(r.result.error, "");
+  // The panel's add button posted it: joint 3 at 1.5 s, fired.
+  ASSERT_EQ(r.session.schedule().size(), 1u);
+  EXPECT_EQ(r.session.schedule()[0].joint, 2);
+  EXPECT_DOUBLE_EQ(r.session.schedule()[0].at, 1.5);
+  EXPECT_TRUE(r.session.schedule()[0].done);
+  EXPECT_TRUE(r.session.sim().failed()[2]);
+  // In the trace: active before 1.5 s, failed from the first control step at or after it.
+  std::ifstream in(r.result.trace_path);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const std::vector<std::string> head = SplitCsv(line);
+  const auto col = std::find(head.begin(), head.end(), "failed_3") - head.begin();
+  ASSERT_LT(col, static_cast<long>(head.size()));
+  double first_failed = -1.;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> row = SplitCsv(line);
+    if (row[col] == "1" && first_failed < 0.) first_failed = std::stod(row[0]);
+    if (first_failed >= 0.) EXPECT_EQ(row[col], "1") << line.substr(0, 20);
+  }
+  EXPECT_NEAR(first_failed, 1.5, r.session.control_dt() + 1e-9);
+  // A widget that is not on screen is an error naming the line and the widgets that are.
+  Session s(LoadScenario(ResolveScenarioPath("default")));
+  UiState ui;
+  try {
+    RunScriptHeadless(ParseScript("0.1 click_widget gains.paper_defaults\n", "x.txt"), s, ui, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.txt:1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joints.schedule_add"), std::string::npos) << e.what();
+  }
 }
 
 TEST(UiScript, BadScriptsNameTheFileAndLine) {

@@ -15,6 +15,7 @@
 #include "ui/commands.h"
 #include "ui/loop.h"
 #include "ui/session.h"
+#include "ui/status.h"
 
 namespace snakesim::ui {
 namespace {
@@ -241,6 +242,48 @@ TEST(UiGains, NewGainsActOnTheNextControlStep) {
   EXPECT_EQ(rc->used.K_w2, g.K_w2);
 }
 
+TEST(UiGains, AControlPeriodChangeChangesThePlantStepsPerControlStep) {
+  Session s(Default());
+  const double dt = s.scenario().plant.dt;
+  ASSERT_NEAR(s.control_dt(), s.scenario().control_dt(), 1e-15);
+  ControllerGains g = s.gains();
+  g.period = 10.4 * dt;  // not a whole number of plant steps: snapped to 10
+  RequestQueue q;
+  q.post(SetGains{g});
+  ApplyRequests(s, q);
+  EXPECT_EQ(s.sim().substeps(), 10);
+  EXPECT_NEAR(s.gains().period, 10. * dt, 1e-15);
+  EXPECT_NEAR(s.control_dt(), 10. * dt, 1e-15);
+  double t = s.sim().time();
+  ASSERT_TRUE(s.step());
+  EXPECT_NEAR(s.sim().time() - t, 10. * dt, 1e-12);
+  // The torque is held over the period: one trace row per control step.
+  EXPECT_EQ(s.rows(), 1);
+  // A reset keeps the live period; the scenario's gains bring the scenario's back.
+  q.post(ResetRun{});
+  ApplyRequests(s, q);
+  EXPECT_EQ(s.sim().substeps(), 10);
+  q.post(SetGains{s.built_gains()});
+  ApplyRequests(s, q);
+  EXPECT_NEAR(s.control_dt(), s.scenario().control_dt(), 1e-15);
+  t = s.sim().time();
+  ASSERT_TRUE(s.step());
+  EXPECT_NEAR(s.sim().time() - t, s.scenario().control_dt(), 1e-12);
+  // A control period changed in the scenario section (a rebuild) replaces the live one.
+  g.period = 5. * dt;
+  q.post(SetGains{g});
+  Scenario sc = s.scenario();
+  sc.control_period = 20. * dt;
+  q.post(RebuildRun{sc});
+  ApplyRequests(s, q);
+  EXPECT_EQ(s.sim().substeps(), 20);
+  // The loop's fixed steps follow the new period too.
+  UiState ui;
+  AdvanceFrame(ui, s, q, 0.1, std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(s.sim().time(), 0.1, 1e-9);
+  EXPECT_EQ(s.rows(), 5);
+}
+
 TEST(UiLoop, DivergencePausesWithAMessage) {
   Session s(Default());
   auto c = std::make_unique<RecordingController>();
@@ -253,9 +296,49 @@ TEST(UiLoop, DivergencePausesWithAMessage) {
   EXPECT_FALSE(ui.run.playing);
   ASSERT_FALSE(ui.messages.empty());
   EXPECT_NE(ui.messages.back().text.find("diverged"), std::string::npos);
+  const std::vector<Banner> b = StatusBanners(ui, s);
+  ASSERT_FALSE(b.empty());
+  EXPECT_EQ(b[0].kind, BannerKind::kError);
+  EXPECT_NE(b[0].text.find("R resets"), std::string::npos) << b[0].text;
+  // Stays paused: playing again does not step a diverged run.
+  ui.run.playing = true;
+  const double t = s.sim().time();
+  AdvanceFrame(ui, s, q, 0.05);
+  EXPECT_EQ(s.sim().time(), t);
+  EXPECT_FALSE(ui.run.playing);
   q.post(ResetRun{});
   AdvanceFrame(ui, s, q, 0.05);
   EXPECT_FALSE(s.sim().diverged());
+  EXPECT_EQ(s.sim().time(), 0.);
+  EXPECT_FALSE(ui.run.diverged_noted);
+  for (const Banner& x : StatusBanners(ui, s)) EXPECT_NE(x.kind, BannerKind::kError) << x.text;
+  // Played again, the reset run (the scenario's own controller) steps.
+  ui.run.playing = true;
+  AdvanceFrame(ui, s, q, 0.05);
+  EXPECT_GT(s.sim().time(), 0.);
+}
+
+TEST(UiLoop, AMachineThatCannotKeepUpRunsSlowerAndSaysSo) {
+  Session s(Default());
+  UiState ui;
+  RequestQueue q;
+  ui.run.speed = 20.;
+  const double frame = 1. / 30.;
+  for (int k = 0; k < 30; ++k) AdvanceFrame(ui, s, q, frame, 1e-5);  // 10 µs of stepping a frame
+  const double asked = 30 * frame * ui.run.speed;
+  EXPECT_GT(s.sim().time(), 0.);
+  EXPECT_LT(s.sim().time(), 0.5 * asked);
+  EXPECT_LT(ui.run.rtf, ui.run.speed);
+  EXPECT_TRUE(Lagging(ui));
+  bool said = false;
+  for (const Banner& b : StatusBanners(ui, s))
+    said |= b.kind == BannerKind::kLagging && b.text.find("cannot keep up") != std::string::npos;
+  EXPECT_TRUE(said);
+  // With the time it needs, it catches up and the banner goes.
+  ui.run.speed = 1.;
+  for (int k = 0; k < 60; ++k) AdvanceFrame(ui, s, q, frame, std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(Lagging(ui));
+  for (const Banner& b : StatusBanners(ui, s)) EXPECT_NE(b.kind, BannerKind::kLagging) << b.text;
 }
 
 TEST(UiLoop, FixedStepsFollowWallTimeTimesSpeed) {
@@ -318,6 +401,48 @@ TEST(UiSession, ExportWritesTheRunFormats) {
   rows = -1;
   while (std::getline(in2, line)) ++rows;
   EXPECT_EQ(rows, 60);
+}
+
+TEST(UiSession, PlantFrictionAndScenarioChangesResetTheRun) {
+  Session s(Default());
+  RequestQueue q;
+  ControllerGains g = s.gains();
+  g.K_w1(0) = 1.25;
+  q.post(SetGains{g});
+  ApplyRequests(s, q);
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(s.step());
+  // Friction (Table II) and the plant (the analytic model), as the scenario section's apply posts them.
+  Scenario sc = s.scenario();
+  sc.plant_friction = FrictionParams::TableII();
+  sc.controller_friction = sc.plant_friction;
+  sc.plant.type = PlantType::kModel;
+  q.post(RebuildRun{sc});
+  std::vector<std::string> msg = ApplyRequests(s, q);
+  ASSERT_EQ(msg.size(), 1u);
+  EXPECT_NE(msg[0].find("run reset"), std::string::npos) << msg[0];
+  EXPECT_EQ(s.sim().time(), 0.);
+  EXPECT_EQ(s.rows(), 0);
+  EXPECT_TRUE(s.history().empty());
+  EXPECT_EQ(s.sim().scenario().plant.type, PlantType::kModel);
+  EXPECT_EQ(s.sim().scenario().plant_friction.mu_n, FrictionParams::TableII().mu_n);
+  EXPECT_EQ(s.gains().K_w1(0), 1.25);  // the same scenario: live gains stay
+  ASSERT_TRUE(s.step());
+  // Another scenario: its own gains, reference and robot.
+  q.post(RebuildRun{LoadScenario(ResolveScenarioPath("case1_sine"))});
+  msg = ApplyRequests(s, q);
+  EXPECT_EQ(s.scenario().name, "case1_sine");
+  EXPECT_EQ(s.sim().time(), 0.);
+  EXPECT_EQ(s.gains().K_w1, s.built_gains().K_w1);
+  EXPECT_EQ(s.reference_mode(), ReferenceMode::kScripted);
+  // An invalid edit is refused with a message and the run goes on untouched.
+  ASSERT_TRUE(s.step());
+  Scenario bad = s.scenario();
+  bad.robot.m = -1.;
+  q.post(RebuildRun{bad});
+  msg = ApplyRequests(s, q);
+  ASSERT_EQ(msg.size(), 1u);
+  EXPECT_EQ(msg[0].rfind("not applied", 0), 0u) << msg[0];
+  EXPECT_GT(s.sim().time(), 0.);
 }
 
 TEST(UiSession, RebuildWithNewNResizesEverything) {

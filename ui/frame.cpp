@@ -8,6 +8,7 @@
 namespace snakesim::ui {
 
 void DrawFrame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput& in) {
+  ui.widgets.clear();  // the panels name the buttons they draw this frame
   HandleKeys(ui, s, q, in.gamepad, in.dt);
   DrawViewport(ui, s, q);
   DrawToolbar(ui, s, q);

@@ -28,12 +28,12 @@ inline constexpr Binding kBindings[] = {
     {"W A S D  or  arrows", "steer: hold W/S to speed up/slow down, A/D to turn (takes over as operator)"},
     {"X", "stop the operator reference (u = ω = 0)"},
     {"O", "switch between the operator and the scripted reference (restarted at the head)"},
-    {"right-click / drag", "put or drag a steering target (operator reference)"},
+    {"right-click, or drag the target", "put / move a steering target (takes over as operator)"},
     {"T", "clear the steering target"},
-    {"click a joint", "fail it / repair it (hover shows its angle and torque)"},
+    {"click a joint", "fail it / repair it (hover shows its index, angle and torque)"},
     {"1 … 9", "fail / repair joint 1 … 9"},
     {"left / middle drag", "pan the view (stops following the robot)"},
-    {"mouse wheel", "zoom about the cursor"},
+    {"mouse wheel", "zoom about the cursor (about the centre while following)"},
     {"F", "follow the robot on / off (its centre of mass stays in the middle)"},
     {"C  or  Home", "fit the robot in view"},
     {"Tab", "show / hide the control panel"},
@@ -43,7 +43,7 @@ inline constexpr Binding kBindings[] = {
     {"F1", "this help"},
     {"Esc", "close this help"},
     {"Ctrl+Q", "quit"},
-    {"gamepad", "left stick: speed and turn; right stick x: turn; Start: play / pause"},
+    {"gamepad", "left stick: speed and turn; right stick x: turn; B: stop; Start: play / pause; Back: reset"},
 };
 
 }  // namespace snakesim::ui::key

@@ -11,6 +11,9 @@
 
 namespace snakesim::ui {
 
+// Remembers the last item's rectangle as ui.widgets[name] (a script's `click_widget NAME`).
+void RememberWidget(UiState& ui, const char* name);
+
 // Keyboard shortcuts and steering (when no text field has the keyboard).
 void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt);
 

@@ -19,6 +19,11 @@ bool Section(const UiState& ui, const char* label, const char* key, bool default
 }
 }  // namespace
 
+void RememberWidget(UiState& ui, const char* name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  ui.widgets[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
+}
+
 void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
   if (!ui.show_controls) {
     ui.controls_rect = {};
@@ -128,6 +133,7 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
   }
   if (ImGui::SmallButton("repair all"))
     for (int j = 0; j < joints; ++j) q.post(SetJointFailed{j, false});
+  RememberWidget(ui, "joints.repair_all");
   ImGui::Separator();
   ImGui::TextDisabled("schedule");
   ui.schedule_joint = std::clamp(ui.schedule_joint, 0, std::max(0, joints - 1));
@@ -142,6 +148,7 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::SameLine();
   if (ImGui::Button("add"))
     q.post(ScheduleFailure{ui.schedule_joint, std::max(0., ui.schedule_at), ui.schedule_fail});
+  RememberWidget(ui, "joints.schedule_add");
   const auto& sch = s.schedule();
   for (int i = 0; i < static_cast<int>(sch.size()); ++i) {
     ImGui::PushID(1000 + i);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "io/scenario_file.h"
 #include "ui/panels.h"
@@ -20,7 +21,7 @@ bool DragD3(const char* label, double* v, float speed, double lo, double hi) {
 }
 }  // namespace
 
-void GainsSection(UiState&, const Session& s, RequestQueue& q) {
+void GainsSection(UiState& ui, const Session& s, RequestQueue& q) {
   const int n = s.scenario().robot.n;
   ControllerGains g = s.gains();
   if (!s.gains_supported())
@@ -50,12 +51,20 @@ void GainsSection(UiState&, const Session& s, RequestQueue& q) {
   ch |= DragD("α [rad]", &g.serpenoid.alpha, 0.005f, 0., 1.5);
   ch |= DragD("v [rad/s]", &g.serpenoid.v, 0.01f, 0., 20.);
   ch |= DragD("T", &g.serpenoid.T, 0.01f, 0., 10.);
-  ch |= DragD("control period [s]", &g.period, 0.0005f, 0., 1., "%.4f");
+  // In whole plant steps: the period is a multiple of the plant step (the torque is held over them).
+  const double dt = s.scenario().plant.dt;
+  int steps = static_cast<int>(std::lround(s.control_dt() / dt));
+  char label[48];
+  std::snprintf(label, sizeof label, "%%d × %g s = %.4g s", dt, steps * dt);
+  if (ImGui::DragInt("control period", &steps, 0.1f, 1, 1000, label, ImGuiSliderFlags_AlwaysClamp)) {
+    g.period = std::clamp(steps, 1, 1000) * dt;
+    ch = true;
+  }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
-        "the controller's period (0: every plant step, %.4g s); the run steps at the scenario's "
-        "control period (Scenario section, %.4g s)",
-        s.scenario().plant.dt, s.scenario().control_dt());
+        "control period in plant steps: the torque is held over them; a change acts from the next control "
+        "step (the scenario's: %.4g s)",
+        s.scenario().control_dt());
   bool limited = std::isfinite(g.torque_limit);
   if (ImGui::Checkbox("torque limit", &limited)) {
     g.torque_limit = limited ? 2. : std::numeric_limits<double>::infinity();
@@ -73,8 +82,10 @@ void GainsSection(UiState&, const Session& s, RequestQueue& q) {
     p.torque_limit = g.torque_limit;
     q.post(SetGains{p});
   }
+  RememberWidget(ui, "gains.paper_defaults");
   ImGui::SameLine();
   if (ImGui::Button("scenario's")) q.post(SetGains{s.built_gains()});
+  RememberWidget(ui, "gains.scenario");
   ImGui::EndDisabled();
 }
 
@@ -144,6 +155,7 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
     q.post(RebuildRun{e});
     ui.scenario_edit_valid = false;
   }
+  RememberWidget(ui, "scenario.apply");
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("revert")) ui.scenario_edit_valid = false;

@@ -26,8 +26,8 @@ void ViewSection(UiState& ui, const Session& s) {
   if (o.show_friction) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
-    const double lo = 0.01, hi = 20.;
-    ImGui::SliderScalar("##fs", ImGuiDataType_Double, &o.friction_scale, &lo, &hi, "%.2f m/N",
+    const double lo = 0.002, hi = 2.;
+    ImGui::SliderScalar("##fs", ImGuiDataType_Double, &o.friction_scale, &lo, &hi, "%.3f m/N",
                         ImGuiSliderFlags_Logarithmic);
   }
   const double t0 = 1., t1 = 600.;
@@ -47,6 +47,7 @@ void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::InputText("##dir", &ui.export_dir);
   ImGui::SameLine();
   if (ImGui::Button("export")) q.post(ExportSession{ui.export_dir});
+  RememberWidget(ui, "export.export");
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.f);
   ImGui::InputText("##shots", &ui.screenshot_dir);
   ImGui::SameLine();
@@ -81,7 +82,11 @@ void DrawHelp(UiState& ui) {
     ImGui::EndTable();
   }
   ImGui::Separator();
-  ImGui::TextDisabled("Panels move and resize; their layout is saved in the user config directory.");
+  if (ui.config_dir.empty())
+    ImGui::TextDisabled("Panels move and resize (the layout is not saved: no user config directory).");
+  else
+    ImGui::TextDisabled("Panels move and resize; the layout and window size are saved in %s.",
+                        ui.config_dir.c_str());
   ImGui::End();
 }
 

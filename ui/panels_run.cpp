@@ -7,6 +7,7 @@
 #include "ui/commands.h"
 #include "ui/keys.h"
 #include "ui/panels.h"
+#include "ui/status.h"
 
 namespace snakesim::ui {
 
@@ -36,7 +37,7 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   }
   if (Pressed(key::kSpace) && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
   if ((Pressed(key::kN) || Pressed(key::kPeriod)) && !ui.run.playing) q.post(StepOnce{});
-  if (Pressed(key::kR)) q.post(ResetRun{});
+  if (Pressed(key::kR) || pad.reset) q.post(ResetRun{});
   if (Pressed(key::kLeftBracket)) ui.run.speed = std::max(0.05, ui.run.speed * 0.5);
   if (Pressed(key::kRightBracket)) ui.run.speed = std::min(20., ui.run.speed * 2.);
   if (Pressed(key::kF)) ui.view_options.follow_head = !ui.view_options.follow_head;
@@ -53,13 +54,13 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   const int joints = s.scenario().robot.n - 1;
   for (int k = key::k1; k <= key::k9; ++k)
     if (Pressed(k) && k - key::k1 < joints) q.post(ToggleJoint{k - key::k1});
-  if (pad.start) ui.run.playing = !ui.run.playing;
+  if (pad.start && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
   SteerKeys keys;
   keys.forward = Down(key::kW) || Down(key::kUp);
   keys.back = Down(key::kS) || Down(key::kDown);
   keys.left = Down(key::kA) || Down(key::kLeft);
   keys.right = Down(key::kD) || Down(key::kRight);
-  keys.stop = Pressed(key::kX);
+  keys.stop = Pressed(key::kX) || pad.stop;
   SteerFrame(keys, pad, dt, ui.steering, ui.steering_state, s, q);
 }
 
@@ -81,13 +82,16 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::BeginDisabled(diverged);
   if (ImGui::Button(ui.run.playing ? "Pause" : " Play ", ImVec2(ImGui::GetFontSize() * 4.f, 0)))
     ui.run.playing = !ui.run.playing;
+  RememberWidget(ui, "toolbar.play");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(ui.run.playing || diverged);
   if (ImGui::Button("Step")) q.post(StepOnce{});
+  RememberWidget(ui, "toolbar.step");
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Reset")) q.post(ResetRun{});
+  RememberWidget(ui, "toolbar.reset");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.f);
   const double lo = 0.05, hi = 20.;
@@ -99,7 +103,7 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
   ImGui::Text("t = %8.3f s", s.sim().time());
   ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
-  const bool lagging = ui.run.playing && ui.run.lagging > 0.3;
+  const bool lagging = Lagging(ui);
   if (lagging)
     ImGui::TextColored(ImVec4(1.f, 0.75f, 0.2f, 1.f), "%.2fx real time (asked %.2fx)", ui.run.rtf,
                        ui.run.speed);
@@ -132,18 +136,13 @@ void DrawStatus(UiState& ui, const Session& s) {
     dl->AddText(ImVec2(a.x + fs, a.y + 0.4f * fs), IM_COL32(255, 255, 255, 255), text.c_str());
     y = b.y + 0.4f * fs;
   };
-  if (s.sim().diverged())
-    banner("Simulation diverged: " + s.sim().divergence_message() +
-               ". Paused: R resets, or change the parameters.",
-           IM_COL32(170, 30, 30, 235));
-  else if (!ui.run.playing)
-    banner("paused  (Space plays, N steps)", IM_COL32(60, 65, 75, 220));
-  if (ui.run.playing && ui.run.lagging > 0.3)
-    banner("cannot keep up: running at " + std::to_string(ui.run.rtf).substr(0, 4) +
-               "x instead of the requested " + std::to_string(ui.run.speed).substr(0, 4) + "x",
-           IM_COL32(150, 100, 10, 230));
-  if (!ui.messages.empty() && ui.wall_time - ui.messages.back().wall_time < 4.)
-    banner(ui.messages.back().text, IM_COL32(40, 90, 140, 220));
+  for (const Banner& b : StatusBanners(ui, s)) {
+    const ImU32 bg = b.kind == BannerKind::kError     ? IM_COL32(170, 30, 30, 235)
+                     : b.kind == BannerKind::kPaused  ? IM_COL32(60, 65, 75, 220)
+                     : b.kind == BannerKind::kLagging ? IM_COL32(150, 100, 10, 230)
+                                                      : IM_COL32(40, 90, 140, 220);
+    banner(b.text, bg);
+  }
 }
 
 }  // namespace snakesim::ui

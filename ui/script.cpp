@@ -21,12 +21,25 @@ struct VerbSpec {
   int min_args, max_args;
 };
 constexpr VerbSpec kVerbs[] = {
-    {"key", 1, 1},     {"hold", 2, 2},        {"move", 2, 2},        {"move_world", 2, 2},
-    {"click", 2, 3},   {"click_world", 2, 3}, {"click_joint", 1, 1}, {"drag", 4, 5},
-    {"fail", 1, 1},    {"repair", 1, 1},      {"gain", 2, 100},      {"reference", 1, 3},
-    {"command", 2, 2}, {"target", 2, 2},      {"play", 0, 0},        {"pause", 0, 0},
-    {"speed", 1, 1},   {"screenshot", 1, 1},  {"export", 1, 1},      {"end", 0, 0},
+    {"key", 1, 1},          {"hold", 2, 2},        {"move", 2, 2},        {"move_world", 2, 2},
+    {"click", 2, 3},        {"click_world", 2, 3}, {"click_joint", 1, 1}, {"drag", 4, 5},
+    {"fail", 1, 1},         {"repair", 1, 1},      {"gain", 2, 100},      {"reference", 1, 3},
+    {"command", 2, 2},      {"target", 2, 2},      {"play", 0, 0},        {"pause", 0, 0},
+    {"speed", 1, 1},        {"screenshot", 1, 1},  {"export", 1, 1},      {"end", 0, 0},
+    {"click_widget", 1, 1}, {"open", 0, 6},        {"schedule", 2, 3},    {"show", 2, 2},
+    {"tab", 1, 1},
 };
+
+// View options a script can switch (`show NAME on|off`).
+bool* ViewFlag(ViewOptions& o, const std::string& name) {
+  if (name == "grid") return &o.show_grid;
+  if (name == "trail") return &o.show_trail;
+  if (name == "reference") return &o.show_reference;
+  if (name == "ghost") return &o.show_ghost;
+  if (name == "friction") return &o.show_friction;
+  if (name == "follow") return &o.follow_head;
+  return nullptr;
+}
 
 double Number(const ScriptAction& a, std::size_t i, const std::string& file) {
   try {
@@ -80,6 +93,11 @@ Script ParseScript(const std::string& text, const std::string& file) {
     if (k < spec->min_args || k > spec->max_args)
       throw InputError(fmt::format("{}:{}: {} takes {}…{} arguments, got {}", file, n, a.verb, spec->min_args,
                                    spec->max_args, k));
+    ViewOptions probe;
+    if (a.verb == "show" && (!ViewFlag(probe, a.args[0]) || (a.args[1] != "on" && a.args[1] != "off")))
+      throw InputError(fmt::format("{}:{}: show grid|trail|reference|ghost|friction|follow on|off", file, n));
+    if (a.verb == "schedule" && a.args.size() == 3 && a.args[2] != "fail" && a.args[2] != "repair")
+      throw InputError(fmt::format("{}:{}: schedule K AT [fail|repair]", file, n));
     if (a.verb == "key" || a.verb == "hold") {
       std::string name = a.args[0];
       if (name.rfind("ctrl+", 0) == 0) name = name.substr(5);
@@ -249,6 +267,27 @@ void ScriptPlayer::run(const ScriptAction& a, ImGuiIO& io, UiState& ui, const Se
     shots_.push_back(a.args[0]);
   } else if (v == "export") {
     q.post(ExportSession{a.args[0]});
+  } else if (v == "click_widget") {
+    const auto it = ui.widgets.find(a.args[0]);
+    if (it == ui.widgets.end()) {
+      std::string known;
+      for (const auto& w : ui.widgets) known += (known.empty() ? "" : ", ") + w.first;
+      throw InputError(fmt::format("{}:{}: no widget '{}' on screen (open its section first; drawn: {})", f,
+                                   a.line, a.args[0], known));
+    }
+    const ScreenRect& r = it->second;
+    queue_click(ImVec2(r.x + 0.5f * r.w, r.y + 0.5f * r.h), 0);
+  } else if (v == "open") {
+    ui.open_sections = a.args;
+  } else if (v == "schedule") {
+    // As typed into the joints panel's schedule fields (`click_widget joints.schedule_add` adds it).
+    ui.schedule_joint = joint(0);
+    ui.schedule_at = num(1);
+    ui.schedule_fail = a.args.size() < 3 || a.args[2] == "fail";
+  } else if (v == "show") {
+    *ViewFlag(ui.view_options, a.args[0]) = a.args[1] == "on";
+  } else if (v == "tab") {
+    ui.select_plot_tab = a.args[0];
   }
 }
 

@@ -19,6 +19,13 @@
 //   command U W           operator command [m/s, rad/s]       target X Y   steering target [m]
 //   play | pause | speed S
 //   screenshot FILE       the next rendered frame, as PNG     export DIR   trace.csv + metrics.json
+//   open SECTION…         open exactly these control sections (steering joints gains scenario view export)
+//   click_widget NAME     click a named panel button where it was drawn last frame (joints.schedule_add,
+//                         joints.repair_all, gains.paper_defaults, gains.scenario, scenario.apply,
+//                         toolbar.play, toolbar.step, toolbar.reset, export.export)
+//   schedule K AT [fail|repair]   fill the joints panel's schedule fields (then click joints.schedule_add)
+//   show grid|trail|reference|ghost|friction|follow on|off    view options
+//   tab tracking|errors|cost      the plots tab
 //   end                   stop here (otherwise the script ends one frame after its last action)
 #include <imgui.h>
 

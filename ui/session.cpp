@@ -23,7 +23,16 @@ Session::~Session() {
 }
 
 void Session::rebuild(const Scenario& s) {
-  if (sim_ && s.name != scenario_.name) live_gains_.reset();  // another scenario brings its own gains
+  if (sim_ && s.name != scenario_.name) {
+    // Another scenario brings its own gains, reference and failures.
+    live_gains_.reset();
+    mode_ = ReferenceMode::kScripted;
+    source_ = 0;
+    schedule_.clear();
+  }
+  // A control period edited in the scenario section replaces a live one (the newer choice wins).
+  if (sim_ && live_gains_ && s.control_period != scenario_.control_period)
+    live_gains_->period = s.control_period;
   scenario_ = s;
   sources_[0].scenario = s;
   sim_ = std::make_unique<Simulation>(scenario_);
@@ -44,7 +53,8 @@ void Session::rebuild(const Scenario& s) {
   c.set_gains(built_gains_);
   if (live_gains_) {
     if (live_gains_->K_phi.size() != joints) live_gains_->K_phi.resize(0);
-    c.set_gains(*live_gains_);
+    *live_gains_ = SnappedPeriod(*live_gains_, scenario_.plant.dt);
+    sim_->set_gains(*live_gains_);
   }
   // The reference: the scenario's own at t = 0, or what the user chose, restarted at the initial pose.
   make_scripted_ = [sc = scenario_]() { return MakeReference(sc); };
@@ -104,7 +114,7 @@ AdvanceResult Session::advance(double sim_seconds, double budget_s) {
     carry_ -= sim_->time() - before;
     ++r.steps;
     if ((r.steps & 7) == 0 && std::chrono::duration<double>(Clock::now() - start).count() > budget_s) {
-      r.limited = carry_ > scenario_.control_dt();
+      r.limited = carry_ > control_dt();
       carry_ = 0.;
       break;
     }
@@ -127,10 +137,23 @@ void Session::set_joint_failed(int joint, bool failed) {
   pending_[joint] = failed ? 1 : 0;
 }
 
-void Session::set_gains(const ControllerGains& g) {
-  live_gains_ = g;
-  sim_->controller().set_gains(g);
+ControllerGains SnappedPeriod(ControllerGains g, double plant_dt) {
+  if (!(g.period > 0.)) {
+    g.period = 0.;
+    return g;
+  }
+  g.period = plant_dt * std::max(1., std::round(g.period / plant_dt));
+  return g;
 }
+
+void Session::set_gains(const ControllerGains& g) {
+  if (!gains_supported_) return;  // the panel is disabled then; a script's gain is ignored too
+  live_gains_ = SnappedPeriod(g, scenario_.plant.dt);
+  // Through the Simulation, so that a new control period changes the plant steps per control step.
+  sim_->set_gains(*live_gains_);
+}
+
+double Session::control_dt() const { return sim_->substeps() * scenario_.plant.dt; }
 
 Eigen::Vector3d Session::head_pose() const {
   const State& x = sim_->true_state();

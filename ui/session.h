@@ -43,6 +43,9 @@ struct AdvanceResult {
   bool diverged = false;  // the run has diverged (it stays paused until reset)
 };
 
+// g with its control period rounded to a whole number of plant steps (at least one); 0 stays 0.
+ControllerGains SnappedPeriod(ControllerGains g, double plant_dt);
+
 class Session {
  public:
   // sources: scripted references offered besides the scenario's own (index 0 is always the scenario's).
@@ -58,7 +61,7 @@ class Session {
   Simulation& sim() { return *sim_; }
 
   // A new Simulation from s: t = 0, logs restart. Keeps the reference mode, the schedule and the live gains
-  // (those only while the scenario keeps its name: another scenario brings its own).
+  // while the scenario keeps its name (an edit of this one); another scenario brings its own.
   void rebuild(const Scenario& s);
   void reset() { rebuild(scenario_); }
 
@@ -75,8 +78,12 @@ class Session {
   std::vector<ScheduledFailure>& schedule() { return schedule_; }
   const std::vector<ScheduledFailure>& schedule() const { return schedule_; }
 
-  // Live gains: reach the controller now (so its next compute() uses them) and after every rebuild.
+  // Live gains: reach the controller now (so its next compute() uses them) and after every rebuild,
+  // through Simulation::set_gains, so that gains.period changes the control period from the next step on
+  // (snapped to a multiple of the plant step, 0 = every plant step). Ignored when !gains_supported().
   void set_gains(const ControllerGains& g);
+  // The control period in force [s]: the scenario's, or the live gains' period.
+  double control_dt() const;
   ControllerGains gains() const { return sim_->controller().gains(); }
   const ControllerGains& built_gains() const { return built_gains_; }  // the controller's at build
   bool gains_supported() const { return gains_supported_; }            // false for controllers without gains

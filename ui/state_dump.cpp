@@ -45,6 +45,11 @@ std::string StateJson(const UiState& ui, const Session& s) {
   j["present_ms"] = ui.run.present_ms;
   j["cpu_ms"] = ui.run.cpu_ms;
   j["rtf"] = ui.run.rtf;
+  j["content_scale"] = ui.content_scale;
+  j["display"] = {ui.view.size.x(), ui.view.size.y()};
+  const ScreenRect& cr = ui.controls_rect;
+  j["controls_rect"] = {cr.x, cr.y, cr.w, cr.h};
+  j["control_period"] = s.control_dt();
   nlohmann::json msgs = nlohmann::json::array();
   for (const auto& m : ui.messages) msgs.push_back(m.text);
   j["messages"] = msgs;
@@ -75,6 +80,11 @@ std::string StateText(const UiState& ui, const Session& s) {
       "{:.3f}\nrtf "
       "{:.4f}\n",
       s.rows(), rs.fps, rs.frame_ms, rs.ui_ms, rs.present_ms, rs.sim_ms, rs.cpu_ms, rs.rtf);
+  const ScreenRect& cr = ui.controls_rect;
+  out +=
+      fmt::format("content_scale {:.3f}\ndisplay {:.0f} {:.0f}\ncontrols_rect {:.0f} {:.0f} {:.0f} {:.0f}\n",
+                  ui.content_scale, ui.view.size.x(), ui.view.size.y(), cr.x, cr.y, cr.w, cr.h);
+  out += fmt::format("control_period {:.6f}\n", s.control_dt());
   return out;
 }
 

@@ -2,8 +2,8 @@
 // Live steering of the operator reference (sim/operator_reference.h) from the keyboard or a gamepad.
 //   Keyboard (held): forward/back ramp the speed u by ±accel·dt within [0, max_speed]; left/right ramp the
 //   turn rate ω towards ±max_turn at turn_accel, and back to 0 when released; stop sets u = ω = 0.
-//   Gamepad: left stick up gives u = max_speed·(−a_y), the left stick's x (or the right stick's) gives
-//   ω = −max_turn·a_x, each past a dead zone.
+//   Gamepad (ui/gamepad.h): left stick up gives u = max_speed·(−a_y), the left stick's x (or the right
+//   stick's) gives ω = −max_turn·a_x, each past a dead zone; B stops.
 #include "sim/operator_reference.h"
 
 namespace snakesim::ui {
@@ -34,7 +34,9 @@ OperatorCommand SteerFromKeys(const SteerKeys& keys, const OperatorCommand& curr
 struct GamepadInput {
   bool present = false;
   float axes[6] = {0, 0, 0, 0, 0, 0};  // GLFW order: left x, left y, right x, right y, left trigger, right
-  bool start = false;                  // start button pressed this frame (play/pause)
+  bool start = false;                  // Start pressed this frame: play / pause
+  bool stop = false;                   // B pressed this frame: stop the operator reference (u = ω = 0)
+  bool reset = false;                  // Back pressed this frame: reset the run
   const char* name = "";
 };
 

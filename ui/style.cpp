@@ -9,6 +9,16 @@
 namespace snakesim::ui {
 
 namespace {
+// Latin-1 (ImGui's default) and the symbols the panels use, ascending. Constant: the atlas keeps a pointer.
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF,  // Basic Latin, Latin-1
+                                    0x0300, 0x036F,  // combining marks (the dot of q̇)
+                                    0x0370, 0x03FF,  // Greek
+                                    0x2010, 0x2044,  // dashes, ‖, …
+                                    0x2070, 0x209F,  // super- and subscripts
+                                    0x2190, 0x21FF,  // arrows
+                                    0x2200, 0x22FF,  // −, ≤, ≥, ≈
+                                    0};
+
 std::string FindFont() {
   namespace fs = std::filesystem;
   std::vector<fs::path> candidates;
@@ -26,8 +36,9 @@ std::string FindFont() {
 }  // namespace
 
 std::string SetupStyle(float scale) {
-  ImGui::StyleColorsDark();
   ImGuiStyle& st = ImGui::GetStyle();
+  st = ImGuiStyle();  // from scratch: ScaleAllSizes multiplies, and a new content scale calls this again
+  ImGui::StyleColorsDark();
   st.WindowRounding = 4.f;
   st.FrameRounding = 3.f;
   st.GrabRounding = 3.f;
@@ -48,22 +59,12 @@ std::string SetupStyle(float scale) {
   st.ScaleAllSizes(scale);
 
   ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
   const std::string font = FindFont();
   if (!font.empty()) {
-    ImFontGlyphRangesBuilder b;
-    b.AddRanges(io.Fonts->GetGlyphRangesDefault());
-    static const ImWchar kExtra[] = {0x0370, 0x03FF,  // Greek
-                                     0x2010, 0x2044,  // dashes, ‖, …
-                                     0x2190, 0x21FF,  // arrows
-                                     0x2200, 0x22FF,  // −, ≤, ≥, ≈, ×
-                                     0x2070, 0x209F,  // super- and subscripts
-                                     0};
-    b.AddRanges(kExtra);
-    ImVector<ImWchar>* ranges = new ImVector<ImWchar>();  // must outlive the atlas build: kept for the run
-    b.BuildRanges(ranges);
     ImFontConfig cfg;
     cfg.OversampleH = 2;
-    if (io.Fonts->AddFontFromFileTTF(font.c_str(), 15.f * scale, &cfg, ranges->Data)) return font;
+    if (io.Fonts->AddFontFromFileTTF(font.c_str(), 15.f * scale, &cfg, kGlyphRanges)) return font;
   }
   ImFontConfig cfg;
   cfg.SizePixels = 13.f * scale;

@@ -2,6 +2,7 @@
 // Everything the UI remembers between frames, in one struct the app owns (no function-local statics).
 // Plain data: the loop (ui/loop.h) and the tests use it without ImGui.
 #include <deque>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct ViewOptions {
   bool show_friction = false;  // per-link ground friction forces
   double trail_seconds = 30.;
   double ahead_seconds = 10.;
-  double friction_scale = 0.5;  // arrow length per newton [m/N]
+  double friction_scale = 0.05;  // arrow length per newton [m/N]: ~1 N of Table I friction ≈ 5 cm
 };
 
 enum class DragKind { kNone, kPan, kJoint, kTarget };
@@ -66,6 +67,7 @@ struct UiState {
   bool show_controls = true;
   bool show_plots = true;
   ScreenRect controls_rect, plots_rect, toolbar_rect;  // last frame's, to keep the view clear of panels
+  std::map<std::string, ScreenRect> widgets;           // last frame's named buttons (scripts click them)
   double plot_window = 30.;                            // [s] of the scrolling plots
   int plot_joint = -1;                                 // per-joint torque plot: −1 all joints
 
@@ -80,6 +82,7 @@ struct UiState {
   bool schedule_fail = true;
 
   // Output
+  std::string config_dir;  // where the window size and panel layout persist ("": nowhere; set by the app)
   std::string export_dir = "snakesim-session";
   std::string screenshot_dir = ".";
   bool screenshot_requested = false;
