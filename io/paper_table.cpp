@@ -8,11 +8,7 @@ namespace snakesim {
 
 namespace {
 
-double Paper(const Scenario& s, const std::string& key) {
-  for (const auto& [k, v] : s.paper)
-    if (k == key) return v;
-  return std::nan("");
-}
+double Paper(const Scenario& s, const std::string& key) { return s.paper_figure(key); }
 
 std::string Cell(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "–"; }
 

@@ -12,11 +12,7 @@ namespace snakesim {
 
 namespace {
 
-double PaperValue(const Scenario& s, const std::string& key) {
-  for (const auto& [k, v] : s.paper)
-    if (k == key) return v;
-  return std::nan("");
-}
+double PaperValue(const Scenario& s, const std::string& key) { return s.paper_figure(key); }
 
 std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "–"; }
 
@@ -26,11 +22,13 @@ const ReproRun* Find(const std::vector<ReproRun>& runs, const std::string& name,
   return nullptr;
 }
 
-std::vector<std::string> Names(const std::vector<ReproRun>& runs) {
+// The distinct scenario names (or, for variants, the names they vary), in order of appearance.
+std::vector<std::string> Names(const std::vector<ReproRun>& runs, bool variant_of = false) {
   std::vector<std::string> names;
-  for (const ReproRun& r : runs)
-    if (std::find(names.begin(), names.end(), r.scenario.name) == names.end())
-      names.push_back(r.scenario.name);
+  for (const ReproRun& r : runs) {
+    const std::string& n = variant_of ? r.variant_of : r.scenario.name;
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
   return names;
 }
 
@@ -171,13 +169,9 @@ std::string ReproduceReportMarkdown(const ReproduceData& d) {
     out += "## Seed spread\n\n";
     out +=
         "The paper's numbers are one run each, with noise; so are the tables above (seed 1). The same "
-        "scenarios "
-        "on the Box2D plant with other seeds (the noise is the only difference) show how much one run's "
-        "maxima "
-        "move with the noise.\n\n";
-    std::vector<std::string> bases;
-    for (const ReproRun& r : d.seed_runs)
-      if (std::find(bases.begin(), bases.end(), r.variant_of) == bases.end()) bases.push_back(r.variant_of);
+        "scenarios on the Box2D plant with other seeds (the noise is the only difference) show how much one "
+        "run's maxima move with the noise.\n\n";
+    const std::vector<std::string> bases = Names(d.seed_runs, true);
     const char* keys[3] = {"max_err_x", "max_err_y", "mean_err_theta"};
     out += "| scenario | seed | max e_x [m] | max e_y [m] | mean e_θ [rad] |\n|---|---|---|---|---|\n";
     std::string ranges;
@@ -210,16 +204,12 @@ std::string ReproduceReportMarkdown(const ReproduceData& d) {
     out += "## Initial shape\n\n";
     out +=
         "The paper does not give the initial joint angles. These runs start the same scenarios (Box2D plant, "
-        "seed 1) from the other shapes of docs/model.md: `serpenoid` (the default, eq. 14 integrated at t = "
-        "0), "
-        "`serpenoid_plain` (α sin(−2πT i/n)) and `straight` (φ = 0).\n\n";
+        "seed 1) from the other shapes of docs/model.md: `serpenoid` (the default, eq. 14 integrated at "
+        "t = 0), `serpenoid_plain` (α sin(−2πT i/n)) and `straight` (φ = 0).\n\n";
     out +=
-        "| scenario | initial shape | max e_x [m] | max e_y [m] | mean e_θ [rad] | max e_θ, t ≥ 10 s [rad] "
-        "|\n"
-        "|---|---|---|---|---|---|\n";
-    std::vector<std::string> bases;
-    for (const ReproRun& r : d.shape_runs)
-      if (std::find(bases.begin(), bases.end(), r.variant_of) == bases.end()) bases.push_back(r.variant_of);
+        "| scenario | initial shape | max e_x [m] | max e_y [m] | mean e_θ [rad] |"
+        " max e_θ, t ≥ 10 s [rad] |\n|---|---|---|---|---|---|\n";
+    const std::vector<std::string> bases = Names(d.shape_runs, true);
     for (const std::string& base : bases) {
       std::vector<std::pair<std::string, const ReproRun*>> runs;
       if (const ReproRun* r = Find(d.cases, base, PlantType::kBox2d)) runs.emplace_back("serpenoid", r);

@@ -99,6 +99,12 @@ struct Scenario {
   std::vector<std::pair<std::string, double>> paper;
 
   double control_dt() const { return control_period > 0. ? control_period : plant.dt; }
+  // The paper's figure for a metric, NaN if it reports none.
+  double paper_figure(const std::string& key) const {
+    for (const auto& [k, v] : paper)
+      if (k == key) return v;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   // The serpenoid of the chosen controller (also used for the serpenoid initial shapes).
   const SerpenoidParams& serpenoid() const {
     return controller == ControllerKind::kCostDescent ? gains.serpenoid : gait.serpenoid;
