@@ -40,8 +40,8 @@ inline constexpr Binding kBindings[] = {
     {"P", "show / hide the plots"},
     {"Ctrl+E", "export trace.csv + metrics.json of the session so far"},
     {"F12", "save a screenshot (PNG)"},
-    {"F1", "this help"},
-    {"Esc", "close this help"},
+    {"F1", "show / hide this list"},
+    {"Esc", "close this list"},
     {"Ctrl+Q", "quit"},
     {"gamepad", "left stick: speed and turn; right stick x: turn; B: stop; Start: play / pause; Back: reset"},
 };

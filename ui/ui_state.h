@@ -35,7 +35,7 @@ struct ViewOptions {
   bool show_friction = false;  // per-link ground friction forces
   double trail_seconds = 30.;
   double ahead_seconds = 10.;
-  double friction_scale = 0.05;  // arrow length per newton [m/N]: ~1 N of Table I friction ≈ 5 cm
+  double friction_scale = 0.2;  // arrow length per newton [m/N]: 0.25 N (a link at 0.2 m/s) ≈ 5 cm
 };
 
 enum class DragKind { kNone, kPan, kJoint, kTarget };
