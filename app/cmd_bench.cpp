@@ -18,6 +18,7 @@ namespace {
 struct BenchArgs {
   std::string json;
   bool quick = false;
+  bool no_reproduce = false;
 };
 
 int DoBench(const BenchArgs& a) {
@@ -30,6 +31,7 @@ int DoBench(const BenchArgs& a) {
     o.frames = 3;
     o.reproduce = false;
   }
+  if (a.no_reproduce) o.reproduce = false;
   std::cout << fmt::format(
       "snakesim bench: medians of {} batches of >= {} s of thread CPU time (one core); frames and reproduce "
       "in wall time; load average {:.2f} at the start\n",
@@ -75,6 +77,7 @@ Action AddBenchCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand("bench", "Measure per-step costs, real-time factors and frame times");
   c->add_option("--json", args->json, "Also write the figures to this JSON file");
   c->add_flag("--quick", args->quick, "Fewer sizes, shorter batches, no `reproduce` run (a smoke run)");
+  c->add_flag("--no-reproduce", args->no_reproduce, "Do not time `snakesim reproduce` (minutes on both cores)");
   return [c, args]() -> int { return c->parsed() ? DoBench(*args) : -1; };
 }
 

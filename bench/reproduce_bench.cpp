@@ -76,7 +76,7 @@ bool HasSubcommand(const std::string& help_log, const std::string& name) {
 Figure ReproduceFigure(const BenchOptions& o) {
   Figure f = MakeFigure("reproduce_s", 0., "s", 180.);
   if (!o.reproduce) {
-    f.missing = "not run (--quick)";
+    f.missing = "not run (--quick or --no-reproduce)";
     return f;
   }
   const std::string exe = SelfExe();

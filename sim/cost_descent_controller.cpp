@@ -9,14 +9,13 @@ namespace snakesim {
 
 CostDescentController::CostDescentController(const RobotParams& robot, const FrictionParams& friction,
                                              const ControllerGains& gains)
-    // ldlt_ preallocated in place: Eigen's LDLT(size) leaves its ComputationInfo unset, and moving it into
-    // the member reads that (undefined behaviour, reported by UBSan).
-    : model_(robot, friction), ldlt_(robot.n + 2) {
+    : model_(robot, friction) {
   const int n = robot.n, k = n + 2;
   dphi_.resize(n - 1);
-  rhs_.resize(k);
+  r_.resize(k);
+  tau_full_.resize(k);
   H_.resize(k, k);
-  HinvE_.resize(k, n - 1);
+  unactuated_.reserve(k);
   set_gains(gains);
 }
 
@@ -66,32 +65,35 @@ ControlOutput CostDescentController::compute(double t, const State& x, const Ref
   out.V = s.dot(gains_.K_w2.cwiseProduct(s)) + dphi_.dot(K_phi_.cwiseProduct(dphi_));
   out.tau = Eigen::VectorXd::Zero(nj);
 
-  // rhs = −(∂V/∂q̇)ᵀ + H⁻¹h
-  H_ = model_.H(x.q);
-  ldlt_.compute(H_);
-  rhs_ = model_.h(x.q, x.qd);
-  ldlt_.solveInPlace(rhs_);
-  rhs_.head<3>() += 2. * gains_.K_w2.cwiseProduct(s);
-  rhs_.tail(nj) += 2. * K_phi_.cwiseProduct(dphi_);
-
-  // H⁻¹E, then B̃'s lower block: the columns of the joints that still work (paper eq. 12).
-  HinvE_.setZero();
-  HinvE_.bottomRows(nj).setIdentity();
-  ldlt_.solveInPlace(HinvE_);
   // An empty mask means no joint has failed.
   auto is_failed = [&failed](int j) { return j < static_cast<int>(failed.size()) && failed[j]; };
-  int active = 0;
-  for (int j = 0; j < nj; ++j) active += is_failed(j) ? 0 : 1;
-  if (active == 0) return out;
-  A_.resize(k, active);
-  for (int j = 0, c = 0; j < nj; ++j)
-    if (!is_failed(j)) A_.col(c++) = HinvE_.col(j);
-  qr_.compute(A_);
-  tau_active_ = qr_.solve(rhs_);
+  unactuated_ = {0, 1, 2};
+  for (int j = 0; j < nj; ++j)
+    if (is_failed(j)) unactuated_.push_back(3 + j);
+  const int u = static_cast<int>(unactuated_.size());
+  if (u == k) return out;  // every joint failed
+
+  // r = H⁻¹h + g, g = −(∂V/∂q̇)ᵀ; then τ = [H (I − P_U) r]_A (header).
+  model_.H_and_h(x.q, x.qd, H_, r_);
+  chol_.compute(H_);
+  chol_.solveInPlace(r_);
+  r_.head<3>() += 2. * gains_.K_w2.cwiseProduct(s);
+  r_.tail(nj) += 2. * K_phi_.cwiseProduct(dphi_);
+  // Q: orthonormal columns spanning H_U = H[:, U] (CGS2), then r ← (I − Q Qᵀ) r.
+  Q_.resize(k, u);
+  for (int i = 0; i < u; ++i) {
+    auto qi = Q_.col(i);
+    qi = H_.col(unactuated_[i]);
+    for (int pass = 0; pass < 2; ++pass)
+      for (int j = 0; j < i; ++j) qi -= Q_.col(j).dot(qi) * Q_.col(j);
+    qi /= qi.norm();
+  }
+  for (int i = 0; i < u; ++i) r_ -= Q_.col(i).dot(r_) * Q_.col(i);
+  tau_full_.noalias() = H_ * r_;
 
   const double lim = gains_.torque_limit;
-  for (int j = 0, c = 0; j < nj; ++j)
-    if (!is_failed(j)) out.tau(j) = std::clamp(tau_active_(c++), -lim, lim);
+  for (int j = 0; j < nj; ++j)
+    if (!is_failed(j)) out.tau(j) = std::clamp(tau_full_(3 + j), -lim, lim);
   return out;
 }
 

@@ -12,18 +12,27 @@
 // sim/snake_dynamics.h with the controller's own friction), the top block of B is zero, so
 //   τ = argmin_τ ‖B τ + (∂V/∂η)ᵀ + f‖ = argmin_τ ‖H⁻¹E τ − (−(∂V/∂q̇)ᵀ + H⁻¹h)‖,
 // the least-squares solution of an (n+2) × (n−1) system (n+2 × n−1−#failed with failed joints removed),
-// solved here by Householder QR: B is of full column rank because H⁻¹ is invertible and E selects columns.
-// With e_w = wʳ − w and s = ė_w + K_w1 e_w (all K diagonal):
-//   ∂V/∂w = −2 K_w1 K_w2 s,   ∂V/∂ẇ = −2 K_w2 s,   ∂V/∂φ = 0,   ∂V/∂φ̇ = −2 K_φ (φ̇ʳ − φ̇).
-// The heading component of e_w is wrapped to (−π, π] (so θ_1 may wind through full turns without the
-// controller trying to unwind them); V is then continuous except where that error crosses ±π.
-//
+// r = H⁻¹h + g, g = −(∂V/∂q̇)ᵀ; B̃ is of full column rank because H⁻¹ is invertible and E selects columns.
+// Solved with one Cholesky factorisation of H and a thin QR of a k × |U| matrix (instead of n−1 solves with H
+// and a QR of H⁻¹Ẽ: about 3× fewer operations at n = 10). Let U be the unactuated coordinates (x_h, y_h, θ_1
+// and the failed joints' φ), A the rest, H_U = H[:, U] (k × |U|):
+//   the residual H⁻¹E_A τ − r is orthogonal to range(H⁻¹E_A), whose complement is {z : E_Aᵀ H⁻¹ z = 0} =
+//   range(H_U); so H⁻¹E_A τ = r − P_U r, P_U the orthogonal projector onto range(H_U), and multiplying by H
+//     τ = [H (I − P_U) r]_A      (the U rows of H (I − P_U) r are 0),
+//   with P_U = Q Qᵀ, Q an orthonormal basis of range(H_U) by classical Gram-Schmidt with one
+//   re-orthogonalisation ("twice is enough": orthogonal to working precision), 3 columns when no joint has
+//   failed; written out because Eigen's Householder QR costs more in overhead than in arithmetic at this
+//   size. The normal equations of the same projection, (H_Uᵀ H_U)⁻¹ H_Uᵀ r = (H_Uᵀ H_U)⁻¹ (h_U + H_Uᵀ g),
+//   would avoid H⁻¹ altogether but square H_U's condition number: 1e-9 relative error with the tail joints
+//   failed, against 1e-13 here (long-double reference).
 // The optional per-joint torque limit clamps each τ_i to [−limit, limit] after the least-squares solve
 // (the clamped τ is no longer the minimiser). A failed joint's τ_i is exactly 0.
 #include <Eigen/Dense>
+#include <vector>
 
 #include "sim/controller.h"
 #include "sim/robot.h"
+#include "sim/small_cholesky.h"
 #include "sim/snake_model.h"
 
 namespace snakesim {
@@ -51,11 +60,13 @@ class CostDescentController : public Controller {
   SnakeModel model_;
   ControllerGains gains_;
   Eigen::VectorXd K_phi_;  // n−1 diagonal entries of K_φ
-  // Workspace, sized once so that compute() does not allocate (except in the model's H and h).
-  Eigen::VectorXd dphi_, rhs_, tau_active_;
-  Eigen::MatrixXd H_, HinvE_, A_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
+  // Workspace, sized once (Q again when the failed joints change) so that compute() does not
+  // allocate
+  // (except in the model's H and h).
+  Eigen::VectorXd dphi_, r_, tau_full_;
+  Eigen::MatrixXd H_, Q_;
+  std::vector<int> unactuated_;
+  SmallCholesky chol_;  // H = L Lᵀ
 };
 
 }  // namespace snakesim

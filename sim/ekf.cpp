@@ -1,9 +1,10 @@
 #include "sim/ekf.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "sim/small_cholesky.h"
 
 namespace snakesim {
 
@@ -26,16 +27,22 @@ void SnakeEkf::reset(const State& x0) {
   filter_.reset(x0.eta(), InitialCovariance());
   have_time_ = false;
   t_prev_ = 0.;
+  updates_ = 0;
   last_update_ = KalmanUpdateInfo{};
 }
 
 Eigen::MatrixXd SnakeEkf::ProcessNoise(const Eigen::MatrixXd& B, double T_c) const {
   const int k = robot_.n + 2;
-  // G = [½ T_c² M; T_c M], M = H⁻¹E = B's lower block.
-  Eigen::MatrixXd G(2 * k, B.cols());
-  G.topRows(k) = 0.5 * T_c * T_c * B.bottomRows(k);
-  G.bottomRows(k) = T_c * B.bottomRows(k);
-  Eigen::MatrixXd Q = (options_.sigma_tau * options_.sigma_tau) * (G * G.transpose());
+  // G = [½ T_c² M; T_c M], M = H⁻¹E = B's lower block, so σ_τ² G Gᵀ = σ_τ² [¼T_c⁴ ½T_c³; ½T_c³ T_c²] ⊗ M Mᵀ:
+  // one k × k product instead of a 2k × 2k one.
+  const Eigen::MatrixXd MMt =
+      (options_.sigma_tau * options_.sigma_tau) * (B.bottomRows(k) * B.bottomRows(k).transpose());
+  const double T2 = T_c * T_c;
+  Eigen::MatrixXd Q(2 * k, 2 * k);
+  Q.topLeftCorner(k, k) = (0.25 * T2 * T2) * MMt;
+  Q.topRightCorner(k, k) = (0.5 * T2 * T_c) * MMt;
+  Q.bottomLeftCorner(k, k) = (0.5 * T2 * T_c) * MMt;
+  Q.bottomRightCorner(k, k) = T2 * MMt;
   const auto add = [&](int from, int count, double density) {
     Q.diagonal().segment(from, count).array() += T_c * density * density;
   };
@@ -53,7 +60,10 @@ void SnakeEkf::predict(const Eigen::VectorXd& tau, double T_c) {
   const int substeps = std::max(1, static_cast<int>(std::ceil(T_c / options_.max_substep - 1e-9)));
   const DiscreteTransition tr =
       PropagateEta(robot_, friction_, filter_.x(), u, T_c, substeps, options_.transition, options_.jacobian);
-  filter_.predict(tr.eta, tr.F, ProcessNoise(tr.B, T_c));
+  if (tr.A_bottom.size() > 0)
+    filter_.predict_second_order(tr.eta, tr.A_bottom, tr.h, ProcessNoise(tr.B, T_c));
+  else
+    filter_.predict(tr.eta, tr.F, ProcessNoise(tr.B, T_c));
 }
 
 KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
@@ -83,15 +93,22 @@ State SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurem
   have_time_ = true;
   t_prev_ = t;
   correct(y);
+  ++updates_;
   return estimate();
 }
 
 std::string SnakeEkf::failure() const {
   if (!filter_.x().allFinite()) return "EKF diverged: non-finite estimate";
   if (!filter_.P().allFinite()) return "EKF diverged: non-finite covariance";
+  if (!(filter_.P().diagonal().minCoeff() > 0.)) {
+    std::ostringstream m;
+    m << "EKF diverged: covariance P lost positive definiteness (min diagonal "
+      << filter_.P().diagonal().minCoeff() << ")";
+    return m.str();
+  }
+  if (options_.pd_check_every > 1 && (updates_ - 1) % options_.pd_check_every != 0) return "";
   // P is symmetrised after every step, so LLT sees the matrix itself.
-  const Eigen::LLT<Eigen::MatrixXd> llt(filter_.P());
-  if (llt.info() != Eigen::Success) {
+  if (!SmallCholesky(filter_.P()).ok()) {
     std::ostringstream m;
     m << "EKF diverged: covariance P lost positive definiteness (min diagonal "
       << filter_.P().diagonal().minCoeff() << ")";

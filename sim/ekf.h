@@ -67,6 +67,11 @@ struct EkfOptions {
   JacobianMethod jacobian = JacobianMethod::kAnalytic;  // kAutoDiff: the reference, slower (ekf_jacobian.h)
   CovarianceUpdate covariance_update = CovarianceUpdate::kStandard;
   bool wrap_angle_innovation = true;  // compare angles modulo 2π (harmless when the sensor does not wrap)
+  // failure(): η̂ and P finite with a positive diagonal after every update; P positive definite (Cholesky,
+  // as costly as the rest of the correction: ~1.5 µs at n = 10) on the first update and every this many
+  // after it, so that a loss of definiteness is reported within pd_check_every control periods (not in the
+  // paper; not a scenario key).
+  int pd_check_every = 50;
 };
 
 class SnakeEkf : public Estimator {
@@ -77,7 +82,8 @@ class SnakeEkf : public Estimator {
   // Predicts over t − t_prev under tau_prev, then corrects with y. `truth` is not read.
   State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State& truth) override;
   std::string name() const override { return "ekf"; }
-  // Non-finite η̂ or P, or P not positive definite (Cholesky fails): the filter has diverged.
+  // Non-finite η̂ or P, a non-positive variance, or P not positive definite (Cholesky fails, tested every
+  // pd_check_every updates): the filter has diverged.
   std::string failure() const override;
 
   // The two halves, for tests and tools.
@@ -100,6 +106,7 @@ class SnakeEkf : public Estimator {
   ExtendedKalmanFilter filter_;
   bool have_time_ = false;
   double t_prev_ = 0.;
+  long updates_ = 0;  // since reset()
   KalmanUpdateInfo last_update_;
   std::vector<int> rows_;  // measured components of η
   Eigen::VectorXd nu_;

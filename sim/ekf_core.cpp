@@ -17,6 +17,25 @@ void ExtendedKalmanFilter::predict(const Eigen::VectorXd& x_pred, const Eigen::M
   symmetrise();
 }
 
+void ExtendedKalmanFilter::predict_second_order(const Eigen::VectorXd& x_pred, const Eigen::MatrixXd& A_b,
+                                                double h, const Eigen::MatrixXd& Q) {
+  const Eigen::Index k = P_.rows() / 2;
+  x_ = x_pred;
+  Z_.noalias() = A_b * P_;              // k × 2k
+  W_.noalias() = Z_ * A_b.transpose();  // k × k
+  const auto P11 = P_.topLeftCorner(k, k), P12 = P_.topRightCorner(k, k);
+  const auto P21 = P_.bottomLeftCorner(k, k), P22 = P_.bottomRightCorner(k, k);
+  const auto Z1 = Z_.leftCols(k), Z2 = Z_.rightCols(k);
+  tmp_.resize(2 * k, 2 * k);
+  tmp_.topLeftCorner(k, k) = P11 + h * (P21 + P12) + (h * h) * P22 + Q.topLeftCorner(k, k);
+  tmp_.topRightCorner(k, k) =
+      P12 + h * (P22 + Z1.transpose()) + (h * h) * Z2.transpose() + Q.topRightCorner(k, k);
+  tmp_.bottomRightCorner(k, k) = P22 + h * (Z2 + Z2.transpose()) + (h * h) * W_ + Q.bottomRightCorner(k, k);
+  tmp_.bottomLeftCorner(k, k) = tmp_.topRightCorner(k, k).transpose();
+  P_.swap(tmp_);
+  symmetrise();
+}
+
 KalmanUpdateInfo ExtendedKalmanFilter::update(const Eigen::VectorXd& y, const Eigen::MatrixXd& C,
                                               const Eigen::MatrixXd& R) {
   const Eigen::VectorXd nu = y - C * x_;
@@ -33,7 +52,7 @@ KalmanUpdateInfo ExtendedKalmanFilter::update_with_innovation(const Eigen::Vecto
   if (form_ == CovarianceUpdate::kJoseph) {
     apply_joseph(C, R);
   } else {
-    P_.noalias() -= K_ * PCt_.transpose();  // K (C P), C P = (P Cᵀ)ᵀ
+    P_.noalias() -= PCt_ * KT_;  // K (C P) = P Cᵀ S⁻¹ C P = (P Cᵀ) Kᵀ
   }
   symmetrise();
   return info;
@@ -54,25 +73,29 @@ KalmanUpdateInfo ExtendedKalmanFilter::update_selected(const Eigen::VectorXd& nu
     for (int j = 0; j < m; ++j) C(j, rows[j]) = 1.;
     apply_joseph(C, R);
   } else {
-    P_.noalias() -= K_ * PCt_.transpose();
+    P_.noalias() -= PCt_ * KT_;
   }
   symmetrise();
   return info;
 }
 
 KalmanUpdateInfo ExtendedKalmanFilter::finish_update(const Eigen::VectorXd& nu) {
-  S_ldlt_.compute(S_);
-  // K = P Cᵀ S⁻¹ = (S⁻¹ C P)ᵀ, S symmetric.
-  K_ = S_ldlt_.solve(PCt_.transpose()).transpose();
-  x_.noalias() += K_ * nu;
+  S_chol_.compute(S_);
+  // Kᵀ = S⁻¹ C P = S⁻¹ (P Cᵀ)ᵀ, S symmetric.
+  KT_ = PCt_.transpose();
+  S_chol_.solveInPlace(KT_);
+  x_.noalias() += KT_.transpose() * nu;
+  Sinv_nu_ = nu;
+  S_chol_.solveInPlace(Sinv_nu_);
   KalmanUpdateInfo info;
   info.m = static_cast<int>(nu.size());
-  info.nis = nu.dot(S_ldlt_.solve(nu));
+  info.nis = nu.dot(Sinv_nu_);
   return info;
 }
 
 void ExtendedKalmanFilter::apply_joseph(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R) {
   const int N = size();
+  K_ = KT_.transpose();
   IKC_ = Eigen::MatrixXd::Identity(N, N);
   IKC_.noalias() -= K_ * C;
   tmp_.noalias() = IKC_ * P_;

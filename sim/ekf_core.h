@@ -12,11 +12,14 @@
 //             Joseph form:    P⁺ = (I − K C) P⁻ (I − K C)ᵀ + K R Kᵀ   (valid for any K, stays PSD)
 //   After each step P ← ½ (P + Pᵀ) so that round-off never makes it asymmetric.
 //
-// S⁻¹ is applied through an LDLT factorisation (S is symmetric positive definite), never an explicit inverse.
+// S⁻¹ is applied through a Cholesky factorisation (S is symmetric positive definite; sim/small_cholesky.h),
+// never an explicit inverse: Kᵀ = S⁻¹ (C P) is solved in place, K = (Kᵀ)ᵀ never formed in the standard form.
 // The work matrices are members and keep their storage between steps, which avoids most per-step heap
 // allocations (at n = 20 a 44 × 44 temporary is 15 KB).
 #include <Eigen/Dense>
 #include <vector>
+
+#include "sim/small_cholesky.h"
 
 namespace snakesim {
 
@@ -39,6 +42,15 @@ class ExtendedKalmanFilter {
 
   // x⁻ = x_pred (= Φ(x, u), computed by the caller), P⁻ = F P Fᵀ + Q.
   void predict(const Eigen::VectorXd& x_pred, const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q);
+  // The same for a second-order system x = [q; q̇] (N = 2k) with F = I + h A, A = [0 I; A_b], A_b = [A_1 A_2]:
+  // with P = [P_11 P_12; P_21 P_22] (k × k blocks), Z = A_b P = [Z_1 Z_2] and W = Z A_bᵀ = A_b P A_bᵀ,
+  //   F P Fᵀ = P + h (A P + P Aᵀ) + h² A P Aᵀ,   A P = [P_21 P_22; Z_1 Z_2],   A P Aᵀ = [P_22 Z_2ᵀ; Z_2 W],
+  //   P⁻_11 = P_11 + h (P_21 + P_12) + h² P_22 + Q_11
+  //   P⁻_12 = P_12 + h (P_22 + Z_1ᵀ) + h² Z_2ᵀ + Q_12,   P⁻_21 = (P⁻_12)ᵀ
+  //   P⁻_22 = P_22 + h (Z_2 + Z_2ᵀ) + h² W + Q_22
+  // (P symmetric: P_21 = P_12ᵀ, P A_bᵀ = Zᵀ): 6k³ multiply-adds instead of 16k³ for the dense F P Fᵀ.
+  void predict_second_order(const Eigen::VectorXd& x_pred, const Eigen::MatrixXd& A_b, double h,
+                            const Eigen::MatrixXd& Q);
 
   // Correct with y = C x + v, v ~ N(0, R); ν = y − C x.
   KalmanUpdateInfo update(const Eigen::VectorXd& y, const Eigen::MatrixXd& C, const Eigen::MatrixXd& R);
@@ -66,8 +78,9 @@ class ExtendedKalmanFilter {
   Eigen::VectorXd x_;
   Eigen::MatrixXd P_;
   // Work matrices, kept to avoid reallocating each step.
-  Eigen::MatrixXd FP_, PCt_, S_, K_, IKC_, tmp_;
-  Eigen::LDLT<Eigen::MatrixXd> S_ldlt_;
+  Eigen::MatrixXd FP_, PCt_, S_, KT_, K_, IKC_, tmp_, Z_, W_;
+  Eigen::VectorXd Sinv_nu_;
+  SmallCholesky S_chol_;
 };
 
 }  // namespace snakesim

@@ -128,10 +128,16 @@ EtaDotLinearisation LineariseEtaDot(const RobotParams& robot, const FrictionPara
                                     JacobianMethod method) {
   const int n = robot.n, k = n + 2;
   const Eigen::VectorXd q = eta.head(k), qd = eta.tail(k);
-  const Eigen::LDLT<Eigen::MatrixXd> H(InertiaMatrix<double>(robot, q));
-  Eigen::VectorXd rhs = -BiasForces<double>(robot, friction, q, qd);
+  const LinkTrig<double> tr = LinkTrigOf<double>(q);
+  Eigen::MatrixXd Hq;
+  Eigen::VectorXd rhs;
+  InertiaMatrixInto<double>(robot, tr, Hq);
+  BiasForcesInto<double>(robot, friction, tr, qd, rhs);
+  const SmallCholesky H(Hq);
+  rhs = -rhs;
   rhs.segment(3, n - 1) += tau;
-  const Eigen::VectorXd qdd = H.solve(rhs);
+  Eigen::VectorXd qdd = rhs;
+  H.solveInPlace(qdd);
 
   EtaDotLinearisation out;
   out.eta_dot.resize(2 * k);
@@ -146,7 +152,8 @@ EtaDotLinearisation LineariseEtaDot(const RobotParams& robot, const FrictionPara
   } else {
     ResidualJacobian<Eigen::VectorXd>(robot, friction, q, qd, qdd, dr);
   }
-  const Eigen::MatrixXd X = H.solve(dr);  // H⁻¹ ∂r/∂(θ_1, φ, q̇)
+  Eigen::MatrixXd X = dr;  // H⁻¹ ∂r/∂(θ_1, φ, q̇)
+  H.solveInPlace(X);
   out.A = Eigen::MatrixXd::Zero(2 * k, 2 * k);
   out.A.topRightCorner(k, k).setIdentity();
   out.A.block(k, 2, k, n) = -X.leftCols(n);
@@ -156,7 +163,8 @@ EtaDotLinearisation LineariseEtaDot(const RobotParams& robot, const FrictionPara
     Eigen::MatrixXd E = Eigen::MatrixXd::Zero(k, n - 1);
     E.bottomRows(n - 1).setIdentity();
     out.B = Eigen::MatrixXd::Zero(2 * k, n - 1);
-    out.B.bottomRows(k) = H.solve(E);
+    H.solveInPlace(E);
+    out.B.bottomRows(k) = E;
   }
   return out;
 }
@@ -188,6 +196,10 @@ DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& 
       k3 = EtaDot(robot, friction, x + 0.5 * h * k2, tau);
       k4 = EtaDot(robot, friction, x + h * k3, tau);
       Fj = I + h * l1.A;
+      if (s == 1) {
+        out.A_bottom = l1.A.bottomRows(N / 2);
+        out.h = h;
+      }
     } else {
       const EtaDotLinearisation l2 = LineariseEtaDot(robot, friction, x + 0.5 * h * k1, tau, false, method);
       k2 = l2.eta_dot;

@@ -109,6 +109,11 @@ struct DiscreteTransition {
   Eigen::VectorXd eta;  // Φ(η)
   Eigen::MatrixXd F;    // ∂Φ/∂η
   Eigen::MatrixXd B;    // B(η) at the start state (for the process noise)
+  // When F = I + h A (kEuler in one substep, the EKF's usual case): A's bottom block rows [A_21 A_22]
+  // (k × 2k; its top rows are [0 I]) and h, from which F P Fᵀ takes half the operations of the dense
+  // product (ExtendedKalmanFilter::predict_second_order). Empty otherwise.
+  Eigen::MatrixXd A_bottom;
+  double h = 0.;
 };
 
 // One control period T_c in `substeps` RK4 steps under constant τ, with F as chosen.

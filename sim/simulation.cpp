@@ -102,12 +102,16 @@ void Simulation::update_failures() {
 }
 
 std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau) const {
-  // An exploding state need not overflow: Box2D caps each body's motion per step (2 m, π/2 rad), so a blown-up
-  // chain spins at ~π/dt rad/s for ever with finite numbers. Hence a velocity limit that shrinks with the
-  // step (more than 1 m or 1 rad per plant step is not being integrated any more) and one on the joints'
-  // winding (a healthy |φ_i| stays within a few rad).
+  // An exploding state need not overflow: Box2D caps each body's motion per step (2 m, π/2 rad), so a
+  // blown-up chain spins at ~π/dt rad/s for ever with finite numbers. Hence a velocity limit that shrinks
+  // with the step (more than 1 m or 1 rad per plant step is not being integrated any more) and one on the
+  // joints' winding (a healthy |φ_i| stays within a few rad).
   const double v_max = std::min(1e3, 1. / scenario_.plant.dt);
   const int n = x.links();
+  const bool fine =
+      x.q.allFinite() && x.qd.allFinite() && tau.allFinite() && x.qd.cwiseAbs().maxCoeff() <= v_max &&
+      (n <= 1 || x.q.tail(n - 1).cwiseAbs().maxCoeff() <= 100.) && x.q.head(2).cwiseAbs().maxCoeff() <= 1e5;
+  if (fine) return "";  // the common case, without building a message (an ostringstream costs ~1 µs)
   std::ostringstream m;
   if (!x.q.allFinite() || !x.qd.allFinite())
     m << "non-finite state";

@@ -20,8 +20,10 @@
 //   E = [0_{3×(n−1)}; I_{n−1}].
 #include <Eigen/Dense>
 #include <cmath>
+#include <type_traits>
 
 #include "sim/robot.h"
+#include "sim/small_cholesky.h"
 
 namespace snakesim {
 
@@ -46,46 +48,72 @@ VecX<T> LinkAngleRates(const VecX<T>& qd) {
   return LinkAngles<T>(qd);
 }
 
+// cos θ_i, sin θ_i of every link, computed once per state and shared by H, h and the friction.
+template <typename T>
+struct LinkTrig {
+  VecX<T> c, s;
+};
+
+template <typename T>
+LinkTrig<T> LinkTrigOf(const VecX<T>& q) {
+  using std::cos;
+  using std::sin;
+  const VecX<T> th = LinkAngles<T>(q);
+  LinkTrig<T> tr;
+  tr.c.resize(th.size());
+  tr.s.resize(th.size());
+  for (Eigen::Index i = 0; i < th.size(); ++i) {
+    const T a = th(i);  // a local, so that the compiler sees one angle and calls sincos once
+    tr.c(i) = cos(a);
+    tr.s(i) = sin(a);
+  }
+  return tr;
+}
+
+// H(q) (paper eq. 1) into H, O(n²): H̄ from the closed form above, then Sᵀ H̄ S as suffix sums over the
+// columns and the rows of its θ blocks. Plain loops (no block expressions): at n = 10 Eigen's per-block
+// overhead cost more than the arithmetic.
+template <typename T>
+void InertiaMatrixInto(const RobotParams& rp, const LinkTrig<T>& tr, MatX<T>& H) {
+  const int n = static_cast<int>(tr.c.size());
+  const double m = rp.m, l = rp.l;
+  const T zero = 0. * tr.c(0);  // an AutoDiff-safe 0 (derivative vector of the right size)
+  H.resize(n + 2, n + 2);
+  // H̄_{p,θ_k} = −m l (2N_k + 1) ê_k (rows 0, 1) and H̄_{θθ} (rows and columns 2..), N_k = n − 1 − k.
+  for (int k = 0; k < n; ++k) {
+    const double w = -m * l * (2. * (n - 1 - k) + 1.);
+    H(0, 2 + k) = -w * tr.s(k);
+    H(1, 2 + k) = w * tr.c(k);
+    H(2 + k, 2 + k) = zero + (m * l * l * (1. + 4. * (n - 1 - k)) + rp.J);
+    const double w2 = m * l * l * (2. + 4. * (n - 1 - k));
+    for (int j = 0; j < k; ++j) {
+      // cos(θ_j − θ_k) = c_j c_k + s_j s_k
+      const T v = w2 * (tr.c(j) * tr.c(k) + tr.s(j) * tr.s(k));
+      H(2 + j, 2 + k) = v;
+      H(2 + k, 2 + j) = v;
+    }
+  }
+  // Right-multiply by S (suffix sums over the θ columns, rows 0..), then left-multiply by Sᵀ (over the θ
+  // rows of the θ columns).
+  for (int j = n - 2; j >= 0; --j)
+    for (int i = 0; i < n + 2; ++i) H(i, 2 + j) += H(i, 3 + j);
+  for (int i = n - 2; i >= 0; --i)
+    for (int j = 0; j < n; ++j) H(2 + i, 2 + j) += H(3 + i, 2 + j);
+  H(0, 0) = zero + n * m;
+  H(1, 1) = zero + n * m;
+  H(0, 1) = zero;
+  H(1, 0) = zero;
+  for (int k = 0; k < n; ++k) {
+    H(2 + k, 0) = H(0, 2 + k);
+    H(2 + k, 1) = H(1, 2 + k);
+  }
+}
+
 // H(q) (paper eq. 1), O(n²).
 template <typename T>
 MatX<T> InertiaMatrix(const RobotParams& rp, const VecX<T>& q) {
-  using std::cos;
-  using std::sin;
-  const int n = static_cast<int>(q.size()) - 2;
-  const double m = rp.m, l = rp.l;
-  const VecX<T> th = LinkAngles<T>(q);
-  VecX<T> c(n), s(n);
-  for (int i = 0; i < n; ++i) {
-    c(i) = cos(th(i));
-    s(i) = sin(th(i));
-  }
-  // H̄ blocks: P (2×n) = H̄_{p,θ}, M (n×n) = H̄_{θθ}.
-  MatX<T> P(2, n), M(n, n);
-  for (int k = 0; k < n; ++k) {
-    const double w = -m * l * (2. * (n - 1 - k) + 1.);
-    P(0, k) = w * (-s(k));
-    P(1, k) = w * c(k);
-    M(k, k) = 0. * q(0) + m * l * l * (1. + 4. * (n - 1 - k)) + rp.J;
-    for (int j = 0; j < k; ++j) {
-      // cos(θ_j − θ_k) = c_j c_k + s_j s_k
-      const T v = m * l * l * (2. + 4. * (n - 1 - k)) * (c(j) * c(k) + s(j) * s(k));
-      M(j, k) = v;
-      M(k, j) = v;
-    }
-  }
-  // Right-multiply by S (suffix sums over columns), then left-multiply by Sᵀ (suffix sums over rows).
-  for (int jj = n - 2; jj >= 0; --jj) {
-    P.col(jj) += P.col(jj + 1);
-    M.col(jj) += M.col(jj + 1);
-  }
-  for (int ii = n - 2; ii >= 0; --ii) M.row(ii) += M.row(ii + 1);
-  MatX<T> H(n + 2, n + 2);
-  H.setConstant(0. * q(0));
-  H(0, 0) = 0. * q(0) + n * m;
-  H(1, 1) = 0. * q(0) + n * m;
-  H.block(0, 2, 2, n) = P;
-  H.block(2, 0, n, 2) = P.transpose();
-  H.block(2, 2, n, n) = M;
+  MatX<T> H;
+  InertiaMatrixInto<T>(rp, LinkTrigOf<T>(q), H);
   return H;
 }
 
@@ -103,14 +131,26 @@ T RegularisedSign(const T& v, double v_reg) {
   return tanh(v / v_reg);
 }
 
+// F_i (world frame) on a link moving at ṗ_i = (pix, piy) with heading (c, s): viscous + regularised Coulomb
+// along e_i and ê_i (paper eq. 2's friction; FrictionParams).
 template <typename T>
-LinkFrictionT<T> LinkFriction(const RobotParams& rp, const FrictionParams& fp, const VecX<T>& q,
+void LinkForce(const FrictionParams& fp, double mg, const T& c, const T& s, const T& pix, const T& piy, T& Fx,
+               T& Fy) {
+  const T vt = c * pix + s * piy;   // eᵀṗ_i
+  const T vn = -s * pix + c * piy;  // êᵀṗ_i
+  T ft = -fp.c_t * vt, fn = -fp.c_n * vn;
+  if (fp.mu_t != 0.) ft -= mg * fp.mu_t * RegularisedSign<T>(vt, fp.v_reg);
+  if (fp.mu_n != 0.) fn -= mg * fp.mu_n * RegularisedSign<T>(vn, fp.v_reg);
+  Fx = ft * c - fn * s;
+  Fy = ft * s + fn * c;
+}
+
+template <typename T>
+LinkFrictionT<T> LinkFriction(const RobotParams& rp, const FrictionParams& fp, const LinkTrig<T>& tr,
                               const VecX<T>& qd) {
-  using std::cos;
-  using std::sin;
-  const int n = static_cast<int>(q.size()) - 2;
+  const int n = static_cast<int>(qd.size()) - 2;
   const double l = rp.l;
-  const VecX<T> th = LinkAngles<T>(q), thd = LinkAngleRates<T>(qd);
+  const VecX<T> thd = LinkAngleRates<T>(qd);
   LinkFrictionT<T> out;
   out.F.resize(2, n);
   out.torque.resize(n);
@@ -118,16 +158,8 @@ LinkFrictionT<T> LinkFriction(const RobotParams& rp, const FrictionParams& fp, c
   T vx = qd(0), vy = qd(1);
   const double mg = rp.m * fp.g;
   for (int i = 0; i < n; ++i) {
-    const T ci = cos(th(i)), si = sin(th(i));
-    const T pix = vx + l * si * thd(i);  // − l ê_i θ̇_i, ê = [−s, c]
-    const T piy = vy - l * ci * thd(i);
-    const T vt = ci * pix + si * piy;   // eᵀṗ_i
-    const T vn = -si * pix + ci * piy;  // êᵀṗ_i
-    T ft = -fp.c_t * vt, fn = -fp.c_n * vn;
-    if (fp.mu_t != 0.) ft -= mg * fp.mu_t * RegularisedSign<T>(vt, fp.v_reg);
-    if (fp.mu_n != 0.) fn -= mg * fp.mu_n * RegularisedSign<T>(vn, fp.v_reg);
-    out.F(0, i) = ft * ci - fn * si;
-    out.F(1, i) = ft * si + fn * ci;
+    const T &ci = tr.c(i), &si = tr.s(i);
+    LinkForce<T>(fp, mg, ci, si, vx + l * si * thd(i), vy - l * ci * thd(i), out.F(0, i), out.F(1, i));
     out.torque(i) = -fp.c_theta * thd(i);
     vx += 2. * l * si * thd(i);
     vy -= 2. * l * ci * thd(i);
@@ -135,45 +167,56 @@ LinkFrictionT<T> LinkFriction(const RobotParams& rp, const FrictionParams& fp, c
   return out;
 }
 
-// h(q, q̇) of paper eq. 2: centrifugal terms minus the generalised friction force.
 template <typename T>
-VecX<T> BiasForces(const RobotParams& rp, const FrictionParams& fp, const VecX<T>& q, const VecX<T>& qd) {
-  using std::cos;
-  using std::sin;
-  const int n = static_cast<int>(q.size()) - 2;
-  const double m = rp.m, l = rp.l;
-  const VecX<T> th = LinkAngles<T>(q), thd = LinkAngleRates<T>(qd);
-  const LinkFrictionT<T> fr = LinkFriction<T>(rp, fp, q, qd);
-  VecX<T> c(n), s(n);
-  for (int i = 0; i < n; ++i) {
-    c(i) = cos(th(i));
-    s(i) = sin(th(i));
-  }
+LinkFrictionT<T> LinkFriction(const RobotParams& rp, const FrictionParams& fp, const VecX<T>& q,
+                              const VecX<T>& qd) {
+  return LinkFriction<T>(rp, fp, LinkTrigOf<T>(q), qd);
+}
+
+// h(q, q̇) of paper eq. 2 into h: centrifugal terms minus the generalised friction force, with the link
+// velocities, friction and centrifugal accelerations in one forward pass and the sums in one backward pass.
+template <typename T>
+void BiasForcesInto(const RobotParams& rp, const FrictionParams& fp, const LinkTrig<T>& tr, const VecX<T>& qd,
+                    VecX<T>& h) {
+  const int n = static_cast<int>(qd.size()) - 2;
+  const double m = rp.m, l = rp.l, mg = m * fp.g;
+  const VecX<T> thd = LinkAngleRates<T>(qd);
   // g_i = m a_i − F_i
   Eigen::Matrix<T, 2, Eigen::Dynamic> g(2, n);
-  // Zeros and constants are written as 0·q(0) (+ c) so that AutoDiff scalars get derivatives of the right size.
-  T ax = 0. * q(0), ay = 0. * q(0);  // 2l Σ_{k<i} e_k θ̇_k²
+  // Zeros are written as 0·c(0) so that AutoDiff scalars get derivatives of the right size.
+  const T zero = 0. * tr.c(0);
+  T ax = zero, ay = zero;    // 2l Σ_{k<i} e_k θ̇_k²
+  T vx = qd(0), vy = qd(1);  // ṗ at the head end of link i
   for (int i = 0; i < n; ++i) {
+    const T &ci = tr.c(i), &si = tr.s(i);
+    T Fx, Fy;
+    LinkForce<T>(fp, mg, ci, si, vx + l * si * thd(i), vy - l * ci * thd(i), Fx, Fy);
+    vx += 2. * l * si * thd(i);
+    vy -= 2. * l * ci * thd(i);
     const T w2 = thd(i) * thd(i);
-    g(0, i) = m * (ax + l * c(i) * w2) - fr.F(0, i);
-    g(1, i) = m * (ay + l * s(i) * w2) - fr.F(1, i);
-    ax += 2. * l * c(i) * w2;
-    ay += 2. * l * s(i) * w2;
+    g(0, i) = m * (ax + l * ci * w2) - Fx;
+    g(1, i) = m * (ay + l * si * w2) - Fy;
+    ax += 2. * l * ci * w2;
+    ay += 2. * l * si * w2;
   }
-  VecX<T> h(n + 2);
-  VecX<T> hth(n);
-  T sx = 0. * q(0), sy = 0. * q(0);  // Σ_{i>k} g_i
+  h.resize(n + 2);
+  T sx = zero, sy = zero;  // Σ_{i>k} g_i
   for (int k = n - 1; k >= 0; --k) {
-    // ê_k · (2 Σ_{i>k} g_i + g_k), ê = [−s, c]
-    hth(k) = -l * (-s(k) * (2. * sx + g(0, k)) + c(k) * (2. * sy + g(1, k))) - fr.torque(k);
+    // ê_k · (2 Σ_{i>k} g_i + g_k), ê = [−s, c], minus the friction torque −c_θ θ̇_k; Sᵀ: suffix sums.
+    h(2 + k) = -l * (-tr.s(k) * (2. * sx + g(0, k)) + tr.c(k) * (2. * sy + g(1, k))) + fp.c_theta * thd(k);
+    if (k < n - 1) h(2 + k) += h(3 + k);
     sx += g(0, k);
     sy += g(1, k);
   }
   h(0) = sx;
   h(1) = sy;
-  // Sᵀ: suffix sums.
-  for (int k = n - 2; k >= 0; --k) hth(k) += hth(k + 1);
-  h.tail(n) = hth;
+}
+
+// h(q, q̇) of paper eq. 2.
+template <typename T>
+VecX<T> BiasForces(const RobotParams& rp, const FrictionParams& fp, const VecX<T>& q, const VecX<T>& qd) {
+  VecX<T> h;
+  BiasForcesInto<T>(rp, fp, LinkTrigOf<T>(q), qd, h);
   return h;
 }
 
@@ -182,10 +225,19 @@ template <typename T>
 VecX<T> ForwardDynamics(const RobotParams& rp, const FrictionParams& fp, const VecX<T>& q, const VecX<T>& qd,
                         const VecX<T>& tau) {
   const int n = static_cast<int>(q.size()) - 2;
-  VecX<T> rhs = -BiasForces<T>(rp, fp, q, qd);
+  const LinkTrig<T> tr = LinkTrigOf<T>(q);
+  VecX<T> rhs;
+  BiasForcesInto<T>(rp, fp, tr, qd, rhs);
+  rhs = -rhs;
   rhs.segment(3, n - 1) += tau;
-  const MatX<T> H = InertiaMatrix<T>(rp, q);
-  return H.ldlt().solve(rhs);
+  MatX<T> H;
+  InertiaMatrixInto<T>(rp, tr, H);
+  if constexpr (std::is_same_v<T, double>) {
+    SmallCholesky(H).solveInPlace(rhs);
+    return rhs;
+  } else {
+    return H.ldlt().solve(rhs);
+  }
 }
 
 }  // namespace snakesim

@@ -14,10 +14,10 @@ namespace snakesim {
 
 // Where each link is, for drawing and for comparing plants: centre, angle, velocity of the centre.
 struct LinkPose {
-  Eigen::Vector2d p;   // centre of link i
-  double theta;        // θ_i
-  Eigen::Vector2d v;   // ṗ_i
-  double omega;        // θ̇_i
+  Eigen::Vector2d p;  // centre of link i
+  double theta;       // θ_i
+  Eigen::Vector2d v;  // ṗ_i
+  double omega;       // θ̇_i
 };
 
 class SnakeModel {
@@ -32,6 +32,13 @@ class SnakeModel {
   Eigen::MatrixXd H(const Eigen::VectorXd& q) const { return InertiaMatrix<double>(robot_, q); }
   Eigen::VectorXd h(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
     return BiasForces<double>(robot_, friction_, q, qd);
+  }
+  // H(q) and h(q, q̇) together (the links' cos and sin computed once), into the caller's storage.
+  void H_and_h(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::MatrixXd& H,
+               Eigen::VectorXd& h) const {
+    const LinkTrig<double> tr = LinkTrigOf<double>(q);
+    InertiaMatrixInto<double>(robot_, tr, H);
+    BiasForcesInto<double>(robot_, friction_, tr, qd, h);
   }
   // E = [0_{3×(n−1)}; I_{n−1}]
   Eigen::MatrixXd E() const;

@@ -40,7 +40,7 @@ TEST(Bench, QuickRunWritesEveryFigure) {
   // --quick does not run `snakesim reproduce` (minutes): the key is there, null, and the table says why.
   ASSERT_TRUE(j.contains("reproduce_s"));
   EXPECT_TRUE(j["reproduce_s"].is_null());
-  EXPECT_NE(out.str().find("not run (--quick)"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("not run (--quick"), std::string::npos) << out.str();
 }
 
 }  // namespace
