@@ -58,12 +58,16 @@ for k in 1 2 3 4 5; do
   xdotool mousemove --window "$WID" $((GX - 40 * k)) $((GY + 12 * k))
   sleep 0.1
 done
+# Where the panel lands depends on the frame that saw the press (ImGui 1.86 reads the cursor when it sees
+# the button, so a press and a motion in one batch of events start the move late): what is checked is that
+# it moved, and that it comes back wherever it was left.
+wait_for 10 '[ "$(get controls_rect | cut -d" " -f1)" -lt $((CX - 100)) ]' "the Controls panel to move left (was $CX $CY)"
 sleep 0.3
 xdotool mouseup 1
-EX=$((CX - 200)) EY=$((CY + 60))
-wait_for 10 '[ "$(get controls_rect | cut -d" " -f1-2)" = "$EX $EY" ]' "the Controls panel at ($EX, $EY) (was $CX $CY)"
+sleep 0.3
 quit
 trap - EXIT
+read -r EX EY _ < <(get controls_rect)  # the dump written at exit: where the panel was left
 
 # 2. What was saved, and where.
 [ "$(cat "$CFG/window.ini" | tr '\n' ' ')" = "width 640 height 400 " ] ||
