@@ -82,7 +82,7 @@ std::string InertiaNote() {
 }
 
 std::string ShapeNote() {
-  return "With a free joint the start changes one run's maxima by a factor of two or more. For the right "
+  return "With a free joint the start changes one run's maxima by up to a factor of three. For the right "
          "turn the paper's figures lie within the range of these starts; for the sine the straight start "
          "comes "
          "closest.";
