@@ -91,7 +91,7 @@ void DrawSeries(ImDrawList* dl, const PlotSeries& s, const Mapper& m, bool sorte
       continue;
     }
     const int c = static_cast<int>(m(s.x[i], 0.).x);
-    if (c != col) {
+    if (c != col || imin < 0) {  // a new column, or the first point after a gap (ASan: y[-1] was read)
       emit();
       col = c;
       imin = imax = i;
