@@ -4,8 +4,8 @@
 // (Simulation::set_joint_failed), the gains change (the scenario's, each scaled by a factor in [1/2, 2]),
 // or the reference changes (operator commands, circle, sine, straight line or right turn, restarted at
 // the head). Nothing is kept per step: no trace, O(1) memory. Reports steps, events, tracking error, wall
-// time and resident memory (VmHWM, VmRSS from /proc/self/status) after the first simulated minute and at
-// the end. Exit codes: 0 fine; 3 the run diverged or a value was non-finite; 4 peak memory grew by more
+// time and resident memory (VmHWM, VmRSS from /proc/self/status) at the start, after the first simulated
+// minute and at the end. Exit codes: 0 fine; 3 the run diverged or a value was non-finite; 4 peak memory grew by more
 // than 5% after the first minute.
 #include <fmt/format.h>
 
@@ -159,6 +159,7 @@ int DoSoak(const SoakArgs& a) {
   const std::string err = ValidateScenario(s);
   if (!err.empty()) throw InputError(s.source + " (for the soak): " + err);
 
+  const Memory at_start = ReadMemory();
   Simulation sim(s);
   Events events(sim, a.seed);
   std::mt19937_64 timing(a.seed ^ 0x5eedULL);
@@ -204,6 +205,7 @@ int DoSoak(const SoakArgs& a) {
                            events.failures, events.repairs, events.gain_changes, events.reference_changes);
   std::cout << fmt::format("head position error: max {:.3f} m, mean {:.4f} m\n", max_err,
                            sim.steps() > 0 ? sum_err / sim.steps() : 0.);
+  std::cout << "memory at the start: " << Mb(at_start) << "\n";
   std::cout << "memory after the first simulated minute: "
             << (after_minute.hwm_kb < 0 ? "(run shorter than a minute)" : Mb(after_minute)) << "\n";
   std::cout << "memory at the end: " << Mb(end) << "\n";
@@ -215,7 +217,9 @@ int DoSoak(const SoakArgs& a) {
   }
   if (after_minute.hwm_kb > 0) {
     const double growth = static_cast<double>(end.hwm_kb - after_minute.hwm_kb) / after_minute.hwm_kb;
-    std::cout << fmt::format("peak memory growth after the first minute: {:+.2f}%\n", 100. * growth);
+    const double rss_growth = static_cast<double>(end.rss_kb - after_minute.rss_kb) / after_minute.rss_kb;
+    std::cout << fmt::format("peak memory growth after the first minute: {:+.2f}% (current: {:+.2f}%)\n",
+                             100. * growth, 100. * rss_growth);
     if (growth > 0.05) {
       std::cout << "SOAK FAILED: memory grew by more than 5%\n";
       return 4;
