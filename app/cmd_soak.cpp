@@ -5,8 +5,8 @@
 // or the reference changes (operator commands, circle, sine, straight line or right turn, restarted at
 // the head). Nothing is kept per step: no trace, O(1) memory. Reports steps, events, tracking error, wall
 // time and resident memory (VmHWM, VmRSS from /proc/self/status) at the start, after the first simulated
-// minute and at the end. Exit codes: 0 fine; 3 the run diverged or a value was non-finite; 4 peak memory grew by more
-// than 5% after the first minute.
+// minute and at the end. Exit codes: 0 fine; 3 the run diverged or a value was non-finite; 4 peak memory grew
+// by more than 5% after the first minute.
 #include <fmt/format.h>
 
 #include <chrono>
