@@ -1,6 +1,8 @@
-// `snakesim bench [--json FILE] [--quick]`: prints every benchmark figure with its target and whether it is
-// met, and writes them as one JSON object keyed by figure (null for a figure that could not be measured).
+// `snakesim bench [--json FILE] [--quick] [--no-reproduce] [--cpu N]`: prints every benchmark figure with its
+// target and whether it is met, and writes them as one JSON object keyed by figure (null for a figure that
+// could not be measured).
 #include <fmt/format.h>
+#include <sched.h>
 
 #include <iostream>
 #include <memory>
@@ -11,6 +13,7 @@
 #include "bench/loop_bench.h"
 #include "bench/reproduce_bench.h"
 #include "io/atomic_file.h"
+#include "io/json_reader.h"
 
 namespace snakesim::app {
 
@@ -19,7 +22,16 @@ struct BenchArgs {
   std::string json;
   bool quick = false;
   bool no_reproduce = false;
+  int cpu = -1;  // pin the one-core figures to this CPU (−1: wherever the scheduler puts them)
 };
+
+// On the development machine (a 2-vCPU VM) the same binary ran ~30% slower for minutes at a time on one
+// vCPU than on the other, with no steal time reported: the table says where its one-core figures ran, and
+// --cpu pins them for runs that are to be compared.
+std::string CpuNote(int pinned) {
+  return pinned >= 0 ? fmt::format("pinned to CPU {}", pinned)
+                     : fmt::format("not pinned, started on CPU {}", sched_getcpu());
+}
 
 int DoBench(const BenchArgs& a) {
   bench::BenchOptions o;
@@ -32,11 +44,22 @@ int DoBench(const BenchArgs& a) {
     o.reproduce = false;
   }
   if (a.no_reproduce) o.reproduce = false;
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  sched_getaffinity(0, sizeof(all), &all);
+  if (a.cpu >= 0) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(a.cpu, &one);
+    if (sched_setaffinity(0, sizeof(one), &one) != 0)
+      throw InputError(fmt::format("--cpu {}: no such CPU", a.cpu));
+  }
   std::cout << fmt::format(
-      "snakesim bench: medians of {} batches of >= {} s of thread CPU time (one core); frames and reproduce "
-      "in wall time; load average {:.2f} at the start\n",
-      o.repeats, o.batch_seconds, bench::LoadAverage());
+      "snakesim bench: medians of {} batches of >= {} s of thread CPU time (one core, {}); frames and "
+      "reproduce in wall time on every core; load average {:.2f} at the start\n",
+      o.repeats, o.batch_seconds, CpuNote(a.cpu), bench::LoadAverage());
   std::vector<bench::Figure> figs = bench::LoopFigures(o);
+  sched_setaffinity(0, sizeof(all), &all);  // llvmpipe's threads and `reproduce --jobs 2` use both cores
   for (bench::Figure& f : bench::FrameFigures(o)) figs.push_back(std::move(f));
   figs.push_back(bench::ReproduceFigure(o));
 
@@ -77,7 +100,10 @@ Action AddBenchCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand("bench", "Measure per-step costs, real-time factors and frame times");
   c->add_option("--json", args->json, "Also write the figures to this JSON file");
   c->add_flag("--quick", args->quick, "Fewer sizes, shorter batches, no `reproduce` run (a smoke run)");
-  c->add_flag("--no-reproduce", args->no_reproduce, "Do not time `snakesim reproduce` (minutes on both cores)");
+  c->add_flag("--no-reproduce", args->no_reproduce,
+              "Do not time `snakesim reproduce` (minutes on both cores)");
+  c->add_option("--cpu", args->cpu, "Run the one-core figures on this CPU (sched_setaffinity)")
+      ->check(CLI::Range(0, 1023));
   return [c, args]() -> int { return c->parsed() ? DoBench(*args) : -1; };
 }
 

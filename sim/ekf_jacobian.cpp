@@ -104,11 +104,12 @@ void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, c
 }
 
 Eigen::VectorXd EtaDot(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& eta,
-                       const Eigen::VectorXd& tau) {
+                       const Eigen::VectorXd& tau, DynamicsWorkspace& w) {
   const Eigen::Index k = eta.size() / 2;
-  Eigen::VectorXd out(2 * k);
+  Eigen::VectorXd out(2 * k), qdd;
   out.head(k) = eta.tail(k);
-  out.tail(k) = ForwardDynamics<double>(rp, fp, eta.head(k), eta.tail(k), tau);
+  ForwardDynamicsInto(rp, fp, eta.head(k), eta.tail(k), tau, w, qdd);
+  out.tail(k) = qdd;
   return out;
 }
 
@@ -184,6 +185,7 @@ DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& 
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(N, N);
   DiscreteTransition out;
   out.eta = eta;
+  DynamicsWorkspace w;  // shared by the RK4 stages
   for (int j = 0; j < s; ++j) {
     const Eigen::VectorXd& x = out.eta;
     EtaDotLinearisation l1 = LineariseEtaDot(robot, friction, x, tau, j == 0, method);
@@ -192,9 +194,9 @@ DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& 
     Eigen::VectorXd k2, k3, k4;
     Eigen::MatrixXd Fj;
     if (kind == TransitionJacobian::kEuler) {
-      k2 = EtaDot(robot, friction, x + 0.5 * h * k1, tau);
-      k3 = EtaDot(robot, friction, x + 0.5 * h * k2, tau);
-      k4 = EtaDot(robot, friction, x + h * k3, tau);
+      k2 = EtaDot(robot, friction, x + 0.5 * h * k1, tau, w);
+      k3 = EtaDot(robot, friction, x + 0.5 * h * k2, tau, w);
+      k4 = EtaDot(robot, friction, x + h * k3, tau, w);
       Fj = I + h * l1.A;
       if (s == 1) {
         out.A_bottom = l1.A.bottomRows(N / 2);

@@ -97,8 +97,9 @@ void InertiaMatrixInto(const RobotParams& rp, const LinkTrig<T>& tr, MatX<T>& H)
   // rows of the θ columns).
   for (int j = n - 2; j >= 0; --j)
     for (int i = 0; i < n + 2; ++i) H(i, 2 + j) += H(i, 3 + j);
-  for (int i = n - 2; i >= 0; --i)
-    for (int j = 0; j < n; ++j) H(2 + i, 2 + j) += H(3 + i, 2 + j);
+  // (Column by column, contiguous in memory: the row-wise order was 4x slower at n = 100.)
+  for (int j = 0; j < n; ++j)
+    for (int i = n - 2; i >= 0; --i) H(2 + i, 2 + j) += H(3 + i, 2 + j);
   H(0, 0) = zero + n * m;
   H(1, 1) = zero + n * m;
   H(0, 1) = zero;
@@ -238,6 +239,36 @@ VecX<T> ForwardDynamics(const RobotParams& rp, const FrictionParams& fp, const V
   } else {
     return H.ldlt().solve(rhs);
   }
+}
+
+// Storage for ForwardDynamicsInto, kept by the caller between calls: nothing is allocated once it is sized.
+// (At n = 100, H and its factor are 83 KB each; allocated and freed on every call, glibc returned them to
+// the OS and faulted them back in, which cost more than the arithmetic.)
+struct DynamicsWorkspace {
+  LinkTrig<double> tr;
+  Eigen::MatrixXd H;
+  SmallCholesky chol;
+};
+
+// q̈ = H⁻¹(E τ − h) (paper eq. 3) into qdd, with the caller's workspace.
+inline void ForwardDynamicsInto(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& q,
+                                const Eigen::VectorXd& qd, const Eigen::VectorXd& tau, DynamicsWorkspace& w,
+                                Eigen::VectorXd& qdd) {
+  const int n = static_cast<int>(q.size()) - 2;
+  w.tr.c.resize(n);
+  w.tr.s.resize(n);
+  double th = 0.;
+  for (int i = 0; i < n; ++i) {
+    th += q(2 + i);  // θ_i = θ_1 + Σ_{k<i} φ_k
+    w.tr.c(i) = std::cos(th);
+    w.tr.s(i) = std::sin(th);
+  }
+  BiasForcesInto<double>(rp, fp, w.tr, qd, qdd);
+  qdd = -qdd;
+  qdd.segment(3, n - 1) += tau;
+  InertiaMatrixInto<double>(rp, w.tr, w.H);
+  w.chol.compute(w.H);
+  w.chol.solveInPlace(qdd);
 }
 
 }  // namespace snakesim

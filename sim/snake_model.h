@@ -43,7 +43,9 @@ class SnakeModel {
   // E = [0_{3×(n−1)}; I_{n−1}]
   Eigen::MatrixXd E() const;
   Eigen::VectorXd qdd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau) const {
-    return ForwardDynamics<double>(robot_, friction_, q, qd, tau);
+    Eigen::VectorXd out;
+    ForwardDynamicsInto(robot_, friction_, q, qd, tau, ws_, out);
+    return out;
   }
   // f(η), B(η) of paper eq. 5.
   Eigen::VectorXd f(const Eigen::VectorXd& eta) const;
@@ -64,6 +66,7 @@ class SnakeModel {
  private:
   RobotParams robot_;
   FrictionParams friction_;
+  mutable DynamicsWorkspace ws_;  // qdd()'s storage (a model is used by one thread at a time)
 };
 
 }  // namespace snakesim
