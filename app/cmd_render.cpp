@@ -36,7 +36,7 @@ int DoRender(const RenderArgs& a) {
       throw InputError(fmt::format("--fail {}: joints are 1 … {}", j, s.robot.n - 1));
     o.fail.push_back(j - 1);
   }
-  ui::Session session(s, ui::RegisteredReferences(s.name));
+  ui::Session session(s, ui::RegisteredReferences());
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
   std::string err;

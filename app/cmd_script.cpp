@@ -26,7 +26,7 @@ int Headless(const ScriptArgs& a, const ui::Script& script) {
     throw InputError("--size " + a.size + ": expected WxH, e.g. 1280x800");
   o.out_dir = a.out;
   const Scenario s = LoadScenario(ResolveScenarioPath(a.scenario.empty() ? script.scenario : a.scenario));
-  ui::Session session(s, ui::RegisteredReferences(s.name));
+  ui::Session session(s, ui::RegisteredReferences());
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
   const ui::ScriptRunResult r = ui::RunScriptHeadless(script, session, ui, o);

@@ -142,7 +142,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   keys.install(window);
   ImGui_ImplOpenGL3_Init("#version 330");
 
-  ui::Session session(scenario, ui::RegisteredReferences(scenario.name));
+  ui::Session session(scenario, ui::RegisteredReferences());
   ui::UiState ui;
   ui.content_scale = scale;
   ui.config_dir = cfg.dir;

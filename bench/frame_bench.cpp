@@ -20,7 +20,7 @@ double Median(std::vector<double> v) {
 std::vector<Figure> FrameFigures(const BenchOptions& o) {
   const int width = 1280, height = 800;
   const Scenario s = LoadScenario(ResolveScenarioPath("default"));
-  ui::Session session(s, ui::RegisteredReferences(s.name));
+  ui::Session session(s, ui::RegisteredReferences());
   while (session.sim().time() < 10. && session.step()) {
   }
   ui::UiState state;

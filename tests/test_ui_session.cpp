@@ -14,6 +14,7 @@
 #include "ui/anchored_reference.h"
 #include "ui/commands.h"
 #include "ui/loop.h"
+#include "ui/registry.h"
 #include "ui/session.h"
 #include "ui/status.h"
 
@@ -443,6 +444,38 @@ TEST(UiSession, PlantFrictionAndScenarioChangesResetTheRun) {
   ASSERT_EQ(msg.size(), 1u);
   EXPECT_EQ(msg[0].rfind("not applied", 0), 0u) << msg[0];
   EXPECT_GT(s.sim().time(), 0.);
+}
+
+// The scripted references offer every registered file but the current scenario's, and follow a switch of
+// scenario: the file left behind comes back, the new one goes.
+TEST(UiSession, ScriptedReferencesLeaveOutTheCurrentScenarioAndFollowASwitch) {
+  const std::vector<ScriptedSource> all = RegisteredReferences();
+  ASSERT_GT(all.size(), 3u);
+  Session s(LoadScenario(ResolveScenarioPath("paper/case1_right_turn")), all);
+  const auto offered = [&s](const std::string& name) {
+    for (std::size_t i = 1; i < s.sources().size(); ++i)
+      if (s.sources()[i].label == "reference of " + name) return true;
+    return false;
+  };
+  EXPECT_EQ(s.sources().size(), all.size());  // its own first, then all but the one from its file
+  EXPECT_FALSE(offered("paper/case1_right_turn"));
+  EXPECT_TRUE(offered("default"));
+  RequestQueue q;
+  q.post(RebuildRun{Default()});
+  ApplyRequests(s, q);
+  EXPECT_EQ(s.sources().size(), all.size());
+  EXPECT_TRUE(offered("paper/case1_right_turn"));
+  EXPECT_FALSE(offered("default"));
+  EXPECT_EQ(s.sources()[0].scenario.name, "default");
+  // An edit of the same scenario keeps the list and the chosen entry.
+  const int last = static_cast<int>(s.sources().size()) - 1;
+  s.use_scripted(last);
+  Scenario edited = s.scenario();
+  edited.robot.m *= 1.1;
+  q.post(RebuildRun{edited});
+  ApplyRequests(s, q);
+  EXPECT_EQ(s.sources().size(), all.size());
+  EXPECT_EQ(s.scripted_source(), last);
 }
 
 TEST(UiSession, RebuildWithNewNResizesEverything) {

@@ -4,10 +4,9 @@
 
 namespace snakesim::ui {
 
-std::vector<ScriptedSource> RegisteredReferences(const std::string& exclude) {
+std::vector<ScriptedSource> RegisteredReferences() {
   std::vector<ScriptedSource> out;
   for (const std::string& name : ListScenarios()) {
-    if (name == exclude) continue;
     try {
       out.push_back({"reference of " + name, LoadScenario(ResolveScenarioPath(name))});
     } catch (const std::exception&) {

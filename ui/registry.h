@@ -7,7 +7,8 @@
 
 namespace snakesim::ui {
 
-// The references of the registered scenarios (those that load), labelled by name, except `exclude`.
-std::vector<ScriptedSource> RegisteredReferences(const std::string& exclude);
+// The references of the registered scenarios (those that load), labelled by registry name. A Session leaves
+// out the one from its current scenario's file.
+std::vector<ScriptedSource> RegisteredReferences();
 
 }  // namespace snakesim::ui

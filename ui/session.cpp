@@ -12,9 +12,21 @@
 
 namespace snakesim::ui {
 
-Session::Session(const Scenario& scenario, std::vector<ScriptedSource> sources) {
-  sources_.push_back({"this scenario's reference", scenario});
-  for (auto& s : sources) sources_.push_back(std::move(s));
+namespace {
+
+// Whether a and b were loaded from the same file (by name when either has no file).
+bool SameFile(const Scenario& a, const Scenario& b) {
+  if (a.source.empty() || b.source.empty()) return a.name == b.name;
+  std::error_code ea, eb;
+  const auto pa = std::filesystem::weakly_canonical(a.source, ea);
+  const auto pb = std::filesystem::weakly_canonical(b.source, eb);
+  return ea || eb ? a.source == b.source : pa == pb;
+}
+
+}  // namespace
+
+Session::Session(const Scenario& scenario, std::vector<ScriptedSource> sources)
+    : offered_(std::move(sources)) {
   rebuild(scenario);
 }
 
@@ -34,7 +46,10 @@ void Session::rebuild(const Scenario& s) {
   if (sim_ && live_gains_ && s.control_period != scenario_.control_period)
     live_gains_->period = s.control_period;
   scenario_ = s;
-  sources_[0].scenario = s;
+  sources_.assign(1, {"this scenario's reference", s});
+  for (const ScriptedSource& o : offered_)
+    if (!SameFile(o.scenario, s)) sources_.push_back(o);
+  if (source_ >= static_cast<int>(sources_.size())) source_ = 0;
   sim_ = std::make_unique<Simulation>(scenario_);
   op_ = nullptr;
   const int joints = scenario_.robot.n - 1;

@@ -49,6 +49,8 @@ ControllerGains SnappedPeriod(ControllerGains g, double plant_dt);
 class Session {
  public:
   // sources: scripted references offered besides the scenario's own (index 0 is always the scenario's).
+  // The one from the scenario's own file is left out of sources(), and put back when another scenario is
+  // loaded (rebuild), so the list offers every file but the current one.
   explicit Session(const Scenario& scenario, std::vector<ScriptedSource> sources = {});
   ~Session();
   Session(const Session&) = delete;
@@ -117,7 +119,8 @@ class Session {
   void fire_schedule();
 
   Scenario scenario_;
-  std::vector<ScriptedSource> sources_;
+  std::vector<ScriptedSource> offered_;  // every reference given to the constructor
+  std::vector<ScriptedSource> sources_;  // this scenario's, then offered_ but the one from its file
   std::unique_ptr<Simulation> sim_;
   ReferenceMode mode_ = ReferenceMode::kScripted;
   int source_ = 0;
