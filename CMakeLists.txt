@@ -49,6 +49,18 @@ endif()
 
 set(SNAKESIM_WARNINGS -Wall -Wextra)
 
+# The test executable and the app are compiled a few files at a time (CMake's unity build): their files
+# each include GoogleTest or CLI11, Eigen and nlohmann::json, whose inline code every file otherwise
+# compiles again (tests: 28 files, app: 14). Measured with the sanitizer flags of scripts/test_sanitize.sh:
+# the 14 app files take ~20 s each one by one, 48 s as one. -DSNAKESIM_UNITY=OFF compiles them one by one
+# (a faster rebuild after editing one file).
+option(SNAKESIM_UNITY "Compile the tests and the app as unity batches" ON)
+function(snakesim_unity target batch)
+  if(SNAKESIM_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
+endfunction()
+
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(bench)

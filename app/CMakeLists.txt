@@ -2,6 +2,7 @@ file(GLOB SNAKESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_executable(snakesim ${SNAKESIM_APP_SOURCES})
 target_link_libraries(snakesim PRIVATE snakesim_io snakesim_sim CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(snakesim PRIVATE ${SNAKESIM_WARNINGS})
+snakesim_unity(snakesim 7)
 target_compile_definitions(snakesim PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The interactive window (ui/ and GLFW); OSMesa for the headless renderer. No libGL: GL goes through imgl3w.
 target_link_libraries(snakesim PRIVATE snakesim_headless snakesim_ui glfw)

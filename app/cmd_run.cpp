@@ -35,10 +35,13 @@ int DoRun(const RunArgs& a) {
 
 Action AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* c = app.add_subcommand("run", "Run a scenario headless; write DIR/trace.csv and DIR/metrics.json");
-  c->add_option("scenario", args->scenario, "Scenario file or registered name (e.g. default, case1_right_turn)")
+  CLI::App* c =
+      app.add_subcommand("run", "Run a scenario headless; write DIR/trace.csv and DIR/metrics.json");
+  c->add_option("scenario", args->scenario,
+                "Scenario file or registered name (e.g. default, case1_right_turn)")
       ->required();
-  c->add_option("--plant", args->plant, "Override the scenario's plant")->check(CLI::IsMember({"box2d", "model"}));
+  c->add_option("--plant", args->plant, "Override the scenario's plant")
+      ->check(CLI::IsMember({"box2d", "model"}));
   c->add_option("--duration", args->duration, "Override the duration [s]")
       ->check(FiniteNumber() & CLI::Range(0., 1e7));
   c->add_option("--out", args->out, "Output directory")->capture_default_str();

@@ -39,10 +39,12 @@ int DoTable(const TableArgs& a) {
     for (const std::string& plant : a.plants) {
       Scenario s = ParseScenario(doc, path);
       s.plant.type = plant == "model" ? PlantType::kModel : PlantType::kBox2d;
-      if (s.plant.type == PlantType::kModel && s.plant.actuation == Actuation::kServo && a.scenarios.empty()) {
-        std::cerr << fmt::format("snakesim table: {} uses servo actuation, which only the box2d plant has: "
-                                 "not run on the model plant\n",
-                                 s.name);
+      if (s.plant.type == PlantType::kModel && s.plant.actuation == Actuation::kServo &&
+          a.scenarios.empty()) {
+        std::cerr << fmt::format(
+            "snakesim table: {} uses servo actuation, which only the box2d plant has: "
+            "not run on the model plant\n",
+            s.name);
         continue;
       }
       const std::string err = ValidateScenario(s);

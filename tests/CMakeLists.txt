@@ -3,6 +3,7 @@ file(GLOB SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 add_executable(snakesim_tests ${SNAKESIM_TEST_SOURCES})
 target_link_libraries(snakesim_tests PRIVATE snakesim_ui snakesim_io snakesim_sim GTest::gtest_main Threads::Threads)
 target_compile_options(snakesim_tests PRIVATE ${SNAKESIM_WARNINGS})
+snakesim_unity(snakesim_tests 7)
 target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SNAKESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(snakesim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -9,6 +9,7 @@
 # Usage: e2e_config.sh SNAKESIM [WORKDIR]
 set -euo pipefail
 BIN=$(realpath "$1")
+LIB=$(dirname "$(realpath "$0")")/e2e_window_lib.sh
 WORK=${2:-$(mktemp -d)}
 if [ -z "${E2E_CONFIG_XVFB:-}" ]; then
   # A private server that keeps its root properties between clients (-noreset), at 192 dpi.
@@ -20,16 +21,9 @@ export XDG_CONFIG_HOME="$WORK/config"
 CFG="$XDG_CONFIG_HOME/snakesim"
 xprop -root -format RESOURCE_MANAGER 8s -set RESOURCE_MANAGER "Xft.dpi: 192"
 
-fail() { echo "e2e_config: FAIL: $*" >&2; [ -f "${STATE:-/nonexistent}" ] && sed 's/^/  state: /' "$STATE" >&2; exit 1; }
-get() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$STATE" 2>/dev/null; }
-wait_for() {
-  local deadline=$((SECONDS + $1))
-  until eval "$2" 2>/dev/null; do
-    [ $SECONDS -lt $deadline ] || fail "timed out after $1 s waiting for: $3"
-    kill -0 "$PID" 2>/dev/null || fail "snakesim exited while waiting for: $3"
-    sleep 0.1
-  done
-}
+E2E_NAME=e2e_config
+# shellcheck source=tests/e2e_window_lib.sh
+source "$LIB"
 quit() {
   xdotool key ctrl+q
   for _ in $(seq 80); do kill -0 "$PID" 2>/dev/null || break; sleep 0.1; done

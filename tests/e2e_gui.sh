@@ -7,6 +7,7 @@
 # Usage: e2e_gui.sh SNAKESIM [WORKDIR]
 set -euo pipefail
 BIN=$(realpath "$1")
+LIB=$(dirname "$(realpath "$0")")/e2e_window_lib.sh
 WORK=${2:-$(mktemp -d)}
 if [ -z "${DISPLAY:-}" ]; then
   exec timeout 90 xvfb-run -a -s "-screen 0 1280x800x24" "$0" "$BIN" "$WORK"
@@ -16,17 +17,9 @@ export XDG_CONFIG_HOME="$WORK/config"  # a fresh layout, nothing from the user's
 STATE="$WORK/state.txt"
 JOINT=5
 
-fail() { echo "e2e_gui: FAIL: $*" >&2; [ -f "$STATE" ] && sed 's/^/  state: /' "$STATE" >&2; exit 1; }
-get() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$STATE" 2>/dev/null; }
-# wait_for SECONDS 'shell condition' description
-wait_for() {
-  local deadline=$((SECONDS + $1))
-  until eval "$2" 2>/dev/null; do
-    [ $SECONDS -lt $deadline ] || fail "timed out after $1 s waiting for: $3"
-    kill -0 "$PID" 2>/dev/null || fail "snakesim exited while waiting for: $3"
-    sleep 0.1
-  done
-}
+E2E_NAME=e2e_gui
+# shellcheck source=tests/e2e_window_lib.sh
+source "$LIB"
 t_now() { get t; }
 gt() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a > b) }'; }
 

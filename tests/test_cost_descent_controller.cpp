@@ -12,11 +12,14 @@
 #include "sim/model_plant.h"
 #include "sim/references.h"
 #include "sim/serpenoid.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
 
-State RandomState(int n, std::mt19937& rng) {
+using test::Robot;
+
+State RandomControlState(int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1., 1.);
   State s(n);
   for (int i = 0; i < n + 2; ++i) {
@@ -31,12 +34,6 @@ RefSample RandomRef(const State& x, std::mt19937& rng) {
   RefSample r;
   r.w = x.q.head<3>() + Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1.2 * u(rng));  // |e_θ| < π: no wrap jump
   r.wd = Eigen::Vector3d(0.1 * u(rng), 0.1 * u(rng), 0.3 * u(rng));
-  return r;
-}
-
-RobotParams Robot(int n) {
-  RobotParams r;
-  r.n = n;
   return r;
 }
 
@@ -77,7 +74,7 @@ TEST(CostDescentController, TorqueIsThePseudoInverseSolution) {
     if (n > 3) masks.push_back(two);
     for (const JointMask& failed : masks) {
       for (int trial = 0; trial < 10; ++trial) {
-        const State x = RandomState(n, rng);
+        const State x = RandomControlState(n, rng);
         const RefSample ref = RandomRef(x, rng);
         const double t = 10. * std::uniform_real_distribution<double>(0., 1.)(rng);
         const Eigen::VectorXd eta = x.eta();
@@ -107,7 +104,7 @@ TEST(CostDescentController, GradientMatchesCentralDifferences) {
   const int n = 10;
   CostDescentController ctl(Robot(n), FrictionParams{});
   for (int trial = 0; trial < 5; ++trial) {
-    const State x = RandomState(n, rng);
+    const State x = RandomControlState(n, rng);
     const RefSample ref = RandomRef(x, rng);
     const double t = 3.7 * trial;
     const Eigen::VectorXd g = ctl.cost_gradient(t, x, ref);
@@ -157,7 +154,7 @@ TEST(CostDescentController, VdotOfEq8MatchesFiniteDifferenceWithHeldReference) {
   j5[4] = true;
   for (const JointMask& failed : {none, j5}) {
     for (int trial = 0; trial < 5; ++trial) {
-      const State x = RandomState(n, rng);
+      const State x = RandomControlState(n, rng);
       const RefSample ref = RandomRef(x, rng);
       const double t = 1.3 * trial;
       const Eigen::VectorXd tau = ctl.compute(t, x, ref, failed).tau;
@@ -185,7 +182,7 @@ TEST(CostDescentController, VdotOfEq8PlusReferenceTermMatchesFiniteDifferenceAlo
   for (int trial = 0; trial < 5; ++trial) {
     const double t = 7. + 11. * trial;
     const RefSample ref = sine.sample(t);
-    State x = RandomState(n, rng);
+    State x = RandomControlState(n, rng);
     x.q.head<3>() = ref.w + Eigen::Vector3d(0.1, -0.05, 0.3);
     const JointMask none(n - 1, false);
     const Eigen::VectorXd tau = ctl.compute(t, x, ref, none).tau;
@@ -220,7 +217,7 @@ TEST(CostDescentController, HeadingErrorIsWrapped) {
   std::mt19937 rng(2);
   const int n = 10;
   CostDescentController ctl(Robot(n), FrictionParams{});
-  const State x = RandomState(n, rng);
+  const State x = RandomControlState(n, rng);
   RefSample ref = RandomRef(x, rng);
   const JointMask none(n - 1, false);
   const ControlOutput u0 = ctl.compute(1., x, ref, none);
@@ -237,7 +234,7 @@ TEST(CostDescentController, TorqueLimitClampsEachJoint) {
   CostDescentController free_ctl(Robot(n), FrictionParams{}, g);
   g.torque_limit = 0.05;
   CostDescentController capped(Robot(n), FrictionParams{}, g);
-  const State x = RandomState(n, rng);
+  const State x = RandomControlState(n, rng);
   const RefSample ref = RandomRef(x, rng);
   const JointMask none(n - 1, false);
   const Eigen::VectorXd t0 = free_ctl.compute(0.5, x, ref, none).tau;

@@ -9,15 +9,12 @@
 
 #include "sim/ekf.h"
 #include "sim/model_plant.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
 
-RobotParams Robot(int n) {
-  RobotParams r;
-  r.n = n;
-  return r;
-}
+using test::Robot;
 
 struct TrackingSetup {
   int n = 10;

@@ -11,11 +11,14 @@
 #include "sim/ekf_core.h"
 #include "sim/ekf_jacobian.h"
 #include "sim/snake_model.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
 
-Eigen::MatrixXd RandomMatrix(int r, int c, std::mt19937& rng) {
+using test::Robot;
+
+Eigen::MatrixXd GaussianMatrix(int r, int c, std::mt19937& rng) {
   std::normal_distribution<double> g(0., 1.);
   Eigen::MatrixXd M(r, c);
   for (int j = 0; j < c; ++j)
@@ -23,10 +26,10 @@ Eigen::MatrixXd RandomMatrix(int r, int c, std::mt19937& rng) {
   return M;
 }
 
-Eigen::VectorXd RandomVector(int r, std::mt19937& rng) { return RandomMatrix(r, 1, rng); }
+Eigen::VectorXd RandomVector(int r, std::mt19937& rng) { return GaussianMatrix(r, 1, rng); }
 
 Eigen::MatrixXd RandomSpd(int r, double scale, std::mt19937& rng) {
-  const Eigen::MatrixXd L = RandomMatrix(r, r, rng);
+  const Eigen::MatrixXd L = GaussianMatrix(r, r, rng);
   return scale * (L * L.transpose() / r + 0.1 * Eigen::MatrixXd::Identity(r, r));
 }
 
@@ -59,9 +62,9 @@ TEST(KalmanCore, ReproducesHandWrittenKalmanFilterOnLinearModel) {
     std::mt19937 rng(11);
     const int N = 6, m = 3, nu = 2;
     // A random stable system: Φ = 0.95 U D Vᵀ-like scaling of a random matrix to spectral radius 0.95.
-    Eigen::MatrixXd Phi = RandomMatrix(N, N, rng);
+    Eigen::MatrixXd Phi = GaussianMatrix(N, N, rng);
     Phi *= 0.95 / Eigen::EigenSolver<Eigen::MatrixXd>(Phi).eigenvalues().cwiseAbs().maxCoeff();
-    const Eigen::MatrixXd Gamma = RandomMatrix(N, nu, rng), C = RandomMatrix(m, N, rng);
+    const Eigen::MatrixXd Gamma = GaussianMatrix(N, nu, rng), C = GaussianMatrix(m, N, rng);
     const Eigen::MatrixXd Q = RandomSpd(N, 0.01, rng), R = RandomSpd(m, 0.1, rng);
     const Eigen::MatrixXd P0 = RandomSpd(N, 1., rng);
     const Eigen::VectorXd x0 = RandomVector(N, rng);
@@ -111,12 +114,6 @@ TEST(KalmanCore, SelectedUpdateEqualsDenseSelectionMatrix) {
 }
 
 // ---- the snake's Jacobians ----
-
-RobotParams Robot(int n) {
-  RobotParams r;
-  r.n = n;
-  return r;
-}
 
 Eigen::VectorXd RandomEta(int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1., 1.);

@@ -13,7 +13,7 @@
 namespace snakesim {
 namespace {
 
-Eigen::MatrixXd RandomMatrix(int r, int c, std::mt19937& rng) {
+Eigen::MatrixXd UniformMatrix(int r, int c, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1., 1.);
   Eigen::MatrixXd M(r, c);
   for (int j = 0; j < c; ++j)
@@ -25,12 +25,12 @@ TEST(EkfStructured, SecondOrderPredictEqualsDensePredict) {
   std::mt19937 rng(11);
   for (int k : {3, 7, 12, 22}) {
     const int N = 2 * k;
-    const Eigen::MatrixXd G = RandomMatrix(N, N, rng);
+    const Eigen::MatrixXd G = UniformMatrix(N, N, rng);
     const Eigen::MatrixXd P0 = G * G.transpose() + Eigen::MatrixXd::Identity(N, N);
-    const Eigen::MatrixXd Gq = RandomMatrix(N, N, rng);
+    const Eigen::MatrixXd Gq = UniformMatrix(N, N, rng);
     const Eigen::MatrixXd Q = 1e-3 * Gq * Gq.transpose();
-    const Eigen::MatrixXd A_b = 50. * RandomMatrix(k, N, rng);
-    const Eigen::VectorXd x0 = RandomMatrix(N, 1, rng), x1 = RandomMatrix(N, 1, rng);
+    const Eigen::MatrixXd A_b = 50. * UniformMatrix(k, N, rng);
+    const Eigen::VectorXd x0 = UniformMatrix(N, 1, rng), x1 = UniformMatrix(N, 1, rng);
     for (double h : {1e-3, 1e-2}) {
       Eigen::MatrixXd F = Eigen::MatrixXd::Identity(N, N);
       F.topRightCorner(k, k) += h * Eigen::MatrixXd::Identity(k, k);
@@ -53,8 +53,8 @@ TEST(EkfStructured, TransitionCarriesTheBlocksOfItsJacobian) {
   RobotParams rp;
   rp.n = 8;
   const int k = rp.n + 2;
-  const Eigen::VectorXd eta = 0.5 * RandomMatrix(2 * k, 1, rng);
-  const Eigen::VectorXd tau = 0.1 * RandomMatrix(rp.n - 1, 1, rng);
+  const Eigen::VectorXd eta = 0.5 * UniformMatrix(2 * k, 1, rng);
+  const Eigen::VectorXd tau = 0.1 * UniformMatrix(rp.n - 1, 1, rng);
   const DiscreteTransition one =
       PropagateEta(rp, FrictionParams{}, eta, tau, 1e-3, 1, TransitionJacobian::kEuler);
   ASSERT_EQ(one.A_bottom.rows(), k);
@@ -79,7 +79,7 @@ TEST(EkfStructured, ProcessNoiseEqualsFormedG) {
   o.sigma_tau = 0.3;  // large enough that the G Gᵀ term is not lost beside the diagonal
   const SnakeEkf ekf(rp, FrictionParams{}, o);
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2 * k, rp.n - 1);
-  B.bottomRows(k) = RandomMatrix(k, rp.n - 1, rng);
+  B.bottomRows(k) = UniformMatrix(k, rp.n - 1, rng);
   const double T = 1e-3;
   Eigen::MatrixXd G(2 * k, rp.n - 1);
   G.topRows(k) = 0.5 * T * T * B.bottomRows(k);

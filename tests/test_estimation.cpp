@@ -14,37 +14,19 @@
 #include "io/scenario_file.h"
 #include "io/trace_csv.h"
 #include "sim/angles.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
+
+using test::PaperFigure;
+using test::Slurp;
+using test::TempDir;
 
 using nlohmann::json;
 
 Scenario Paper(const std::string& name) {
   return LoadScenario(std::string(SNAKESIM_SOURCE_DIR) + "/assets/scenarios/paper/" + name + ".json");
-}
-
-double PaperFigure(const Scenario& s, const std::string& key) {
-  for (const auto& [k, v] : s.paper)
-    if (k == key) return v;
-  ADD_FAILURE() << s.name << " has no paper figure " << key;
-  return 0.;
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string TempDir(const std::string& name) {
-  const std::string d =
-      (std::filesystem::temp_directory_path() /
-       ("snakesim_est_" + name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed())))
-          .string();
-  std::filesystem::remove_all(d);
-  return d;
 }
 
 TEST(Estimation, Case1RightTurnWithEkfAndNoiseTracksWithinTwiceThePaperErrors) {
@@ -194,7 +176,7 @@ TEST(Estimation, DivergingFilterStopsTheRunWithAMessage) {
 }
 
 // Parsing `patch` merged into a cost-descent scenario must fail naming the file and each string in `names`.
-void ExpectError(const json& patch, const std::vector<std::string>& names) {
+void ExpectEstimatorError(const json& patch, const std::vector<std::string>& names) {
   json j = json::parse(R"({"controller": {"type": "cost_descent"}, "reference": {"type": "right_turn"}})");
   j.merge_patch(patch);
   try {
@@ -244,17 +226,20 @@ TEST(Estimation, EstimatorAndNoiseKeysAreReadAndValidated) {
   EXPECT_EQ(d.noise.torque_sigma, 0.);
   EXPECT_EQ(d.noise.measurement_sigma, 0.);
 
-  ExpectError({{"estimator", {{"type", "kalman"}}}}, {"estimator.type", "kalman", "truth", "ekf"});
-  ExpectError({{"estimator", {{"type", "truth"}, {"sigma_meas", 0.1}}}}, {"estimator.sigma_meas", "'ekf'"});
-  ExpectError({{"estimator", {{"type", "ekf"}, {"sigma_meas", 0}}}}, {"estimator.sigma_meas", "0"});
-  ExpectError({{"estimator", {{"type", "ekf"}, {"initial_std_rate", -1}}}}, {"estimator.initial_std_rate"});
-  ExpectError({{"estimator", {{"type", "ekf"}, {"transition", "euler2"}}}}, {"estimator.transition", "rk4"});
-  ExpectError({{"estimator", {{"type", "ekf"}, {"proces_noise_rate", 1}}}},
-              {"estimator.proces_noise_rate", "process_noise_rate"});
-  ExpectError({{"noise", {{"torque_sigma", -1e-3}}}}, {"noise.torque_sigma", "-0.001"});
-  ExpectError({{"noise", {{"measurement_sigma", "big"}}}}, {"noise.measurement_sigma"});
-  ExpectError({{"noise", {{"sigma", 1}}}}, {"noise.sigma"});
-  ExpectError({{"seed", -1}}, {"seed", "-1"});
+  ExpectEstimatorError({{"estimator", {{"type", "kalman"}}}}, {"estimator.type", "kalman", "truth", "ekf"});
+  ExpectEstimatorError({{"estimator", {{"type", "truth"}, {"sigma_meas", 0.1}}}},
+                       {"estimator.sigma_meas", "'ekf'"});
+  ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"sigma_meas", 0}}}}, {"estimator.sigma_meas", "0"});
+  ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"initial_std_rate", -1}}}},
+                       {"estimator.initial_std_rate"});
+  ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"transition", "euler2"}}}},
+                       {"estimator.transition", "rk4"});
+  ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"proces_noise_rate", 1}}}},
+                       {"estimator.proces_noise_rate", "process_noise_rate"});
+  ExpectEstimatorError({{"noise", {{"torque_sigma", -1e-3}}}}, {"noise.torque_sigma", "-0.001"});
+  ExpectEstimatorError({{"noise", {{"measurement_sigma", "big"}}}}, {"noise.measurement_sigma"});
+  ExpectEstimatorError({{"noise", {{"sigma", 1}}}}, {"noise.sigma"});
+  ExpectEstimatorError({{"seed", -1}}, {"seed", "-1"});
 }
 
 }  // namespace

@@ -15,9 +15,12 @@
 #include "io/run.h"
 #include "io/scenario_file.h"
 #include "sim/simulation.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
+
+using test::TempDir;
 
 using nlohmann::json;
 
@@ -170,12 +173,6 @@ TEST(Extremes, HugeInitialVelocitiesRunOrStopAsDiverged) {
       }
     }
   }
-}
-
-std::string TempDir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("snakesim_extreme_" + name);
-  std::filesystem::remove_all(p);
-  return p.string();
 }
 
 // K_w1 = 300 (150 times the paper's) on the model plant at a 10 ms step: tracks for a while, then explodes.

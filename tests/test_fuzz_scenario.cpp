@@ -24,9 +24,12 @@
 #include "io/scenario_file.h"
 #include "sim/simulation.h"
 #include "tests/scenario_mutations.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
+
+using test::Slurp;
 
 using nlohmann::json;
 using namespace fuzz;
@@ -34,13 +37,6 @@ namespace fs = std::filesystem;
 
 constexpr long kMutants = 10500;  // spread evenly over the shipped files
 constexpr uint64_t kSeed = 20240507;
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // What an accepted scenario must satisfy beyond ValidateScenario: everything finite and in range, so that
 // no accepted file can hand the simulation a value it cannot use.

@@ -8,7 +8,8 @@
 namespace snakesim {
 namespace {
 
-TraceRow Row(double t, double x, double y, double th, double xr, double yr, double thr, double tau_norm) {
+TraceRow TraceRowAt(double t, double x, double y, double th, double xr, double yr, double thr,
+                    double tau_norm) {
   TraceRow r;
   r.t = t;
   r.x = State(3);
@@ -27,7 +28,7 @@ TEST(Metrics, ErrorsMeansAndPaperIntegrals) {
   for (int k = 0; k < 40; ++k) {
     const double t = k * dt, xr = -0.1 * t;
     const double eth = k == 24 ? 0.2 : -0.1;
-    acc.add(Row(t, xr + 0.3, 0.4, M_PI + 2. * M_PI + eth, xr, 0., M_PI, k == 3 ? 2.5 : 1.));
+    acc.add(TraceRowAt(t, xr + 0.3, 0.4, M_PI + 2. * M_PI + eth, xr, 0., M_PI, k == 3 ? 2.5 : 1.));
   }
   State xf(3);
   xf.q(0) = -0.1 * 20. + 0.3;  // L = |x_h(t_f) − x_h(0)| = 2
@@ -54,9 +55,9 @@ TEST(Metrics, ErrorsMeansAndPaperIntegrals) {
 
 TEST(Metrics, MaxHeadingErrorAfterTenSecondsIgnoresTheStart) {
   MetricsAccumulator acc;
-  acc.add(Row(0., 0., 0., 1.0, 0., 0., 0., 0.));  // 1 rad at t = 0
-  acc.add(Row(10., 0., 0., 0.1, 0., 0., 0., 0.));
-  acc.add(Row(11., 0., 0., -0.3, 0., 0., 0., 0.));
+  acc.add(TraceRowAt(0., 0., 0., 1.0, 0., 0., 0., 0.));  // 1 rad at t = 0
+  acc.add(TraceRowAt(10., 0., 0., 0.1, 0., 0., 0., 0.));
+  acc.add(TraceRowAt(11., 0., 0., -0.3, 0., 0., 0., 0.));
   const Metrics m = acc.finish(12., State(3), 3, false, "");
   EXPECT_DOUBLE_EQ(m.get("max_err_theta"), 1.);
   EXPECT_DOUBLE_EQ(m.get("t_max_err_theta"), 0.);
@@ -65,7 +66,7 @@ TEST(Metrics, MaxHeadingErrorAfterTenSecondsIgnoresTheStart) {
 
 TEST(Metrics, FailedJointsAreOneBasedAndCumulative) {
   MetricsAccumulator acc;
-  TraceRow r = Row(0., 0., 0., 0., 0., 0., 0., 0.);
+  TraceRow r = TraceRowAt(0., 0., 0., 0., 0., 0., 0., 0.);
   r.failed = JointMask{false, true};
   acc.add(r);
   r.t = 1.;

@@ -8,21 +8,17 @@
 
 #include "io/run.h"
 #include "io/scenario_file.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
+
+using test::PaperFigure;
 
 struct Case {
   const char* scenario;
   PlantType plant;
 };
-
-double PaperFigure(const Scenario& s, const std::string& key) {
-  for (const auto& [k, v] : s.paper)
-    if (k == key) return v;
-  ADD_FAILURE() << s.name << " has no paper figure " << key;
-  return 0.;
-}
 
 class PaperRightTurn : public ::testing::TestWithParam<Case> {};
 

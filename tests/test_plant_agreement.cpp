@@ -24,7 +24,7 @@
 namespace snakesim {
 namespace {
 
-constexpr double kDt = 1e-3;
+constexpr double kStep = 1e-3;
 constexpr double kAlpha = M_PI / 6., kV = 2., kT = 1.5;
 constexpr double kKp = 2., kKd = 0.05;
 
@@ -53,25 +53,25 @@ Recording RunGait(const RobotParams& r, const FrictionParams& f, const State& s0
   for (int k = 0; k < steps; ++k) {
     const State s = plant.state();
     for (int i = 1; i < r.n; ++i) {
-      const double ph = Phase(i, r.n, k * kDt);
+      const double ph = Phase(i, r.n, k * kStep);
       cmd.tau(i - 1) =
           kKp * (kAlpha * std::sin(ph) - s.q(2 + i)) + kKd * (kAlpha * kV * std::cos(ph) - s.qd(2 + i));
     }
     rec.states.push_back(s);
     rec.tau.push_back(cmd.tau);
-    plant.step(cmd, kDt);
+    plant.step(cmd, kStep);
   }
   rec.states.push_back(plant.state());
   return rec;
 }
 
 // Replays rec.tau[k0, k0 + steps) from rec.states[k0], with `sub` plant steps per torque sample.
-State Replay(Plant& plant, const Recording& rec, int k0, int steps, int sub = 1) {
+State ReplayOn(Plant& plant, const Recording& rec, int k0, int steps, int sub = 1) {
   plant.reset(rec.states[k0]);
   ActuatorCommand cmd;
   for (int k = k0; k < k0 + steps; ++k) {
     cmd.tau = rec.tau[k];
-    for (int j = 0; j < sub; ++j) plant.step(cmd, kDt / sub);
+    for (int j = 0; j < sub; ++j) plant.step(cmd, kStep / sub);
   }
   return plant.state();
 }
@@ -100,7 +100,7 @@ TEST(PlantAgreement, SerpenoidGaitWindowsAgree) {
   Box2dPlant box2d(r, f, PlantOptions{});
   Difference worst;
   for (int w = 0; w < windows; ++w) {
-    const State a = Replay(model, rec, w * window, window), b = Replay(box2d, rec, w * window, window);
+    const State a = ReplayOn(model, rec, w * window, window), b = ReplayOn(box2d, rec, w * window, window);
     // The model replay is the recording itself (same integrator, same torques).
     ASSERT_LT((a.eta() - rec.states[(w + 1) * window].eta()).cwiseAbs().maxCoeff(), 1e-12);
     const Difference d = Compare(a, b);
@@ -149,8 +149,8 @@ TEST(PlantAgreement, Box2dConvergesToModelAsDtShrinks) {
   const FrictionParams f;
   const Recording rec = RunGait(r, f, State(r.n), 1000);  // straight start at rest: the hard transient
   Box2dPlant box2d(r, f, PlantOptions{});
-  const Difference d1 = Compare(rec.states.back(), Replay(box2d, rec, 0, 1000, 1));
-  const Difference d4 = Compare(rec.states.back(), Replay(box2d, rec, 0, 1000, 4));
+  const Difference d1 = Compare(rec.states.back(), ReplayOn(box2d, rec, 0, 1000, 1));
+  const Difference d4 = Compare(rec.states.back(), ReplayOn(box2d, rec, 0, 1000, 4));
   std::cout << "straight start, first second: head " << d1.head << " m at dt, " << d4.head
             << " m at dt/4; θ_1 " << d1.theta1 << " rad, " << d4.theta1 << " rad\n";
   EXPECT_LT(d4.head, 0.4 * d1.head);  // first order: 0.25

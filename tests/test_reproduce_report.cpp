@@ -7,7 +7,7 @@
 namespace snakesim {
 namespace {
 
-SweepRow Row(double vx, double ep, double eo, bool diverged = false) {
+SweepRow SweepRowOf(double vx, double ep, double eo, bool diverged = false) {
   SweepRow r;
   r.value = vx;
   r.metrics.set("e_p", ep);
@@ -18,13 +18,14 @@ SweepRow Row(double vx, double ep, double eo, bool diverged = false) {
 
 TEST(ReproduceReport, SweepOutliersAreDivergedOrFarAboveTheMedian) {
   // The paper's case: one run with e_o = 7.03e3 among values near 1.
-  const std::vector<SweepRow> rows = {Row(0.13, 0.9, 0.5),  Row(0.135, 1.0, 0.52),
-                                      Row(0.14, 1.3, 0.56), Row(0.145, 1.7, 7.03e3),
-                                      Row(0.15, 2.5, 0.69), Row(0.155, 1.1, 0.6, true)};
+  const std::vector<SweepRow> rows = {SweepRowOf(0.13, 0.9, 0.5),  SweepRowOf(0.135, 1.0, 0.52),
+                                      SweepRowOf(0.14, 1.3, 0.56), SweepRowOf(0.145, 1.7, 7.03e3),
+                                      SweepRowOf(0.15, 2.5, 0.69), SweepRowOf(0.155, 1.1, 0.6, true)};
   const std::vector<bool> o = SweepOutliers(rows);
   EXPECT_EQ(o, (std::vector<bool>{false, false, false, true, false, true}));
   // Nothing stands out: nothing is dropped, even with a clear trend.
-  const std::vector<SweepRow> trend = {Row(0.01, 6.7, 4.9), Row(0.05, 1.5, 1.2), Row(0.1, 1.0, 0.6)};
+  const std::vector<SweepRow> trend = {SweepRowOf(0.01, 6.7, 4.9), SweepRowOf(0.05, 1.5, 1.2),
+                                       SweepRowOf(0.1, 1.0, 0.6)};
   EXPECT_EQ(SweepOutliers(trend), (std::vector<bool>{false, false, false}));
 }
 

@@ -10,22 +10,13 @@
 #include "io/run.h"
 #include "io/scenario_file.h"
 #include "io/trace_csv.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string TempDir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("snakesim_test_" + name);
-  std::filesystem::remove_all(p);
-  return p.string();
-}
+using test::Slurp;
+using test::TempDir;
 
 Scenario Gait(double duration) {
   Scenario s = LoadScenario(ResolveScenarioPath("gait"));

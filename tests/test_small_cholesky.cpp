@@ -13,7 +13,7 @@
 namespace snakesim {
 namespace {
 
-Eigen::MatrixXd RandomSpd(int k, std::mt19937& rng, double cond) {
+Eigen::MatrixXd SpdWithCondition(int k, std::mt19937& rng, double cond) {
   std::uniform_real_distribution<double> u(-1., 1.);
   Eigen::MatrixXd M(k, k);
   for (int j = 0; j < k; ++j)
@@ -30,7 +30,7 @@ TEST(SmallCholesky, MatchesEigenLltOnRandomSpdMatrices) {
   std::mt19937 rng(3);
   for (int k : {1, 2, 3, 4, 7, 12, 13, 22, 24, 44, 52, 102, 204}) {
     for (double cond : {1., 1e4, 1e8}) {
-      const Eigen::MatrixXd A = RandomSpd(k, rng, cond);
+      const Eigen::MatrixXd A = SpdWithCondition(k, rng, cond);
       SmallCholesky c;
       ASSERT_TRUE(c.compute(A)) << "k = " << k;
       const Eigen::LLT<Eigen::MatrixXd> ref(A);
@@ -51,7 +51,7 @@ TEST(SmallCholesky, MatchesEigenLltOnRandomSpdMatrices) {
 
 TEST(SmallCholesky, RefusesMatricesThatAreNotPositiveDefinite) {
   std::mt19937 rng(5);
-  Eigen::MatrixXd A = RandomSpd(12, rng, 10.);
+  Eigen::MatrixXd A = SpdWithCondition(12, rng, 10.);
   A(5, 5) = -1.;
   SmallCholesky c;
   EXPECT_FALSE(c.compute(A));

@@ -7,9 +7,12 @@
 
 #include "sim/model_plant.h"
 #include "sim/snake_model.h"
+#include "tests/test_support.h"
 
 namespace snakesim {
 namespace {
+
+using test::Robot;
 
 State RandomState(int n, std::mt19937& rng, double qd_scale = 1.) {
   std::uniform_real_distribution<double> u(-1., 1.);
@@ -19,12 +22,6 @@ State RandomState(int n, std::mt19937& rng, double qd_scale = 1.) {
     s.qd(i) = qd_scale * u(rng);
   }
   return s;
-}
-
-RobotParams Robot(int n) {
-  RobotParams r;
-  r.n = n;
-  return r;
 }
 
 // Reference: H̄ = Σ m A_iᵀ A_i + J diag(0,0,1..1) built link by link, H = J_qq̄ᵀ H̄ J_qq̄ (model.md).

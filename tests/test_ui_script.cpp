@@ -120,7 +120,9 @@ TEST(UiScript, AFailureScheduledFromTheJointsPanelFiresAtItsTime) {
   while (std::getline(in, line)) {
     const std::vector<std::string> row = SplitCsv(line);
     if (row[col] == "1" && first_failed < 0.) first_failed = std::stod(row[0]);
-    if (first_failed >= 0.) EXPECT_EQ(row[col], "1") << line.substr(0, 20);
+    if (first_failed >= 0.) {
+      EXPECT_EQ(row[col], "1") << line.substr(0, 20);
+    }
   }
   EXPECT_NEAR(first_failed, 1.5, r.session.control_dt() + 1e-9);
   // A widget that is not on screen is an error naming the line and the widgets that are.
