@@ -28,7 +28,8 @@ inline CLI::Validator FiniteNumber() {
 
 // `snakesim run SCENARIO [--plant box2d|model] [--duration S] [--out DIR]`
 Action AddRunCommand(CLI::App& app);
-// `snakesim sweep SCENARIO --param KEY --from A --to B --step S [--out DIR] [--plant P] [--jobs N] [--traces]`
+// `snakesim sweep SCENARIO --param KEY --from A --to B --step S [--out DIR] [--plant P] [--jobs N]
+// [--traces]`
 Action AddSweepCommand(CLI::App& app);
 // `snakesim table [SCENARIO…] [--plants box2d,model] [--set KEY=VALUE …] [--out DIR] [--jobs N]`
 Action AddTableCommand(CLI::App& app);

@@ -70,7 +70,8 @@ void SetNumberAtPath(nlohmann::json& doc, const std::string& path, double value,
   // A whole value is written as a JSON integer, so that integer keys (seed, robot.n) can be swept too; the
   // scenario reader accepts integers wherever it takes a number.
   const bool whole = std::isfinite(value) && value == std::round(value) && std::abs(value) < 9e15;
-  SetValueAtPath(doc, path, whole ? nlohmann::json(static_cast<long long>(value)) : nlohmann::json(value), file);
+  SetValueAtPath(doc, path, whole ? nlohmann::json(static_cast<long long>(value)) : nlohmann::json(value),
+                 file);
 }
 
 std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text) {

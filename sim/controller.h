@@ -13,7 +13,7 @@
 namespace snakesim {
 
 struct ControlOutput {
-  Eigen::VectorXd tau;                                 // commanded joint torques [N m], n−1; failed ones 0
+  Eigen::VectorXd tau;                                  // commanded joint torques [N m], n−1; failed ones 0
   double V = std::numeric_limits<double>::quiet_NaN();  // cost V (paper eq. 9), NaN where not defined
 };
 

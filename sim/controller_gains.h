@@ -13,10 +13,10 @@ namespace snakesim {
 struct ControllerGains {
   Eigen::Vector3d K_w1 = Eigen::Vector3d(2., 2., 3.);       // paper eq. 15
   Eigen::Vector3d K_w2 = Eigen::Vector3d(400., 400., 45.);  // paper eq. 15
-  Eigen::VectorXd K_phi;  // n−1 entries; empty means the paper's diag(10, 20, …, 20) (eq. 15)
-  SerpenoidParams serpenoid;                                 // paper Sec. V
+  Eigen::VectorXd K_phi;      // n−1 entries; empty means the paper's diag(10, 20, …, 20) (eq. 15)
+  SerpenoidParams serpenoid;  // paper Sec. V
   double torque_limit = std::numeric_limits<double>::infinity();  // per-joint |τ_i| cap [N m]; ∞ = none
-  double period = 0.;  // control period [s]; 0 = the plant step
+  double period = 0.;                                             // control period [s]; 0 = the plant step
 
   // K_φ for n links: the given entries, or the paper's diag(10, 20, …, 20).
   Eigen::VectorXd K_phi_for(int n) const {

@@ -10,7 +10,8 @@ namespace snakesim {
 struct GaitOptions {
   SerpenoidParams serpenoid;
   double kp = 2.0;  // [N m / rad]
-  double kd = 0.05;  // [N m s / rad]; the held-torque loop needs kd·dt·λ_max(EᵀH⁻¹E) < 2 (λ_max ≈ 1.7e4 at n = 10)
+  // [N m s / rad]; the held-torque loop needs kd·dt·λ_max(EᵀH⁻¹E) < 2 (λ_max ≈ 1.7e4 at n = 10)
+  double kd = 0.05;
 };
 
 class GaitController : public Controller {

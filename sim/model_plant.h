@@ -1,6 +1,7 @@
 #pragma once
 // The analytic model as a plant: η̇ = f(η) + B(η)τ (paper eq. 4) integrated with classic RK4,
-//   k1 = F(η), k2 = F(η + dt/2 k1), k3 = F(η + dt/2 k2), k4 = F(η + dt k3), η⁺ = η + dt/6 (k1 + 2k2 + 2k3 + k4),
+//   k1 = F(η), k2 = F(η + dt/2 k1), k3 = F(η + dt/2 k2), k4 = F(η + dt k3),
+//   η⁺ = η + dt/6 (k1 + 2k2 + 2k3 + k4),
 // with τ held constant over the step. Torque actuation only (the servo mode is the Box2D plant's).
 #include "sim/plant.h"
 #include "sim/snake_model.h"

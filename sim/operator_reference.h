@@ -17,8 +17,8 @@ struct OperatorCommand {
 };
 
 struct OperatorTargetGains {
-  double k_theta = 0.5;  // [1/s]
-  double k_p = 0.2;      // [1/s]
+  double k_theta = 0.5;    // [1/s]
+  double k_p = 0.2;        // [1/s]
   double max_speed = 0.1;  // [m/s]
 };
 
@@ -29,7 +29,10 @@ class OperatorReference : public Reference {
   RefSample sample(double t) override;
   std::string name() const override { return "operator"; }
 
-  void set_command(const OperatorCommand& c) { cmd_ = c; target_mode_ = false; }
+  void set_command(const OperatorCommand& c) {
+    cmd_ = c;
+    target_mode_ = false;
+  }
   const OperatorCommand& command() const { return cmd_; }
   void set_target(const Eigen::Vector2d& p, const OperatorTargetGains& g = {}) {
     target_ = p;

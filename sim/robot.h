@@ -2,8 +2,8 @@
 // Robot and ground-friction parameters (paper Table I and Table II).
 //
 //   n links of length 2l, mass m, moment of inertia J about the centre (model.md "Bodies and frames").
-//   Viscous friction on link i: F_i = −c_t (eᵀṗ_i) e − c_n (êᵀṗ_i) ê, torque −c_θ θ̇_i (Table I: c_x, c_y, c_θ).
-//   Coulomb friction: F_i^c = −m g (μ_t sgn(eᵀṗ_i) e + μ_n sgn(êᵀṗ_i) ê) (paper Case 3, Table II), with
+//   Viscous friction on link i: F_i = −c_t (eᵀṗ_i) e − c_n (êᵀṗ_i) ê, torque −c_θ θ̇_i (Table I: c_x, c_y,
+//   c_θ). Coulomb friction: F_i^c = −m g (μ_t sgn(eᵀṗ_i) e + μ_n sgn(êᵀṗ_i) ê) (paper Case 3, Table II), with
 //   sgn(v) regularised as tanh(v / v_reg) so that both plants and the controller model stay smooth.
 
 namespace snakesim {
