@@ -72,10 +72,10 @@ std::string MetricsJson(const Metrics& m, const Scenario& s) {
 std::string SummaryLine(const Metrics& m, const Scenario& s, double wall) {
   const double T = m.get("duration");
   std::string line = fmt::format(
-      "{} [{}]: {:.4g} s simulated in {:.3g} s ({:.0f}x real time), head moved {:.3f} m "
-      "forward, max |tau| norm {:.3g} N m",
-      s.name, ToString(s.plant.type), T, wall, wall > 0. ? T / wall : 0., m.get("forward_progress"),
-      m.get("max_tau_norm"));
+      "{} [{}]: {:.4g} s simulated in {:.3g} s ({:.0f}x real time), head travelled {:.3f} m "
+      "({:+.3f} m along its initial heading), max |tau| norm {:.3g} N m",
+      s.name, ToString(s.plant.type), T, wall, wall > 0. ? T / wall : 0., m.get("head_travel"),
+      m.get("forward_progress"), m.get("max_tau_norm"));
   line += fmt::format(
       "; max err x {:.3f} m, y {:.3f} m, theta {:.3f} rad (t = {:.3g} s), mean err theta {:.4f} rad",
       m.get("max_err_x"), m.get("max_err_y"), m.get("max_err_theta"), m.get("t_max_err_theta"),
