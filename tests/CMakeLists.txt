@@ -3,6 +3,8 @@ file(GLOB SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 add_executable(snakesim_tests ${SNAKESIM_TEST_SOURCES})
 target_link_libraries(snakesim_tests PRIVATE snakesim_ui snakesim_io snakesim_sim GTest::gtest_main Threads::Threads)
 target_compile_options(snakesim_tests PRIVATE ${SNAKESIM_WARNINGS})
+# The test files are compiled seven to a file (SNAKESIM_UNITY): file-local helpers need names of their own
+# across files, and helpers that several files use belong in tests/test_support.h.
 snakesim_unity(snakesim_tests 7)
 target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SNAKESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
