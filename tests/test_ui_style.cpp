@@ -26,6 +26,17 @@ StyleSizes SizesNow() {
           atlas.ConfigData.Size};
 }
 
+void ExpectSameSizes(const StyleSizes& a, const StyleSizes& b) {
+  EXPECT_EQ(a.frame_pad_x, b.frame_pad_x);
+  EXPECT_EQ(a.frame_pad_y, b.frame_pad_y);
+  EXPECT_EQ(a.item_spacing_x, b.item_spacing_x);
+  EXPECT_EQ(a.window_pad_x, b.window_pad_x);
+  EXPECT_EQ(a.scrollbar, b.scrollbar);
+  EXPECT_EQ(a.rounding, b.rounding);
+  EXPECT_EQ(a.font_px, b.font_px);
+  EXPECT_EQ(a.fonts, 1);
+}
+
 TEST(UiStyle, ANewContentScaleRestylesFromScratch) {
   ImGuiContext* ctx = ImGui::CreateContext();
   SetupStyle(1.f);
@@ -42,18 +53,9 @@ TEST(UiStyle, ANewContentScaleRestylesFromScratch) {
   // To a 1x monitor and back, and again: the same as the first time, one font in the atlas.
   for (int k = 0; k < 2; ++k) {
     SetupStyle(1.f);
-    const StyleSizes back = SizesNow();
-    EXPECT_EQ(back.frame_pad_x, one.frame_pad_x);
-    EXPECT_EQ(back.window_pad_x, one.window_pad_x);
-    EXPECT_EQ(back.rounding, one.rounding);
-    EXPECT_EQ(back.font_px, one.font_px);
+    ExpectSameSizes(SizesNow(), one);
     SetupStyle(2.f);
-    const StyleSizes again = SizesNow();
-    EXPECT_EQ(again.frame_pad_x, two.frame_pad_x);
-    EXPECT_EQ(again.item_spacing_x, two.item_spacing_x);
-    EXPECT_EQ(again.scrollbar, two.scrollbar);
-    EXPECT_EQ(again.font_px, two.font_px);
-    EXPECT_EQ(again.fonts, 1);
+    ExpectSameSizes(SizesNow(), two);
   }
   // The atlas builds at the new size (what the window's new font texture is made from).
   unsigned char* pixels = nullptr;
