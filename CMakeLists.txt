@@ -63,6 +63,7 @@ endfunction()
 
 add_subdirectory(sim)
 add_subdirectory(io)
+add_subdirectory(session)
 add_subdirectory(bench)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)

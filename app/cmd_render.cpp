@@ -7,8 +7,8 @@
 #include "app/gui.h"
 #include "io/json_reader.h"
 #include "io/scenario_file.h"
+#include "session/registry.h"
 #include "ui/headless/render.h"
-#include "ui/registry.h"
 
 namespace snakesim::app {
 
@@ -36,7 +36,7 @@ int DoRender(const RenderArgs& a) {
       throw InputError(fmt::format("--fail {}: joints are 1 … {}", j, s.robot.n - 1));
     o.fail.push_back(j - 1);
   }
-  ui::Session session(s, ui::RegisteredReferences());
+  Session session(s, RegisteredReferences());
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
   std::string err;

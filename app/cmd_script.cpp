@@ -9,8 +9,8 @@
 #include "app/window_glfw.h"
 #include "io/json_reader.h"
 #include "io/scenario_file.h"
+#include "session/registry.h"
 #include "ui/headless/script_run.h"
-#include "ui/registry.h"
 
 namespace snakesim::app {
 
@@ -20,13 +20,13 @@ struct ScriptArgs {
   bool headless = false;
 };
 
-int Headless(const ScriptArgs& a, const ui::Script& script) {
+int Headless(const ScriptArgs& a, const Script& script) {
   ui::ScriptRunOptions o;
   if (std::sscanf(a.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 64)
     throw InputError("--size " + a.size + ": expected WxH, e.g. 1280x800");
   o.out_dir = a.out;
   const Scenario s = LoadScenario(ResolveScenarioPath(a.scenario.empty() ? script.scenario : a.scenario));
-  ui::Session session(s, ui::RegisteredReferences());
+  Session session(s, RegisteredReferences());
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
   const ui::ScriptRunResult r = ui::RunScriptHeadless(script, session, ui, o);
@@ -52,7 +52,7 @@ Action AddScriptCommand(CLI::App& app) {
   c->add_option("--size", a->size, "Frame size WxH")->capture_default_str();
   return [c, a]() -> int {
     if (!c->parsed()) return -1;
-    const ui::Script script = ui::LoadScript(a->file);
+    const Script script = LoadScript(a->file);
     if (a->headless) return Headless(*a, script);
     GuiOptions g;
     g.scenario = a->scenario.empty() ? script.scenario : a->scenario;

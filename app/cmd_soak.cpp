@@ -20,10 +20,10 @@
 
 #include "app/commands.h"
 #include "io/scenario_file.h"
+#include "session/anchored_reference.h"
 #include "sim/operator_reference.h"
 #include "sim/references.h"
 #include "sim/simulation.h"
-#include "ui/anchored_reference.h"
 
 namespace snakesim::app {
 
@@ -134,7 +134,7 @@ class Events {
       default:
         inner = std::make_unique<RightTurnReference>(Eigen::Vector2d::Zero(), speed, Uniform(rng_, 3., 15.));
     }
-    sim_.set_reference(std::make_unique<ui::AnchoredReference>(std::move(inner), here, t));
+    sim_.set_reference(std::make_unique<AnchoredReference>(std::move(inner), here, t));
     ++reference_changes;
   }
 

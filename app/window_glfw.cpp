@@ -18,35 +18,34 @@
 #include "imgui_impl_opengl3_loader.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
+#include "session/gamepad.h"
+#include "session/keys.h"
+#include "session/loop.h"
+#include "session/registry.h"
+#include "session/state_dump.h"
 #include "ui/frame.h"
-#include "ui/gamepad.h"
 #include "ui/headless/script_run.h"
-#include "ui/keys.h"
-#include "ui/loop.h"
-#include "ui/registry.h"
 #include "ui/screenshot.h"
-#include "ui/script.h"
-#include "ui/state_dump.h"
+#include "ui/script_player.h"
 #include "ui/style.h"
 #include "ui/viewport.h"
 
 namespace snakesim::app {
 
 // ui/keys.h uses GLFW's key numbering (ImGui 1.86's GLFW backend fills io.KeysDown[] with it).
-static_assert(ui::key::kSpace == GLFW_KEY_SPACE && ui::key::kA == GLFW_KEY_A && ui::key::kF1 == GLFW_KEY_F1 &&
-              ui::key::kF12 == GLFW_KEY_F12 && ui::key::kUp == GLFW_KEY_UP &&
-              ui::key::kLeft == GLFW_KEY_LEFT && ui::key::kEscape == GLFW_KEY_ESCAPE &&
-              ui::key::kHome == GLFW_KEY_HOME && ui::key::kLeftBracket == GLFW_KEY_LEFT_BRACKET &&
-              ui::key::kTab == GLFW_KEY_TAB);
+static_assert(key::kSpace == GLFW_KEY_SPACE && key::kA == GLFW_KEY_A && key::kF1 == GLFW_KEY_F1 &&
+              key::kF12 == GLFW_KEY_F12 && key::kUp == GLFW_KEY_UP && key::kLeft == GLFW_KEY_LEFT &&
+              key::kEscape == GLFW_KEY_ESCAPE && key::kHome == GLFW_KEY_HOME &&
+              key::kLeftBracket == GLFW_KEY_LEFT_BRACKET && key::kTab == GLFW_KEY_TAB);
 // ui/gamepad.h mirrors GLFW's gamepad layout.
-static_assert(ui::gamepad::kAxes == GLFW_GAMEPAD_AXIS_LAST + 1 &&
-              ui::gamepad::kButtons == GLFW_GAMEPAD_BUTTON_LAST + 1 &&
-              ui::gamepad::kAxisLeftX == GLFW_GAMEPAD_AXIS_LEFT_X &&
-              ui::gamepad::kAxisLeftY == GLFW_GAMEPAD_AXIS_LEFT_Y &&
-              ui::gamepad::kAxisRightX == GLFW_GAMEPAD_AXIS_RIGHT_X &&
-              ui::gamepad::kButtonB == GLFW_GAMEPAD_BUTTON_B &&
-              ui::gamepad::kButtonBack == GLFW_GAMEPAD_BUTTON_BACK &&
-              ui::gamepad::kButtonStart == GLFW_GAMEPAD_BUTTON_START && ui::gamepad::kPress == GLFW_PRESS);
+static_assert(gamepad::kAxes == GLFW_GAMEPAD_AXIS_LAST + 1 &&
+              gamepad::kButtons == GLFW_GAMEPAD_BUTTON_LAST + 1 &&
+              gamepad::kAxisLeftX == GLFW_GAMEPAD_AXIS_LEFT_X &&
+              gamepad::kAxisLeftY == GLFW_GAMEPAD_AXIS_LEFT_Y &&
+              gamepad::kAxisRightX == GLFW_GAMEPAD_AXIS_RIGHT_X &&
+              gamepad::kButtonB == GLFW_GAMEPAD_BUTTON_B &&
+              gamepad::kButtonBack == GLFW_GAMEPAD_BUTTON_BACK &&
+              gamepad::kButtonStart == GLFW_GAMEPAD_BUTTON_START && gamepad::kPress == GLFW_PRESS);
 
 namespace {
 
@@ -72,22 +71,22 @@ GlfwError* g_error_sink = nullptr;  // GLFW's error callback takes no user point
 
 // The first gamepad GLFW knows (a joystick with a gamepad mapping), or none.
 struct GamepadReader {
-  ui::gamepad::Edges edges;
-  ui::GamepadInput read() {
+  gamepad::Edges edges;
+  GamepadInput read() {
     for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST; ++jid) {
       GLFWgamepadstate st;
       if (!glfwJoystickIsGamepad(jid) || !glfwGetGamepadState(jid, &st)) continue;
-      return ui::gamepad::FromState(st.axes, st.buttons, glfwGetGamepadName(jid), &edges);
+      return gamepad::FromState(st.axes, st.buttons, glfwGetGamepadName(jid), &edges);
     }
     edges = {};
     return {};
   }
 };
 
-void WriteDump(const std::string& path, const ui::UiState& ui, const ui::Session& s) {
+void WriteDump(const std::string& path, const ui::UiState& ui, const Session& s) {
   try {
     const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-    WriteFileAtomically(path, json ? ui::StateJson(ui, s) : ui::StateText(ui, s));
+    WriteFileAtomically(path, json ? StateJson(ui, s) : StateText(ui, s));
   } catch (const std::exception& e) {
     std::cerr << "snakesim: cannot write the state dump: " << e.what() << "\n";
   }
@@ -98,7 +97,7 @@ void WriteDump(const std::string& path, const ui::UiState& ui, const ui::Session
 int RunWindow(const GuiOptions& opt, std::string* why) {
   // Load first: a bad scenario is an input error whether or not there is a display.
   std::unique_ptr<ui::ScriptPlayer> player;
-  if (!opt.script.empty()) player = std::make_unique<ui::ScriptPlayer>(ui::LoadScript(opt.script));
+  if (!opt.script.empty()) player = std::make_unique<ui::ScriptPlayer>(LoadScript(opt.script));
   const Scenario scenario = LoadScenario(ResolveScenarioPath(opt.scenario));
   GlfwError err;
   g_error_sink = &err;
@@ -142,7 +141,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   keys.install(window);
   ImGui_ImplOpenGL3_Init("#version 330");
 
-  ui::Session session(scenario, ui::RegisteredReferences());
+  Session session(scenario, RegisteredReferences());
   ui::UiState ui;
   ui.content_scale = scale;
   ui.config_dir = cfg.dir;
@@ -150,7 +149,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   ui.run.playing = !opt.paused;
   ui.log(std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + ", " +
          reinterpret_cast<const char*>(glGetString(0x1F01 /* GL_RENDERER */)));
-  ui::RequestQueue queue;
+  RequestQueue queue;
   GamepadReader pad;
   const auto start = Clock::now();
   auto last = start, last_dump = start;
@@ -206,7 +205,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     glfwSwapBuffers(window);
     ui.run.present_ms +=
         0.05 * (1e3 * std::chrono::duration<double>(Clock::now() - swap0).count() - ui.run.present_ms);
-    ui::AdvanceFrame(ui, session, queue, dt, player ? std::numeric_limits<double>::infinity() : -1.);
+    AdvanceFrame(ui, session, queue, dt, player ? std::numeric_limits<double>::infinity() : -1.);
     const double cpu = ProcessCpuSeconds();
     ui.run.cpu_ms += 0.05 * (1e3 * (cpu - last_cpu) - ui.run.cpu_ms);
     last_cpu = cpu;

@@ -1,6 +1,6 @@
 #pragma once
 // The interactive window: GLFW + OpenGL 3.3 core, Dear ImGui, and the loop
-//   poll → ui::DrawFrame → render → (screenshot) → swap → ui::AdvanceFrame (requests, then sim steps).
+//   poll → ui::DrawFrame → render → (screenshot) → swap → AdvanceFrame (requests, then sim steps).
 #include <string>
 
 namespace snakesim::app {

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "io/scenario_file.h"
+#include "session/registry.h"
 #include "ui/headless/renderer.h"
-#include "ui/registry.h"
 
 namespace snakesim::bench {
 
@@ -20,7 +20,7 @@ double Median(std::vector<double> v) {
 std::vector<Figure> FrameFigures(const BenchOptions& o) {
   const int width = 1280, height = 800;
   const Scenario s = LoadScenario(ResolveScenarioPath("default"));
-  ui::Session session(s, ui::RegisteredReferences());
+  Session session(s, RegisteredReferences());
   while (session.sim().time() < 10. && session.step()) {
   }
   ui::UiState state;
@@ -39,7 +39,7 @@ std::vector<Figure> FrameFigures(const BenchOptions& o) {
     for (Figure& f : out) f.missing = why;
     return out;
   }
-  ui::RequestQueue q;
+  RequestQueue q;
   ui::FrameInput in;
   in.dt = 1. / 60.;
   auto frame = [&](bool rasterize) {

@@ -5,12 +5,13 @@
 #include <imgui.h>
 
 #include "io/scenario_file.h"
-#include "ui/commands.h"
+#include "session/commands.h"
+#include "session/gamepad.h"
+#include "session/keys.h"
+#include "session/loop.h"
 #include "ui/frame.h"
-#include "ui/gamepad.h"
-#include "ui/keys.h"
-#include "ui/loop.h"
 #include "ui/plot.h"
+#include "ui/view_update.h"
 
 namespace snakesim::ui {
 namespace {

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "ui/keys.h"
+#include "session/keys.h"
 
 namespace snakesim::ui {
 namespace {

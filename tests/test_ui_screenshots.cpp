@@ -14,9 +14,9 @@
 #include <iostream>
 
 #include "io/scenario_file.h"
+#include "session/scene.h"
 #include "tests/screenshot_check.h"
 #include "ui/headless/render.h"
-#include "ui/scene.h"
 
 namespace snakesim::ui {
 namespace {

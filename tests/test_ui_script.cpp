@@ -10,8 +10,8 @@
 
 #include "io/json_reader.h"
 #include "io/scenario_file.h"
+#include "session/commands.h"
 #include "tests/screenshot_check.h"
-#include "ui/commands.h"
 #include "ui/headless/script_run.h"
 
 namespace snakesim::ui {

@@ -10,13 +10,14 @@
 
 #include "io/scenario_file.h"
 #include "io/trace_csv.h"
+#include "session/anchored_reference.h"
+#include "session/commands.h"
+#include "session/loop.h"
+#include "session/registry.h"
+#include "session/session.h"
+#include "session/status.h"
 #include "sim/reference.h"
-#include "ui/anchored_reference.h"
-#include "ui/commands.h"
-#include "ui/loop.h"
-#include "ui/registry.h"
-#include "ui/session.h"
-#include "ui/status.h"
+#include "ui/ui_state.h"
 
 namespace snakesim::ui {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // The one frame function: the whole UI for a frame, drawn between ImGui::NewFrame() and ImGui::Render().
 // The window (app/window_glfw.cpp) and the headless OSMesa renderer both call it, so they draw the same.
-#include "ui/requests.h"
-#include "ui/session.h"
-#include "ui/steering.h"
+#include "session/requests.h"
+#include "session/session.h"
+#include "session/steering.h"
 #include "ui/ui_state.h"
 
 namespace snakesim::ui {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "ui/requests.h"
-#include "ui/session.h"
-#include "ui/steering.h"
+#include "session/requests.h"
+#include "session/session.h"
+#include "session/steering.h"
 #include "ui/ui_state.h"
 
 namespace snakesim::ui {

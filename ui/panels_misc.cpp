@@ -2,7 +2,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "ui/keys.h"
+#include "session/keys.h"
 #include "ui/panels.h"
 
 namespace snakesim::ui {

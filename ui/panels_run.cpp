@@ -4,10 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/commands.h"
-#include "ui/keys.h"
+#include "session/commands.h"
+#include "session/keys.h"
+#include "session/status.h"
 #include "ui/panels.h"
-#include "ui/status.h"
+#include "ui/view_update.h"
 
 namespace snakesim::ui {
 

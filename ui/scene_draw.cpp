@@ -4,10 +4,11 @@
 #include <cstdio>
 #include <string>
 
+#include "session/commands.h"
+#include "session/scene.h"
 #include "sim/snake_dynamics.h"
-#include "ui/commands.h"
 #include "ui/draw_util.h"
-#include "ui/scene.h"
+#include "ui/view_update.h"
 #include "ui/viewport.h"
 
 namespace snakesim::ui {

@@ -1,30 +1,18 @@
 #pragma once
-// Everything the UI remembers between frames, in one struct the app owns (no function-local statics).
-// Plain data: the loop (ui/loop.h) and the tests use it without ImGui.
+// Everything the UI remembers between frames, in one struct the app owns (no function-local statics):
+// the front end's state that the engine reads (session/front_end.h), and what only the panels need.
+// Plain data: tests use it without ImGui.
 #include <deque>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "session/front_end.h"
+#include "session/steering.h"
+#include "session/view_transform.h"
 #include "sim/scenario.h"
-#include "ui/steering.h"
-#include "ui/view_transform.h"
 
 namespace snakesim::ui {
-
-struct RunState {
-  bool playing = true;
-  double speed = 1.;       // requested sim seconds per wall second (0.05 … 20)
-  double fps = 0.;         // frames per second (smoothed)
-  double frame_ms = 0.;    // wall time per frame (smoothed)
-  double rtf = 0.;         // achieved real-time factor (smoothed)
-  double lagging = 0.;     // smoothed fraction of frames whose step budget ran out
-  double sim_ms = 0.;      // wall time spent stepping per frame (smoothed)
-  double ui_ms = 0.;       // wall time building and submitting the UI per frame (smoothed; set by the app)
-  double present_ms = 0.;  // wall time in the buffer swap (llvmpipe rasterises there; set by the app)
-  double cpu_ms = 0.;      // process CPU time per frame, all threads (llvmpipe's too; set by the app)
-  bool diverged_noted = false;
-};
 
 struct ViewOptions {
   bool follow_head = true;
@@ -40,20 +28,12 @@ struct ViewOptions {
 
 enum class DragKind { kNone, kPan, kJoint, kTarget };
 
-struct ScreenRect {
-  float x = 0, y = 0, w = 0, h = 0;
-};
-
-struct UiState {
-  ViewTransform view;
+struct UiState : FrontEnd {
   ViewOptions view_options;
-  RunState run;
   SteeringLimits steering;
   SteeringState steering_state;
-  double content_scale = 1.;
 
   // Viewport interaction
-  int hovered_joint = -1;
   DragKind drag = DragKind::kNone;
   int drag_joint = -1;
   double drag_distance = 0.;  // pixels moved since the press
@@ -66,10 +46,9 @@ struct UiState {
   std::string select_plot_tab;             // if set: select this plots tab next frame
   bool show_controls = true;
   bool show_plots = true;
-  ScreenRect controls_rect, plots_rect, toolbar_rect;  // last frame's, to keep the view clear of panels
-  std::map<std::string, ScreenRect> widgets;           // last frame's named buttons (scripts click them)
-  double plot_window = 30.;                            // [s] of the scrolling plots
-  int plot_joint = -1;                                 // per-joint torque plot: −1 all joints
+  std::map<std::string, ScreenRect> widgets;  // last frame's named buttons (scripts click them)
+  double plot_window = 30.;                   // [s] of the scrolling plots
+  int plot_joint = -1;                        // per-joint torque plot: −1 all joints
 
   // Edits in progress (applied by the panels' buttons through requests)
   std::vector<std::string> scenario_names;  // the registry, for the scenario picker
@@ -87,15 +66,6 @@ struct UiState {
   std::string screenshot_dir = ".";
   bool screenshot_requested = false;
   bool quit_requested = false;
-
-  // Messages shown in the status line and the log
-  struct Message {
-    std::string text;
-    double wall_time;
-  };
-  std::deque<Message> messages;
-  double wall_time = 0.;  // seconds since start
-  void log(const std::string& text);
 };
 
 }  // namespace snakesim::ui

@@ -3,8 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ui/commands.h"
+#include "session/commands.h"
 #include "ui/draw_util.h"
+#include "ui/view_update.h"
 
 namespace snakesim::ui {
 

@@ -3,8 +3,8 @@
 // friction arrows) and its mouse input (pan, zoom, click a joint, drag a target).
 #include <imgui.h>
 
-#include "ui/requests.h"
-#include "ui/session.h"
+#include "session/requests.h"
+#include "session/session.h"
 #include "ui/ui_state.h"
 
 namespace snakesim::ui {

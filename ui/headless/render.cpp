@@ -2,8 +2,8 @@
 
 #include <sstream>
 
+#include "session/requests.h"
 #include "ui/headless/renderer.h"
-#include "ui/requests.h"
 
 namespace snakesim::ui {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "session/session.h"
 #include "ui/headless/image.h"
-#include "ui/session.h"
 #include "ui/ui_state.h"
 
 namespace snakesim::ui {

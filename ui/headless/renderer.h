@@ -28,7 +28,7 @@ class HeadlessRenderer {
   float scale() const { return scale_; }
 
   // Draws and renders one frame of the UI (DrawFrame between NewFrame and Render). Requests are posted to
-  // q, as in the window: the caller applies them (ui::AdvanceFrame). rasterize = false builds the frame
+  // q, as in the window: the caller applies them (AdvanceFrame). rasterize = false builds the frame
   // (input, layout, requests) without drawing pixels: scripts only pay llvmpipe for their screenshots.
   void frame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput& in, bool rasterize = true);
   // A frame of custom drawing (figures): fn draws on the full-image background draw list.

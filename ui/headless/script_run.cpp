@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "session/loop.h"
 #include "ui/headless/renderer.h"
-#include "ui/loop.h"
 #include "ui/screenshot.h"
 
 namespace snakesim::ui {

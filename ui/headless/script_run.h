@@ -4,8 +4,8 @@
 // same pictures every time.
 #include <string>
 
-#include "ui/script.h"
-#include "ui/session.h"
+#include "session/session.h"
+#include "ui/script_player.h"
 #include "ui/ui_state.h"
 
 namespace snakesim::ui {

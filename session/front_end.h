@@ -1,0 +1,49 @@
+#pragma once
+// What every front end of a Session (the window, the headless renderer, scripted sessions) keeps between
+// frames and the engine's parts read: whether the run plays and how fast, the frame statistics, the view
+// (world ↔ screen), the joint under the cursor, where the panels are on screen, and the message log.
+// Plain data: the loop (session/loop.h), the status banners, the state dump and the script player use it;
+// ui::UiState extends it with what only the ImGui panels need.
+#include <deque>
+#include <string>
+
+#include "session/view_transform.h"
+
+namespace snakesim {
+
+struct RunState {
+  bool playing = true;
+  double speed = 1.;       // requested sim seconds per wall second (0.05 … 20)
+  double fps = 0.;         // frames per second (smoothed)
+  double frame_ms = 0.;    // wall time per frame (smoothed)
+  double rtf = 0.;         // achieved real-time factor (smoothed)
+  double lagging = 0.;     // smoothed fraction of frames whose step budget ran out
+  double sim_ms = 0.;      // wall time spent stepping per frame (smoothed)
+  double ui_ms = 0.;       // wall time building and submitting the UI per frame (smoothed; set by the app)
+  double present_ms = 0.;  // wall time in the buffer swap (llvmpipe rasterises there; set by the app)
+  double cpu_ms = 0.;      // process CPU time per frame, all threads (llvmpipe's too; set by the app)
+  bool diverged_noted = false;
+};
+
+struct ScreenRect {
+  float x = 0, y = 0, w = 0, h = 0;
+};
+
+struct FrontEnd {
+  RunState run;
+  ViewTransform view;
+  double content_scale = 1.;
+  int hovered_joint = -1;                              // 0-based, −1 none
+  ScreenRect controls_rect, plots_rect, toolbar_rect;  // last frame's, to keep the view clear of panels
+
+  // Messages shown in the status line and the log
+  struct Message {
+    std::string text;
+    double wall_time;
+  };
+  std::deque<Message> messages;
+  double wall_time = 0.;  // seconds since start
+  void log(const std::string& text);
+};
+
+}  // namespace snakesim

@@ -1,0 +1,45 @@
+#include "session/history.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace snakesim {
+
+void History::clear(int joints) {
+  for (auto* v : {&t, &x_h, &y_h, &theta_h, &xr, &yr, &thetar, &e_pos, &e_theta, &V, &tau_norm}) v->clear();
+  tau.assign(std::max(0, joints), {});
+  next_t_ = -1e300;
+}
+
+void History::add(const TraceRow& row) {
+  if (row.t < next_t_ - 1e-12) return;
+  next_t_ = row.t + sample_period;
+  if (size() >= capacity) drop_oldest(capacity / 2);
+  const double x = row.x.q(0), y = row.x.q(1), th = row.x.q(2);
+  t.push_back(row.t);
+  x_h.push_back(x);
+  y_h.push_back(y);
+  theta_h.push_back(th);
+  xr.push_back(row.ref.w(0));
+  yr.push_back(row.ref.w(1));
+  thetar.push_back(row.ref.w(2));
+  e_pos.push_back(std::hypot(row.ref.w(0) - x, row.ref.w(1) - y));
+  e_theta.push_back(std::remainder(row.ref.w(2) - th, 2. * M_PI));
+  V.push_back(row.V);
+  tau_norm.push_back(row.tau_norm);
+  for (std::size_t j = 0; j < tau.size(); ++j)
+    tau[j].push_back(static_cast<Eigen::Index>(j) < row.tau.size() ? row.tau(j) : 0.);
+}
+
+std::size_t History::first_at_or_after(double t0) const {
+  return static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t0) - t.begin());
+}
+
+void History::drop_oldest(std::size_t count) {
+  count = std::min(count, size());
+  auto drop = [count](std::vector<double>& v) { v.erase(v.begin(), v.begin() + static_cast<long>(count)); };
+  for (auto* v : {&t, &x_h, &y_h, &theta_h, &xr, &yr, &thetar, &e_pos, &e_theta, &V, &tau_norm}) drop(*v);
+  for (auto& v : tau) drop(v);
+}
+
+}  // namespace snakesim

@@ -1,0 +1,57 @@
+#pragma once
+// Key codes as ImGui 1.86 sees them: the GLFW backend stores GLFW key codes in io.KeysDown[], so the UI
+// uses GLFW's numbering (the app checks that these match GLFW's constants at compile time, and the
+// headless renderer sets io.KeysDown[] with the same codes). The help overlay lists kBindings.
+#include <string>
+
+namespace snakesim::key {
+
+constexpr int kSpace = 32, kPeriod = 46;
+constexpr int k0 = 48, k1 = 49, k9 = 57;
+constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kN = 78, kO = 79, kP = 80, kQ = 81, kR = 82,
+              kS = 83, kT = 84, kW = 87, kX = 88;
+constexpr int kLeftBracket = 91, kRightBracket = 93;
+constexpr int kEscape = 256, kTab = 258, kRight = 262, kLeft = 263, kDown = 264, kUp = 265, kHome = 268;
+constexpr int kF1 = 290, kF12 = 301;
+constexpr int kLeftControl = 341;
+
+struct Binding {
+  const char* keys;
+  const char* action;
+};
+
+inline constexpr Binding kBindings[] = {
+    {"Space", "play / pause"},
+    {"N  or  .", "single control step (paused)"},
+    {"R", "reset the run to t = 0"},
+    {"[  /  ]", "speed ×½ / ×2 (0.05× … 20×)"},
+    {"W A S D  or  arrows", "steer: hold W/S to speed up/slow down, A/D to turn (takes over as operator)"},
+    {"X", "stop the operator reference (u = ω = 0)"},
+    {"O", "switch between the operator and the scripted reference (restarted at the head)"},
+    {"right-click, or drag the target", "put / move a steering target (takes over as operator)"},
+    {"T", "clear the steering target"},
+    {"click a joint", "fail it / repair it (hover shows its index, angle and torque)"},
+    {"1 … 9", "fail / repair joint 1 … 9"},
+    {"left / middle drag", "pan the view (stops following the robot)"},
+    {"mouse wheel", "zoom about the cursor (about the centre while following)"},
+    {"F", "follow the robot on / off (its centre of mass stays in the middle)"},
+    {"C  or  Home", "fit the robot in view"},
+    {"Tab", "show / hide the control panel"},
+    {"P", "show / hide the plots"},
+    {"Ctrl+E", "export trace.csv + metrics.json of the session so far"},
+    {"F12", "save a screenshot (PNG)"},
+    {"F1", "show / hide this list"},
+    {"Esc", "close this list"},
+    {"Ctrl+Q", "quit"},
+    {"gamepad", "left stick: speed and turn; right stick x: turn; B: stop; Start: play / pause; Back: reset"},
+};
+
+}  // namespace snakesim::key
+
+namespace snakesim::key {
+
+// A key by name, as scripts spell it: a … z, 0 … 9, space, period, up, down, left, right, home, tab,
+// escape, f1, f12, [ and ]. −1 if unknown.
+int FromName(const std::string& name);
+
+}  // namespace snakesim::key

@@ -1,0 +1,71 @@
+#pragma once
+// Requests the UI posts while it draws; the loop applies them between control steps (style.md: the UI never
+// reaches into the simulation mid-step). Each is a plain struct; ApplyRequests runs them in order.
+#include <Eigen/Core>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "sim/controller_gains.h"
+#include "sim/operator_reference.h"
+#include "sim/scenario.h"
+
+namespace snakesim {
+
+class Session;
+
+struct SetJointFailed {
+  int joint;  // 0-based
+  bool failed;
+};
+struct ToggleJoint {
+  int joint;
+};
+struct ScheduleFailure {
+  int joint;
+  double at;
+  bool fail = true;
+};
+struct CancelScheduled {
+  int index;
+};
+struct SetGains {
+  ControllerGains gains;
+};
+struct ResetRun {};
+struct RebuildRun {  // plant, friction, n or the scenario changed: a new Simulation (a reset)
+  Scenario scenario;
+};
+struct StepOnce {};
+struct UseOperator {
+  OperatorCommand command;
+};
+struct UseScripted {
+  int source;
+};
+struct SetOperatorCommand {
+  OperatorCommand command;
+};
+struct SetTarget {  // steer the operator reference towards a world point
+  Eigen::Vector2d point;
+};
+struct ClearTarget {};
+struct ExportSession {
+  std::string dir;
+};
+
+using Request = std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains,
+                             ResetRun, RebuildRun, StepOnce, UseOperator, UseScripted, SetOperatorCommand,
+                             SetTarget, ClearTarget, ExportSession>;
+
+struct RequestQueue {
+  std::vector<Request> items;
+  void post(Request r) { items.push_back(std::move(r)); }
+  bool empty() const { return items.empty(); }
+};
+
+// Applies and clears the queue. Returns one message per request worth telling the user about
+// ("exported out/session/trace.csv", "scenario changed: run reset", errors, ...).
+std::vector<std::string> ApplyRequests(Session& session, RequestQueue& queue);
+
+}  // namespace snakesim

@@ -1,0 +1,254 @@
+#include "session/session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "io/run.h"
+#include "io/trace_csv.h"
+#include "session/anchored_reference.h"
+
+namespace snakesim {
+
+namespace {
+
+// Whether a and b were loaded from the same file (by name when either has no file).
+bool SameFile(const Scenario& a, const Scenario& b) {
+  if (a.source.empty() || b.source.empty()) return a.name == b.name;
+  std::error_code ea, eb;
+  const auto pa = std::filesystem::weakly_canonical(a.source, ea);
+  const auto pb = std::filesystem::weakly_canonical(b.source, eb);
+  return ea || eb ? a.source == b.source : pa == pb;
+}
+
+}  // namespace
+
+Session::Session(const Scenario& scenario, std::vector<ScriptedSource> sources)
+    : offered_(std::move(sources)) {
+  rebuild(scenario);
+}
+
+Session::~Session() {
+  if (spool_) std::fclose(spool_);
+}
+
+void Session::rebuild(const Scenario& s) {
+  if (sim_ && s.name != scenario_.name) {
+    // Another scenario brings its own gains, reference and failures.
+    live_gains_.reset();
+    mode_ = ReferenceMode::kScripted;
+    source_ = 0;
+    schedule_.clear();
+  }
+  // A control period edited in the scenario section replaces a live one (the newer choice wins).
+  if (sim_ && live_gains_ && s.control_period != scenario_.control_period)
+    live_gains_->period = s.control_period;
+  scenario_ = s;
+  sources_.assign(1, {"this scenario's reference", s});
+  for (const ScriptedSource& o : offered_)
+    if (!SameFile(o.scenario, s)) sources_.push_back(o);
+  if (source_ >= static_cast<int>(sources_.size())) source_ = 0;
+  sim_ = std::make_unique<Simulation>(scenario_);
+  op_ = nullptr;
+  const int joints = scenario_.robot.n - 1;
+  pending_.assign(joints, -1);
+  for (ScheduledFailure& f : schedule_) f.done = false;
+  schedule_.erase(std::remove_if(schedule_.begin(), schedule_.end(),
+                                 [joints](const ScheduledFailure& f) { return f.joint >= joints; }),
+                  schedule_.end());
+  // Does the controller take gains? Those without (the gait) ignore set_gains and report defaults.
+  Controller& c = sim_->controller();
+  built_gains_ = c.gains();
+  ControllerGains probe = built_gains_;
+  probe.K_w1(0) += 1.;
+  c.set_gains(probe);
+  gains_supported_ = c.gains().K_w1(0) == probe.K_w1(0);
+  c.set_gains(built_gains_);
+  if (live_gains_) {
+    if (live_gains_->K_phi.size() != joints) live_gains_->K_phi.resize(0);
+    *live_gains_ = SnappedPeriod(*live_gains_, scenario_.plant.dt);
+    sim_->set_gains(*live_gains_);
+  }
+  // The reference: the scenario's own at t = 0, or what the user chose, restarted at the initial pose.
+  make_scripted_ = [sc = scenario_]() { return MakeReference(sc); };
+  if (auto* own = dynamic_cast<OperatorReference*>(&sim_->reference())) {
+    // The scenario's reference is the operator's (reference.type = operator): steer that one.
+    op_ = own;
+    op_cmd_ = own->command();
+    mode_ = ReferenceMode::kOperator;
+  } else if (mode_ == ReferenceMode::kOperator) {
+    use_operator(op_cmd_);
+  } else if (source_ != 0) {
+    install_scripted(source_, true);
+  }
+  carry_ = 0.;
+  history_.clear(joints);
+  metrics_ = MetricsAccumulator{};
+  rows_ = 0;
+  if (spool_) std::fclose(spool_);
+  spool_ = std::tmpfile();
+  if (spool_) std::fputs(TraceHeader(scenario_.robot.n).c_str(), spool_);
+}
+
+void Session::fire_schedule() {
+  for (ScheduledFailure& f : schedule_)
+    if (!f.done && sim_->time() + 1e-12 >= f.at) {
+      set_joint_failed(f.joint, f.fail);
+      f.done = true;
+    }
+}
+
+bool Session::step() {
+  if (sim_->diverged()) return false;
+  fire_schedule();
+  if (!sim_->step()) return false;
+  std::fill(pending_.begin(), pending_.end(), -1);
+  const TraceRow& row = sim_->last_row();
+  metrics_.add(row);
+  history_.add(row);
+  ++rows_;
+  if (spool_) std::fputs(TraceLine(row).c_str(), spool_);
+  return true;
+}
+
+AdvanceResult Session::advance(double sim_seconds, double budget_s) {
+  using Clock = std::chrono::steady_clock;
+  AdvanceResult r;
+  const auto start = Clock::now();
+  const double t0 = sim_->time();
+  carry_ += sim_seconds;
+  while (carry_ > 1e-12) {
+    const double before = sim_->time();
+    if (!step()) {
+      r.diverged = true;
+      carry_ = 0.;
+      break;
+    }
+    carry_ -= sim_->time() - before;
+    ++r.steps;
+    if ((r.steps & 7) == 0 && std::chrono::duration<double>(Clock::now() - start).count() > budget_s) {
+      r.limited = carry_ > control_dt();
+      carry_ = 0.;
+      break;
+    }
+  }
+  r.sim_seconds = sim_->time() - t0;
+  r.diverged = r.diverged || sim_->diverged();
+  return r;
+}
+
+bool Session::joint_failed(int joint) const {
+  if (joint < 0 || joint >= static_cast<int>(pending_.size())) return false;
+  if (pending_[joint] >= 0) return pending_[joint] == 1;
+  const JointMask& m = sim_->failed();
+  return joint < static_cast<int>(m.size()) && m[joint];
+}
+
+void Session::set_joint_failed(int joint, bool failed) {
+  if (joint < 0 || joint >= static_cast<int>(pending_.size())) return;
+  sim_->set_joint_failed(joint, failed);
+  pending_[joint] = failed ? 1 : 0;
+}
+
+ControllerGains SnappedPeriod(ControllerGains g, double plant_dt) {
+  if (!(g.period > 0.)) {
+    g.period = 0.;
+    return g;
+  }
+  g.period = plant_dt * std::max(1., std::round(g.period / plant_dt));
+  return g;
+}
+
+void Session::set_gains(const ControllerGains& g) {
+  if (!gains_supported_) return;  // the panel is disabled then; a script's gain is ignored too
+  live_gains_ = SnappedPeriod(g, scenario_.plant.dt);
+  // Through the Simulation, so that a new control period changes the plant steps per control step.
+  sim_->set_gains(*live_gains_);
+}
+
+double Session::control_dt() const { return sim_->substeps() * scenario_.plant.dt; }
+
+Eigen::Vector3d Session::head_pose() const {
+  const State& x = sim_->true_state();
+  return Eigen::Vector3d(x.q(0), x.q(1), x.q(2));
+}
+
+void Session::use_operator(const OperatorCommand& cmd) {
+  op_cmd_ = cmd;
+  auto r = std::make_unique<OperatorReference>(head_pose(), sim_->time());
+  r->set_command(cmd);
+  op_ = r.get();
+  sim_->set_reference(std::move(r));
+  mode_ = ReferenceMode::kOperator;
+}
+
+void Session::use_scripted(int source) {
+  if (source < 0 || source >= static_cast<int>(sources_.size())) return;
+  install_scripted(source, true);
+}
+
+void Session::install_scripted(int source, bool anchored) {
+  const Scenario src = sources_[source].scenario;
+  const Eigen::Vector3d pose = head_pose();
+  const double t = sim_->time();
+  if (anchored)
+    make_scripted_ = [src, pose, t]() {
+      return std::make_unique<AnchoredReference>(MakeReference(src), pose, t);
+    };
+  else
+    make_scripted_ = [src]() { return MakeReference(src); };
+  sim_->set_reference(make_scripted_());
+  op_ = nullptr;
+  mode_ = ReferenceMode::kScripted;
+  source_ = source;
+}
+
+void Session::set_operator_command(const OperatorCommand& cmd) {
+  op_cmd_ = cmd;
+  if (op_) op_->set_command(cmd);
+}
+
+std::vector<Eigen::Vector3d> Session::preview(double horizon, int samples) const {
+  std::vector<Eigen::Vector3d> out;
+  if (samples < 2) return out;
+  std::unique_ptr<Reference> r;
+  if (op_)
+    r = std::make_unique<OperatorReference>(*op_);
+  else
+    r = make_scripted_();
+  const double t0 = sim_->time();
+  for (int k = 0; k < samples; ++k) out.push_back(r->sample(t0 + horizon * k / (samples - 1)).w);
+  return out;
+}
+
+std::string Session::export_to(const std::string& dir, std::string* trace_path, std::string* metrics_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return dir + ": cannot create the directory (" + ec.message() + ")";
+  const std::string tp = (fs::path(dir) / "trace.csv").string();
+  const std::string mp = (fs::path(dir) / "metrics.json").string();
+  try {
+    if (spool_) {
+      AtomicFile out(tp);
+      std::fflush(spool_);
+      std::rewind(spool_);
+      char buf[1 << 16];
+      std::size_t got;
+      while ((got = std::fread(buf, 1, sizeof buf, spool_)) > 0) std::fwrite(buf, 1, got, out.get());
+      std::fseek(spool_, 0, SEEK_END);
+      out.commit();
+    }
+    WriteFileAtomically(mp, MetricsJson(metrics(), scenario_));
+  } catch (const std::exception& e) {
+    if (spool_) std::fseek(spool_, 0, SEEK_END);
+    return e.what();
+  }
+  if (trace_path) *trace_path = spool_ ? tp : "";
+  if (metrics_path) *metrics_path = mp;
+  return spool_ ? "" : "no trace: could not create a temporary file";
+}
+
+}  // namespace snakesim

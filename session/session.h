@@ -1,0 +1,142 @@
+#pragma once
+// One interactive session: the Simulation built from a scenario, plus what the app adds around it —
+// the reference the user chose (scripted or operator), failures scheduled from the joints panel, gains
+// set live, the decimated history the plots draw, and the full trace (spooled to a temporary file) with
+// its metrics for export. Plain C++: no ImGui, no GL, so tests drive it directly.
+//
+// Everything here runs between control steps: the UI posts requests (ui/requests.h), the loop applies
+// them, then calls advance() (MuJoCo simulate's discipline, style.md).
+#include <Eigen/Core>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "session/history.h"
+#include "sim/metrics.h"
+#include "sim/operator_reference.h"
+#include "sim/simulation.h"
+
+namespace snakesim {
+
+enum class ReferenceMode { kScripted, kOperator };
+
+// A scripted reference to switch to: the reference of a scenario (this one, or a registered one).
+struct ScriptedSource {
+  std::string label;
+  Scenario scenario;
+};
+
+struct ScheduledFailure {
+  int joint = 0;      // 0-based
+  double at = 0.;     // sim time [s]
+  bool fail = true;   // fail, or repair
+  bool done = false;  // fired (re-armed by reset)
+};
+
+struct AdvanceResult {
+  int steps = 0;
+  double sim_seconds = 0.;
+  bool limited = false;   // the wall-time budget ran out before the requested sim time was reached
+  bool diverged = false;  // the run has diverged (it stays paused until reset)
+};
+
+// g with its control period rounded to a whole number of plant steps (at least one); 0 stays 0.
+ControllerGains SnappedPeriod(ControllerGains g, double plant_dt);
+
+class Session {
+ public:
+  // sources: scripted references offered besides the scenario's own (index 0 is always the scenario's).
+  // The one from the scenario's own file is left out of sources(), and put back when another scenario is
+  // loaded (rebuild), so the list offers every file but the current one.
+  explicit Session(const Scenario& scenario, std::vector<ScriptedSource> sources = {});
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  const Scenario& scenario() const { return scenario_; }
+  const Simulation& sim() const { return *sim_; }
+  std::string controller_name() const { return sim_->controller().name(); }
+  std::string estimator_name() const { return sim_->estimator().name(); }
+  Simulation& sim() { return *sim_; }
+
+  // A new Simulation from s: t = 0, logs restart. Keeps the reference mode, the schedule and the live gains
+  // while the scenario keeps its name (an edit of this one); another scenario brings its own.
+  void rebuild(const Scenario& s);
+  void reset() { rebuild(scenario_); }
+
+  // One control step (scheduled failures fire first). False if the run has diverged.
+  bool step();
+  // Steps until sim_seconds more have been simulated (carrying the remainder to the next call), or until
+  // budget_s of wall time is spent, in which case the backlog is dropped: the run goes slower, not later.
+  AdvanceResult advance(double sim_seconds, double budget_s);
+
+  // Joint i (0-based) failed, counting requests not yet applied by a step.
+  bool joint_failed(int joint) const;
+  void set_joint_failed(int joint, bool failed);
+  void toggle_joint(int joint) { set_joint_failed(joint, !joint_failed(joint)); }
+  std::vector<ScheduledFailure>& schedule() { return schedule_; }
+  const std::vector<ScheduledFailure>& schedule() const { return schedule_; }
+
+  // Live gains: reach the controller now (so its next compute() uses them) and after every rebuild,
+  // through Simulation::set_gains, so that gains.period changes the control period from the next step on
+  // (snapped to a multiple of the plant step, 0 = every plant step). Ignored when !gains_supported().
+  void set_gains(const ControllerGains& g);
+  // The control period in force [s]: the scenario's, or the live gains' period.
+  double control_dt() const;
+  ControllerGains gains() const { return sim_->controller().gains(); }
+  const ControllerGains& built_gains() const { return built_gains_; }  // the controller's at build
+  bool gains_supported() const { return gains_supported_; }            // false for controllers without gains
+
+  ReferenceMode reference_mode() const { return mode_; }
+  int scripted_source() const { return source_; }
+  const std::vector<ScriptedSource>& sources() const { return sources_; }
+  // Switch to the operator reference, restarted at the head's pose now, with command cmd.
+  void use_operator(const OperatorCommand& cmd);
+  // The operator's command (kept across rebuilds); a steering target (operator mode only).
+  void set_operator_command(const OperatorCommand& cmd);
+  const OperatorCommand& operator_command() const { return op_cmd_; }
+  // Switch to scripted reference `source`, restarted (anchored) at the head's pose now.
+  void use_scripted(int source);
+  OperatorReference* operator_reference() { return op_; }
+  const OperatorReference* operator_reference() const { return op_; }
+  // w^r over [t, t + horizon] (the reference ahead), from a copy: the live reference is not advanced.
+  std::vector<Eigen::Vector3d> preview(double horizon, int samples) const;
+
+  Eigen::Vector3d head_pose() const;  // [x_h, y_h, θ_1]
+  const History& history() const { return history_; }
+  long rows() const { return rows_; }
+  Metrics metrics() const { return metrics_.finish(*sim_); }
+  // Writes DIR/trace.csv and DIR/metrics.json of the session so far (the formats of `snakesim run`).
+  // Returns "" or an error message.
+  std::string export_to(const std::string& dir, std::string* trace_path = nullptr,
+                        std::string* metrics_path = nullptr);
+
+ private:
+  void install_scripted(int source, bool anchored);
+  void fire_schedule();
+
+  Scenario scenario_;
+  std::vector<ScriptedSource> offered_;  // every reference given to the constructor
+  std::vector<ScriptedSource> sources_;  // this scenario's, then offered_ but the one from its file
+  std::unique_ptr<Simulation> sim_;
+  ReferenceMode mode_ = ReferenceMode::kScripted;
+  int source_ = 0;
+  OperatorReference* op_ = nullptr;  // owned by sim_ in operator mode
+  OperatorCommand op_cmd_;
+  std::function<std::unique_ptr<Reference>()> make_scripted_;  // a fresh copy, for the preview
+  std::vector<int> pending_;  // −1, or the failed state requested since the last step
+  std::vector<ScheduledFailure> schedule_;
+  std::optional<ControllerGains> live_gains_;
+  ControllerGains built_gains_;
+  bool gains_supported_ = false;
+  double carry_ = 0.;
+  History history_;
+  MetricsAccumulator metrics_;
+  long rows_ = 0;
+  std::FILE* spool_ = nullptr;  // trace.csv so far (a temporary file: a long session is large)
+};
+
+}  // namespace snakesim

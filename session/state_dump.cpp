@@ -1,0 +1,91 @@
+#include "session/state_dump.h"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "session/commands.h"
+
+namespace snakesim {
+
+std::string StateJson(const FrontEnd& ui, const Session& s) {
+  nlohmann::ordered_json j;
+  const Simulation& sim = s.sim();
+  j["scenario"] = s.scenario().name;
+  j["t"] = sim.time();
+  j["steps"] = sim.steps();
+  j["playing"] = ui.run.playing;
+  j["speed"] = ui.run.speed;
+  j["diverged"] = sim.diverged();
+  j["divergence"] = sim.divergence_message();
+  const Eigen::Vector3d w = s.head_pose();
+  j["head"] = {w(0), w(1), w(2)};
+  const RefSample& r = sim.last_row().ref;
+  j["reference"] = {r.w(0), r.w(1), r.w(2)};
+  j["reference_mode"] = s.reference_mode() == ReferenceMode::kOperator ? "operator" : "scripted";
+  j["reference_name"] =
+      s.reference_mode() == ReferenceMode::kOperator ? "operator" : s.sources()[s.scripted_source()].label;
+  const OperatorCommand& c = s.operator_command();
+  j["operator"] = {{"speed", c.speed},
+                   {"turn_rate", c.turn_rate},
+                   {"target_mode", s.operator_reference() && s.operator_reference()->target_mode()}};
+  const ControllerGains g = s.gains();
+  j["gains"] = {{"K_w1", {g.K_w1(0), g.K_w1(1), g.K_w1(2)}}, {"K_w2", {g.K_w2(0), g.K_w2(1), g.K_w2(2)}}};
+  nlohmann::json failed = nlohmann::json::array(), screen = nlohmann::json::array();
+  for (int k = 0; k < s.scenario().robot.n - 1; ++k) failed.push_back(s.joint_failed(k));
+  for (const Eigen::Vector2d& p : JointScreenPositions(ui.view, s)) screen.push_back({p.x(), p.y()});
+  j["failed"] = failed;
+  j["joints_screen"] = screen;
+  j["hovered_joint"] = ui.hovered_joint;
+  j["rows"] = s.rows();
+  j["fps"] = ui.run.fps;
+  j["frame_ms"] = ui.run.frame_ms;
+  j["sim_ms"] = ui.run.sim_ms;
+  j["ui_ms"] = ui.run.ui_ms;
+  j["present_ms"] = ui.run.present_ms;
+  j["cpu_ms"] = ui.run.cpu_ms;
+  j["rtf"] = ui.run.rtf;
+  j["content_scale"] = ui.content_scale;
+  j["display"] = {ui.view.size.x(), ui.view.size.y()};
+  const ScreenRect& cr = ui.controls_rect;
+  j["controls_rect"] = {cr.x, cr.y, cr.w, cr.h};
+  j["control_period"] = s.control_dt();
+  nlohmann::json msgs = nlohmann::json::array();
+  for (const auto& m : ui.messages) msgs.push_back(m.text);
+  j["messages"] = msgs;
+  return j.dump(1) + "\n";
+}
+
+std::string StateText(const FrontEnd& ui, const Session& s) {
+  const Simulation& sim = s.sim();
+  const Eigen::Vector3d w = s.head_pose();
+  const Eigen::Vector3d& r = sim.last_row().ref.w;
+  const OperatorCommand& c = s.operator_command();
+  std::string out = fmt::format("t {:.6f}\nsteps {}\nplaying {}\ndiverged {}\n", sim.time(), sim.steps(),
+                                ui.run.playing ? 1 : 0, sim.diverged() ? 1 : 0);
+  out += fmt::format("head {:.6f} {:.6f} {:.6f}\nreference {:.6f} {:.6f} {:.6f}\n", w(0), w(1), w(2), r(0),
+                     r(1), r(2));
+  out += fmt::format("reference_mode {}\noperator_speed {:.6f}\noperator_turn_rate {:.6f}\n",
+                     s.reference_mode() == ReferenceMode::kOperator ? "operator" : "scripted", c.speed,
+                     c.turn_rate);
+  out += "failed";
+  for (int k = 0; k < s.scenario().robot.n - 1; ++k) out += s.joint_failed(k) ? " 1" : " 0";
+  out += fmt::format("\nhovered_joint {}\n", ui.hovered_joint + 1);
+  const std::vector<Eigen::Vector2d> joints = JointScreenPositions(ui.view, s);
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    out += fmt::format("joint {} {:.1f} {:.1f}\n", k + 1, joints[k].x(), joints[k].y());
+  const RunState& rs = ui.run;
+  out += fmt::format(
+      "rows {}\nfps {:.2f}\nframe_ms {:.3f}\nui_ms {:.3f}\npresent_ms {:.3f}\nsim_ms {:.3f}\ncpu_ms "
+      "{:.3f}\nrtf "
+      "{:.4f}\n",
+      s.rows(), rs.fps, rs.frame_ms, rs.ui_ms, rs.present_ms, rs.sim_ms, rs.cpu_ms, rs.rtf);
+  const ScreenRect& cr = ui.controls_rect;
+  out +=
+      fmt::format("content_scale {:.3f}\ndisplay {:.0f} {:.0f}\ncontrols_rect {:.0f} {:.0f} {:.0f} {:.0f}\n",
+                  ui.content_scale, ui.view.size.x(), ui.view.size.y(), cr.x, cr.y, cr.w, cr.h);
+  out += fmt::format("control_period {:.6f}\n", s.control_dt());
+  return out;
+}
+
+}  // namespace snakesim
