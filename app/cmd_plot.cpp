@@ -24,7 +24,7 @@ int DoPlot(const PlotArgs& a) {
   int w = 0, h = 0;
   if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 200 || h < 200 || w > 8192 || h > 8192)
     throw InputError("--size " + a.size + ": expected WxH, e.g. 1400x1000");
-  const ui::TraceData trace = ui::LoadTrace(a.trace);
+  const TraceData trace = LoadTrace(a.trace);
   ui::HeadlessRenderer r(w, h, static_cast<float>(a.scale));
   if (!r.ok()) {
     std::cerr << "snakesim: plot: " << r.error() << "\n";

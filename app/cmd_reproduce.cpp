@@ -14,12 +14,14 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "batch/paper_table.h"
+#include "batch/parallel.h"
+#include "batch/reproduce_report.h"
+#include "batch/sweep.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
-#include "io/paper_table.h"
-#include "io/reproduce_report.h"
+#include "io/scenario_edit.h"
 #include "io/scenario_file.h"
-#include "io/sweep.h"
 #include "ui/headless/renderer.h"
 #include "ui/report_figures.h"
 #include "ui/screenshot.h"
@@ -101,13 +103,13 @@ void DrawFigures(ReproduceData& d, const std::string& out, const std::vector<Job
   for (const std::string& name : names) {
     const std::string path = trace_of(name);
     if (path.empty()) continue;
-    const ui::TraceData t = ui::LoadTrace(path);
+    const TraceData t = LoadTrace(path);
     DrawFigure(r, d, out, "case:" + name, name + ".png", [&](ImDrawList* dl, ImVec2 a, ImVec2 b) {
       ui::DrawTraceFigure(dl, a, b, t, name + " (" + path.substr(out.size() + 1) + ")");
     });
   }
   if (const std::string p = trace_of("case1_right_turn"); !p.empty()) {
-    const ui::TraceData t = ui::LoadTrace(p);
+    const TraceData t = LoadTrace(p);
     SerpenoidParams sp;
     for (const Job& j : jobs)
       if (j.scenario.name == "case1_right_turn") sp = j.scenario.serpenoid();
@@ -128,7 +130,7 @@ void DrawFigures(ReproduceData& d, const std::string& out, const std::vector<Job
     });
   }
   if (const std::string p = trace_of("section6_physics_engine"); !p.empty()) {
-    const ui::TraceData t = ui::LoadTrace(p);
+    const TraceData t = LoadTrace(p);
     DrawFigure(r, d, out, "fig14", "fig14_torques.png", [&](ImDrawList* dl, ImVec2 a, ImVec2 b) {
       const std::vector<ui::TorqueComparison> c = ui::DrawTorqueComparison(
           dl, a, b, t, {4, 7}, 60., "Fig. 14: torque of eq. 7 and applied torque, section6_physics_engine");

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "io/run.h"
+#include "batch/run.h"
 #include "io/scenario_file.h"
 
 namespace snakesim::app {

@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "batch/sweep.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
-#include "io/sweep.h"
 
 namespace snakesim::app {
 

@@ -8,10 +8,12 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "batch/paper_table.h"
+#include "batch/parallel.h"
+#include "batch/sweep.h"
 #include "io/atomic_file.h"
-#include "io/paper_table.h"
+#include "io/scenario_edit.h"
 #include "io/scenario_file.h"
-#include "io/sweep.h"
 
 namespace snakesim::app {
 

@@ -2,5 +2,5 @@
 # renderer, so the library links ui/headless; the loop figures use sim/ and io/ only.
 file(GLOB SNAKESIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(snakesim_bench STATIC ${SNAKESIM_BENCH_SOURCES})
-target_link_libraries(snakesim_bench PUBLIC snakesim_io snakesim_sim fmt::fmt PRIVATE snakesim_headless)
+target_link_libraries(snakesim_bench PUBLIC snakesim_batch snakesim_session snakesim_io snakesim_sim fmt::fmt PRIVATE snakesim_headless)
 target_compile_options(snakesim_bench PRIVATE ${SNAKESIM_WARNINGS})

@@ -6,16 +6,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace snakesim {
+#include "io/input_error.h"
 
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace snakesim {
 
 // Levenshtein distance, for "did you mean".
 int EditDistance(const std::string& a, const std::string& b);

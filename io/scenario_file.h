@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/assets.h"
 #include "io/json_reader.h"
 #include "sim/scenario.h"
 
@@ -15,11 +16,5 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file);
 Scenario LoadScenario(const std::string& path);
 // The JSON document of a scenario file (comments allowed), unparsed: for tools that edit it (sweeps).
 nlohmann::json LoadScenarioJson(const std::string& path);
-
-// The directory holding assets/ (compiled-in source dir, or next to the executable), and the scenario
-// registry: a name ("default", "paper/case1_right_turn") or a path resolves to a file.
-std::string AssetsDir();
-std::string ResolveScenarioPath(const std::string& name_or_path);
-std::vector<std::string> ListScenarios();  // registry names, sorted
 
 }  // namespace snakesim

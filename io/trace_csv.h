@@ -1,11 +1,14 @@
 #pragma once
-// trace.csv: a header, then one row per control step (README "Trace columns"). Columns, in order:
+// trace.csv, written and read here: a header, then one row per control step (README "Trace columns").
+// Columns, in order:
 //   t, x_h, y_h, theta_1, phi_1..phi_{n-1}, dx_h, dy_h, dtheta_1, dphi_1..dphi_{n-1}, tau_1..tau_{n-1},
 //   xr_h, yr_h, thetar_h, V, tau_norm, failed_1..failed_{n-1},
 //   xhat_h, yhat_h, thetahat_1, phihat_1..phihat_{n-1}, dxhat_h, dyhat_h, dthetahat_1,
 //   dphihat_1..dphihat_{n-1}, tau_cmd_1..tau_cmd_{n-1}
 // tau is the torque actually applied to the plant during the control step that starts at t. Values are
 // printed as the shortest decimal that reads back to the same double (full precision).
+#include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,5 +19,17 @@ namespace snakesim {
 std::vector<std::string> TraceColumns(int n);
 std::string TraceHeader(int n);
 std::string TraceLine(const TraceRow& row);
+
+// A trace read back (`snakesim plot`, the reproduction report's figures): every column by name.
+struct TraceData {
+  std::string source;
+  std::vector<std::string> columns;
+  std::map<std::string, std::vector<double>> values;  // column → one value per row ("nan" is NaN)
+  std::size_t rows = 0;
+  const std::vector<double>* column(const std::string& name) const;
+};
+
+// Throws InputError naming the file for a missing file, a ragged row or a missing t column.
+TraceData LoadTrace(const std::string& path);
 
 }  // namespace snakesim

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "io/atomic_file.h"
-#include "io/run.h"
+#include "io/metrics_json.h"
 #include "io/trace_csv.h"
 #include "session/anchored_reference.h"
 

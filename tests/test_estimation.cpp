@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/run.h"
+#include "batch/run.h"
 #include "io/scenario_file.h"
 #include "io/trace_csv.h"
 #include "sim/angles.h"

@@ -12,7 +12,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "io/run.h"
+#include "batch/run.h"
 #include "io/scenario_file.h"
 #include "sim/simulation.h"
 #include "tests/test_support.h"

@@ -5,7 +5,8 @@
 
 #include <sstream>
 
-#include "io/run.h"
+#include "batch/run.h"
+#include "io/metrics_json.h"
 #include "io/trace_csv.h"
 #include "sim/simulation.h"
 

@@ -2,7 +2,8 @@
 // e_p, e_o of paper eqs. 19-20, failed_joints; and the keys every run reports.
 #include <gtest/gtest.h>
 
-#include "io/run.h"
+#include "batch/run.h"
+#include "io/metrics_json.h"
 #include "sim/metrics.h"
 
 namespace snakesim {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "io/run.h"
+#include "batch/run.h"
 #include "io/scenario_file.h"
 #include "tests/test_support.h"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "io/run.h"
+#include "batch/run.h"
 #include "io/scenario_file.h"
 #include "sim/pseudo_diff_estimator.h"
 #include "sim/simulation.h"

@@ -2,7 +2,7 @@
 // paper's figures beside the measured ones, and the verdict on Table I's J taken from the numbers.
 #include <gtest/gtest.h>
 
-#include "io/reproduce_report.h"
+#include "batch/reproduce_report.h"
 
 namespace snakesim {
 namespace {

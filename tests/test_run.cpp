@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/run.h"
+#include "batch/run.h"
 #include "io/scenario_file.h"
 #include "io/trace_csv.h"
 #include "tests/test_support.h"

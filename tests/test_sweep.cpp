@@ -3,9 +3,11 @@
 
 #include <sstream>
 
+#include "batch/parallel.h"
+#include "batch/sweep.h"
 #include "io/json_reader.h"
+#include "io/scenario_edit.h"
 #include "io/scenario_file.h"
-#include "io/sweep.h"
 
 namespace snakesim {
 namespace {

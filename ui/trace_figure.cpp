@@ -2,52 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 
-#include "io/json_reader.h"
 #include "ui/plot.h"
 
 namespace snakesim::ui {
-
-const std::vector<double>* TraceData::column(const std::string& name) const {
-  const auto it = values.find(name);
-  return it == values.end() ? nullptr : &it->second;
-}
-
-TraceData LoadTrace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the trace");
-  TraceData d;
-  d.source = path;
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(path + ": empty trace");
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) d.columns.push_back(c);
-  std::vector<std::vector<double>*> cols;
-  for (const std::string& c : d.columns) cols.push_back(&d.values[c]);
-  for (long row = 2; std::getline(in, line); ++row) {
-    if (line.empty()) continue;
-    std::size_t k = 0;
-    const char* p = line.c_str();
-    while (*p) {
-      char* end = nullptr;
-      const double v = std::strtod(p, &end);
-      if (end == p || k >= cols.size())
-        throw InputError(path + ":" + std::to_string(row) + ": expected " + std::to_string(cols.size()) +
-                         " numbers");
-      cols[k++]->push_back(v);
-      p = *end == ',' ? end + 1 : end;
-    }
-    if (k != cols.size())
-      throw InputError(path + ":" + std::to_string(row) + ": " + std::to_string(k) + " values, expected " +
-                       std::to_string(cols.size()));
-    ++d.rows;
-  }
-  if (!d.column("t")) throw InputError(path + ": no 't' column (is it a snakesim trace.csv?)");
-  return d;
-}
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/run.h"
+#include "batch/run.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 
@@ -19,28 +19,6 @@ namespace snakesim {
 // from, from + step, …, up to to (inclusive, within 1e-9 step); each value rounded to 12 significant digits
 // so that 0.01 + 28 × 0.005 prints as 0.15. Throws InputError for step <= 0, to < from or > 100000 values.
 std::vector<double> SweepValues(double from, double to, double step);
-
-// Sets doc[path] = value, creating missing objects on the way. Throws InputError naming `file` and the path
-// if a part of it is not an object (or, for a numeric part, an array index in range), or if the key already
-// holds something other than a number.
-void SetNumberAtPath(nlohmann::json& doc, const std::string& path, double value, const std::string& file);
-// The same for any JSON value; an existing value must have the same JSON type (number, string, bool, …).
-void SetValueAtPath(nlohmann::json& doc, const std::string& path, const nlohmann::json& value,
-                    const std::string& file);
-// "key.path=value" → (path, value): the value is read as JSON ("0.1", "true", "\"straight\"") or, failing
-// that, as a string ("straight"). Throws InputError without '='.
-std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text);
-
-// Runs the scenarios on `jobs` threads (0 = all cores), in any order; results in the scenarios' order. With
-// runs_dir, run k writes under runs_dir/NNN/. The first exception stops the rest and is rethrown.
-std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scenarios, int jobs,
-                                              const std::string& runs_dir = "",
-                                              const std::function<void(int done, int total)>& progress = {});
-// The same with the options of each run (options[k] for run k; missing entries: RunOptions{}, nothing
-// written). on_step callbacks run on the worker threads.
-std::vector<RunResult> RunScenariosInParallel(const std::vector<Scenario>& scenarios, int jobs,
-                                              const std::vector<RunOptions>& options,
-                                              const std::function<void(int done, int total)>& progress = {});
 
 struct SweepOptions {
   std::string param;  // dotted key path

@@ -25,8 +25,6 @@ struct RunResult {
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
 
-// metrics.json content: scenario identity, then every metric (NaN as null), then diverged.
-std::string MetricsJson(const Metrics& m, const Scenario& s);
 // "case1_right_turn [box2d]: 100 s in 0.8 s (125x real time), ..." one line.
 std::string SummaryLine(const Metrics& m, const Scenario& s, double wall_seconds);
 

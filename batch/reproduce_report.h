@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "io/sweep.h"
+#include "batch/sweep.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 

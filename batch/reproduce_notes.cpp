@@ -1,4 +1,4 @@
-#include "io/reproduce_notes.h"
+#include "batch/reproduce_notes.h"
 
 #include <map>
 

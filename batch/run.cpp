@@ -1,4 +1,4 @@
-#include "io/run.h"
+#include "batch/run.h"
 
 #include <fmt/format.h>
 
@@ -7,10 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
+#include "io/metrics_json.h"
 #include "io/trace_csv.h"
 
 namespace snakesim {
@@ -47,26 +47,6 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (trace) trace->commit();
   if (!res.metrics_path.empty()) WriteFileAtomically(res.metrics_path, MetricsJson(res.metrics, scenario));
   return res;
-}
-
-std::string MetricsJson(const Metrics& m, const Scenario& s) {
-  nlohmann::ordered_json j;
-  j["scenario"] = s.name;
-  j["source"] = s.source;
-  j["plant"] = ToString(s.plant.type);
-  j["n"] = s.robot.n;
-  j["estimator"] = ToString(s.estimator);
-  j["seed"] = s.seed;
-  for (const auto& [k, v] : m.values) {
-    if (std::isfinite(v))
-      j[k] = v;
-    else
-      j[k] = nullptr;
-  }
-  j["failed_joints"] = m.failed_joints;
-  j["diverged"] = m.diverged;
-  if (m.diverged) j["divergence"] = m.divergence;
-  return j.dump(2) + "\n";
 }
 
 std::string SummaryLine(const Metrics& m, const Scenario& s, double wall) {

@@ -1,12 +1,12 @@
-#include "io/reproduce_report.h"
+#include "batch/reproduce_report.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "io/paper_table.h"
-#include "io/reproduce_notes.h"
+#include "batch/paper_table.h"
+#include "batch/reproduce_notes.h"
 
 namespace snakesim {
 

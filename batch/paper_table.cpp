@@ -1,4 +1,4 @@
-#include "io/paper_table.h"
+#include "batch/paper_table.h"
 
 #include <fmt/format.h>
 
