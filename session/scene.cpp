@@ -1,5 +1,10 @@
 #include "session/scene.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "session/session.h"
+#include "sim/snake_dynamics.h"
 #include "sim/snake_model.h"
 
 namespace snakesim {
@@ -20,6 +25,52 @@ SnakeGeometry SnakeGeometryOf(const RobotParams& robot, const State& x) {
   }
   for (std::size_t i = 0; i + 1 < g.links.size(); ++i) g.joints.push_back(g.links[i].tail);
   return g;
+}
+
+namespace {
+
+// Positions [from, end) of a history, every k-th so that about max_points remain.
+std::vector<Eigen::Vector2d> Path(const std::vector<double>& x, const std::vector<double>& y,
+                                  std::size_t from, std::size_t max_points) {
+  std::vector<Eigen::Vector2d> pts;
+  const std::size_t n = x.size() - std::min(from, x.size());
+  const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, max_points));
+  for (std::size_t i = from; i < x.size(); i += stride) pts.emplace_back(x[i], y[i]);
+  return pts;
+}
+
+}  // namespace
+
+Scene DescribeScene(const Session& s, const SceneOptions& o) {
+  Scene sc;
+  const History& h = s.history();
+  const double t = s.sim().time();
+  const std::size_t from = h.first_at_or_after(t - o.trail_seconds);
+  if (o.trail && !h.empty()) sc.trail = Path(h.x_h, h.y_h, from, o.max_path_points);
+  if (o.reference) {
+    if (!h.empty()) sc.reference_behind = Path(h.xr, h.yr, from, o.max_path_points);
+    for (const Eigen::Vector3d& w : s.preview(o.ahead_seconds, o.ahead_samples))
+      sc.reference_ahead.push_back(w.head<2>());
+  }
+  const OperatorReference* op = s.operator_reference();
+  if (op && op->target_mode()) sc.target = op->target();
+  const RobotParams& robot = s.scenario().robot;
+  const State& x = s.sim().true_state();
+  const TraceRow& row = s.sim().last_row();
+  sc.body = SnakeGeometryOf(robot, x);
+  for (int j = 0; j < robot.n - 1; ++j) sc.failed.push_back(s.joint_failed(j));
+  if (o.ghost && row.estimate.q.size() == x.q.size() && s.scenario().estimator != EstimatorKind::kTruth)
+    sc.ghost = SnakeGeometryOf(robot, row.estimate);
+  if (o.friction) {
+    const auto fr = LinkFriction<double>(robot, s.scenario().plant_friction, x.q, x.qd);
+    for (std::size_t i = 0; i < sc.body.links.size(); ++i) {
+      const Eigen::Vector2d c = 0.5 * (sc.body.links[i].tail + sc.body.links[i].head);
+      const Eigen::Vector2d f = fr.F.col(static_cast<Eigen::Index>(i));
+      sc.friction.emplace_back(c, c + o.friction_scale * f);
+    }
+  }
+  if (o.reference && row.ref.w.allFinite() && s.rows() > 0) sc.reference_pose = row.ref.w;
+  return sc;
 }
 
 }  // namespace snakesim

@@ -1,8 +1,15 @@
 #pragma once
-// The snake's drawable geometry in world coordinates (model.md "Bodies and frames"):
+// What the viewport shows, described as data in world coordinates [m] (the way Box2D's core declares b2Draw
+// and leaves drawing to the app): the engine says what is there, ui/scene_draw.cpp says how it looks
+// (colours, widths, pixel sizes) and adds what belongs to the view (grid, scale bar, the joint under the
+// cursor).
+//
+// The snake's geometry (model.md "Bodies and frames"):
 //   link i spans from its tail end p_i − l e(θ_i) to its head end p_i + l e(θ_i);
 //   joint i (0-based, between links i and i+1) sits at link i's tail end; the head point is p_h.
 #include <Eigen/Core>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "sim/robot.h"
@@ -24,5 +31,34 @@ struct SnakeGeometry {
 };
 
 SnakeGeometry SnakeGeometryOf(const RobotParams& robot, const State& x);
+
+class Session;
+
+// What to include (the view options of the front end).
+struct SceneOptions {
+  bool trail = true;            // the head's path over the last trail_seconds
+  bool reference = true;        // w^r behind (over trail_seconds), ahead (ahead_seconds) and its pose now
+  bool ghost = true;            // the estimate, when the estimator is not the truth
+  bool friction = false;        // each link's ground friction force
+  double trail_seconds = 30.;   // [s]
+  double ahead_seconds = 10.;   // [s]
+  double friction_scale = 0.2;  // arrow length per newton [m/N]
+  int ahead_samples = 120;      // points of the reference ahead
+  std::size_t max_path_points = 3000;  // the trail and the reference behind are thinned to about this many
+};
+
+struct Scene {
+  std::vector<Eigen::Vector2d> trail;             // head positions, oldest first (empty: not shown)
+  std::vector<Eigen::Vector2d> reference_behind;  // w^r's positions over the same times
+  std::vector<Eigen::Vector2d> reference_ahead;   // w^r over [t, t + ahead_seconds]
+  std::optional<Eigen::Vector3d> reference_pose;  // w^r(t) [x, y, θ], once a step has run
+  std::optional<Eigen::Vector2d> target;          // the operator's steering target
+  SnakeGeometry body;                             // the true state
+  std::vector<bool> failed;                       // per joint, counting requests not yet applied
+  std::optional<SnakeGeometry> ghost;             // the estimate the controller used
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> friction;  // per link: centre, centre + scale F
+};
+
+Scene DescribeScene(const Session& s, const SceneOptions& o);
 
 }  // namespace snakesim

@@ -1,4 +1,5 @@
-// DrawScene (ui/viewport.h): everything in world coordinates, back to front.
+// DrawScene (ui/viewport.h): the engine's scene description (session/scene.h) drawn back to front, with the
+// view's own parts (ground, grid, scale bar, the hovered joint).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -6,7 +7,6 @@
 
 #include "session/commands.h"
 #include "session/scene.h"
-#include "sim/snake_dynamics.h"
 #include "ui/draw_util.h"
 #include "ui/view_update.h"
 #include "ui/viewport.h"
@@ -82,17 +82,15 @@ void DrawScaleBar(ImDrawList* dl, const ViewTransform& v, ImVec2 at, float scale
   dl->AddText(ImVec2(at.x + 0.5f * (px - tw), at.y - 18 * scale), col::kText, label);
 }
 
-std::vector<ImVec2> ScreenPath(const ViewTransform& v, const std::vector<double>& x,
-                               const std::vector<double>& y, std::size_t from) {
+std::vector<ImVec2> ToScreen(const ViewTransform& v, const std::vector<Eigen::Vector2d>& world) {
   std::vector<ImVec2> pts;
-  const std::size_t n = x.size() - std::min(from, x.size());
-  const std::size_t stride = std::max<std::size_t>(1, n / 3000);
-  for (std::size_t i = from; i < x.size(); i += stride) pts.push_back(ToIm(v.to_screen({x[i], y[i]})));
+  pts.reserve(world.size());
+  for (const Eigen::Vector2d& w : world) pts.push_back(ToIm(v.to_screen(w)));
   return pts;
 }
 
-void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, const UiState& ui,
-               const Session& s, bool ghost) {
+void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
+               const std::vector<bool>& failed, int hovered_joint, bool ghost) {
   const float r = std::max(3.f, static_cast<float>(v.to_pixels(0.014)));
   for (std::size_t i = g.links.size(); i-- > 0;) {
     const LinkSegment& L = g.links[i];
@@ -113,8 +111,8 @@ void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, c
   const float jr = std::max(2.5f, 0.55f * r);
   for (std::size_t j = 0; j < g.joints.size(); ++j) {
     const ImVec2 p = ToIm(v.to_screen(g.joints[j]));
-    const bool hovered = static_cast<int>(j) == ui.hovered_joint;
-    if (s.joint_failed(static_cast<int>(j))) {
+    const bool hovered = static_cast<int>(j) == hovered_joint;
+    if (j < failed.size() && failed[j]) {
       const float fr = std::max(6.f, 1.25f * r), c = 0.75f * fr;
       dl->AddCircleFilled(p, fr, col::kFailed);
       dl->AddLine(ImVec2(p.x - c, p.y - c), ImVec2(p.x + c, p.y + c), IM_COL32(255, 255, 255, 255), 2.5f);
@@ -142,52 +140,43 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   const ImVec2 d0 = ToIm(v.origin), d1 = ToIm(v.origin + v.size);
   if (fill_background) dl->AddRectFilled(d0, d1, kGroundColor);
   if (o.show_grid) DrawGrid(dl, v);
-  const History& h = s.history();
-  const double t = s.sim().time();
-  if (o.show_trail && !h.empty()) {
-    const auto pts = ScreenPath(v, h.x_h, h.y_h, h.first_at_or_after(t - o.trail_seconds));
+  SceneOptions so;
+  so.trail = o.show_trail;
+  so.reference = o.show_reference;
+  so.ghost = o.show_ghost;
+  so.friction = o.show_friction;
+  so.trail_seconds = o.trail_seconds;
+  so.ahead_seconds = o.ahead_seconds;
+  so.friction_scale = o.friction_scale;
+  const Scene scene = DescribeScene(s, so);
+  if (!scene.trail.empty()) {
+    const auto pts = ToScreen(v, scene.trail);
     if (pts.size() > 1) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col::kTrail, 0, 2.f * sc);
   }
   if (o.show_reference) {
-    if (!h.empty()) {
-      const auto pts = ScreenPath(v, h.xr, h.yr, h.first_at_or_after(t - o.trail_seconds));
+    if (!scene.reference_behind.empty()) {
+      const auto pts = ToScreen(v, scene.reference_behind);
       AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), col::kRefBehind, 1.5f * sc, 6.f * sc,
                         5.f * sc);
     }
-    std::vector<ImVec2> ahead;
-    for (const Eigen::Vector3d& w : s.preview(o.ahead_seconds, 120))
-      ahead.push_back(ToIm(v.to_screen(w.head<2>())));
+    const auto ahead = ToScreen(v, scene.reference_ahead);
     AddDashedPolyline(dl, ahead.data(), static_cast<int>(ahead.size()), col::kRefAhead, 2.f * sc, 8.f * sc,
                       5.f * sc);
   }
-  const OperatorReference* op = s.operator_reference();
-  if (op && op->target_mode()) {
-    const ImVec2 p = ToIm(v.to_screen(op->target()));
+  if (scene.target) {
+    const ImVec2 p = ToIm(v.to_screen(*scene.target));
     const float r = 9.f * sc;
     dl->AddCircle(p, r, col::kTarget, 0, 2.f);
     dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
     dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
   }
-  const RobotParams& robot = s.scenario().robot;
-  const State& x = s.sim().true_state();
-  const TraceRow& row = s.sim().last_row();
-  const SnakeGeometry g = SnakeGeometryOf(robot, x);
-  DrawSnake(dl, v, g, ui, s, false);
+  DrawSnake(dl, v, scene.body, scene.failed, ui.hovered_joint, false);
   // The estimate over the truth, translucent: where they differ the ghost stands out.
-  if (o.show_ghost && row.estimate.q.size() == x.q.size() &&
-      s.sim().scenario().estimator != EstimatorKind::kTruth)
-    DrawSnake(dl, v, SnakeGeometryOf(robot, row.estimate), ui, s, true);
-  if (o.show_friction) {
-    const auto fr = LinkFriction<double>(robot, s.scenario().plant_friction, x.q, x.qd);
-    for (std::size_t i = 0; i < g.links.size(); ++i) {
-      const Eigen::Vector2d c = 0.5 * (g.links[i].tail + g.links[i].head);
-      const Eigen::Vector2d f = fr.F.col(static_cast<Eigen::Index>(i));
-      AddArrow(dl, ToIm(v.to_screen(c)), ToIm(v.to_screen(c + o.friction_scale * f)), col::kFriction, 2.f,
-               8.f * sc);
-    }
-  }
-  if (o.show_reference && row.ref.w.allFinite() && s.rows() > 0) {
-    const Eigen::Vector3d& w = row.ref.w;
+  if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.failed, ui.hovered_joint, true);
+  for (const auto& [from, to] : scene.friction)
+    AddArrow(dl, ToIm(v.to_screen(from)), ToIm(v.to_screen(to)), col::kFriction, 2.f, 8.f * sc);
+  if (scene.reference_pose) {
+    const Eigen::Vector3d& w = *scene.reference_pose;
     const Eigen::Vector2d e(std::cos(w(2)), std::sin(w(2)));
     const ImVec2 p = ToIm(v.to_screen(w.head<2>()));
     const ImVec2 q = ToIm(v.to_screen(w.head<2>()) + 34. * sc * Eigen::Vector2d(e.x(), -e.y()));
