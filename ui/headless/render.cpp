@@ -1,5 +1,6 @@
 #include "ui/headless/render.h"
 
+#include <limits>
 #include <sstream>
 
 #include "session/requests.h"
@@ -31,9 +32,10 @@ std::string ParsePanels(const std::string& list, RenderOptions* o) {
 }
 
 Image RenderSession(Session& s, UiState& ui, const RenderOptions& o, std::string* error) {
-  for (int j : o.fail) s.set_joint_failed(j, true);
-  while (s.sim().time() < o.at - 1e-9 && !s.sim().diverged())
-    if (!s.step()) break;
+  RequestQueue q;
+  for (int j : o.fail) q.post(SetJointFailed{j, true});
+  ApplyRequests(s, q);
+  if (o.at > s.sim().time()) s.advance(o.at - s.sim().time(), std::numeric_limits<double>::infinity());
   HeadlessRenderer r(o.width, o.height, o.scale);
   if (!r.ok()) {
     if (error) *error = r.error();
@@ -46,7 +48,6 @@ Image RenderSession(Session& s, UiState& ui, const RenderOptions& o, std::string
   ui.open_sections = o.open;
   ui.select_plot_tab = o.plot_tab;
   ui.fit_requested = true;
-  RequestQueue q;
   for (int k = 0; k < std::max(2, o.frames); ++k) {
     ui.run.playing = !s.sim().diverged();
     ui.run.fps = 60.;
