@@ -9,6 +9,16 @@ snakesim_unity(snakesim_tests 7)
 target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SNAKESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(snakesim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The tests that run the snakesim executable (tests/cli/): a test binary of their own, which ctest gives the
+# executable's path in SNAKESIM_EXE. Building it builds snakesim; without the executable the tests fail.
+file(GLOB SNAKESIM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
+add_executable(snakesim_cli_tests ${SNAKESIM_CLI_TEST_SOURCES})
+target_link_libraries(snakesim_cli_tests PRIVATE snakesim_session snakesim_io snakesim_sim GTest::gtest_main)
+target_compile_options(snakesim_cli_tests PRIVATE ${SNAKESIM_WARNINGS})
+snakesim_unity(snakesim_cli_tests 7)
+add_dependencies(snakesim_cli_tests snakesim)
+gtest_discover_tests(snakesim_cli_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "SNAKESIM_EXE=$<TARGET_FILE:snakesim>")
 # The headless renderer (OSMesa) for the screenshot tests (tests/test_ui_screenshots.cpp).
 target_link_libraries(snakesim_tests PRIVATE snakesim_headless)
 # The per-user settings of the window (tests/test_ui_user_config.cpp).

@@ -1,12 +1,11 @@
 // Extreme settings (issue 7): gains 0 or 1e6, n = 2 or 100, plant step 1e-5 or 0.05 s, every joint failed,
 // huge initial velocities. Each either runs — ending finite, or stopped by the divergence check with a
 // message — or is refused with an InputError naming the key; none crashes. A diverging headless run stops
-// with "diverged": true and its time in metrics.json, keeps every row before it in trace.csv, and
-// `snakesim run` exits 3.
+// with "diverged": true and its time in metrics.json and keeps every row before it in trace.csv (the exit
+// codes of `snakesim run` are in tests/cli/test_run.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,19 +19,11 @@
 namespace snakesim {
 namespace {
 
+using test::Diverging;
+using test::Doc;
 using test::TempDir;
 
 using nlohmann::json;
-
-// A cost-descent scenario (paper gains, serpenoid start, straight reference) with the given overrides.
-json Doc(int n, const std::string& plant, double dt, double duration) {
-  return json{{"duration", duration},
-              {"robot", {{"n", n}}},
-              {"plant", {{"type", plant}, {"dt", dt}}},
-              {"controller", {{"type", "cost_descent"}}},
-              {"initial", {{"shape", "serpenoid"}}},
-              {"reference", {{"type", "straight"}, {"speed", 0.1}}}};
-}
 
 std::string Refusal(const json& doc) {
   try {
@@ -175,13 +166,6 @@ TEST(Extremes, HugeInitialVelocitiesRunOrStopAsDiverged) {
   }
 }
 
-// K_w1 = 300 (150 times the paper's) on the model plant at a 10 ms step: tracks for a while, then explodes.
-json Diverging(const std::string& plant = "model", double k = 300.) {
-  json d = Doc(10, plant, 0.01, 5.);
-  d["controller"]["gains"] = {{"K_w1", {k, k, k}}};
-  return d;
-}
-
 // Box2D caps each body's motion per step, so its explosions stay finite (links spinning at ~π/dt); the
 // velocity limit scaled to the step and the joint-winding limit must still call them divergence.
 TEST(Extremes, SaturatedBox2dExplosionIsDivergence) {
@@ -225,44 +209,6 @@ TEST(Extremes, DivergedRunKeepsRowsBeforeAndSaysWhenInMetrics) {
   EXPECT_LT(last_t, t_div);
   std::cout << "diverged run: " << rows << " rows kept, last at t = " << last_t << " s; "
             << r.metrics.divergence << "\n";
-}
-
-// The executable: exit code 3 on divergence, 2 on bad input (command line or file).
-TEST(Extremes, SnakesimRunExitCodes) {
-  const std::string exe = std::string(SNAKESIM_BINARY_DIR) + "/app/snakesim";
-  if (!std::filesystem::exists(exe)) GTEST_SKIP() << exe << " not built";
-  const std::string dir = TempDir("cli");
-  std::filesystem::create_directories(dir);
-  const std::string file = dir + "/diverging.json";
-  std::ofstream(file) << Diverging().dump(2);
-  const auto rc = [&](const std::string& args) {
-    const int st = std::system((exe + " " + args + " > " + dir + "/log 2>&1").c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  };
-  EXPECT_EQ(rc("run " + file + " --out " + dir + "/out"), 3);
-  EXPECT_TRUE(std::filesystem::exists(dir + "/out/metrics.json"));
-  EXPECT_EQ(rc("run " + file + " --duration 0.05 --out " + dir + "/out2"), 0);
-  EXPECT_EQ(rc("run " + file + " --duration -1"), 105);  // CLI11's validation failure
-  EXPECT_EQ(rc("run " + file + " --duration nan"), 105);
-  EXPECT_EQ(rc("run " + file + " --plant vortex"), 105);
-  EXPECT_EQ(rc("run no_such_scenario"), 2);
-  std::ofstream(dir + "/bad.json") << R"({"robot": {"n": 1}})";
-  EXPECT_EQ(rc("run " + dir + "/bad.json"), 2);
-}
-
-// `snakesim soak`, briefly: events every simulated second, all kinds, and a clean pass.
-TEST(Extremes, SoakSmoke) {
-  const std::string exe = std::string(SNAKESIM_BINARY_DIR) + "/app/snakesim";
-  if (!std::filesystem::exists(exe)) GTEST_SKIP() << exe << " not built";
-  const std::string log = TempDir("soak") + ".log";
-  const int st = std::system((exe + " soak --sim-hours 0.005 --event-period 1 > " + log + " 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream out;
-  out << in.rdbuf();
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << out.str();
-  EXPECT_NE(out.str().find("soak passed"), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("non-finite values: 0"), std::string::npos) << out.str();
-  EXPECT_EQ(out.str().find("events: 0 joint failures"), std::string::npos) << out.str();
 }
 
 }  // namespace

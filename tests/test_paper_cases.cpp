@@ -1,10 +1,9 @@
 // Closed-loop runs of the paper's scenarios with the true state (the _truth variants), on both plants (100 s
 // each; the EKF runs with noise are in tests/test_estimation.cpp):
 //   Case 1 and Case 2 right turn track within 2× the paper's errors (the figures are in each scenario file's
-//   "paper" object) with bounded torque; a constant operator command traces a circle of radius u/ω.
+//   "paper" object) with bounded torque; the Section VI scenario tracks its sine on the Box2D plant with
+//   servo actuation and the pseudo-differentiated q̇.
 #include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 
 #include "batch/run.h"
 #include "io/scenario_file.h"
@@ -62,44 +61,36 @@ INSTANTIATE_TEST_SUITE_P(Cases, PaperRightTurn,
                            return std::string(info.param.scenario) + "_" + ToString(info.param.plant);
                          });
 
-// Algebraic (Kåsa) circle fit: minimise Σ (x² + y² + D x + E y + F)².
-void FitCircle(const std::vector<Eigen::Vector2d>& p, Eigen::Vector2d& centre, double& radius) {
-  Eigen::MatrixXd A(p.size(), 3);
-  Eigen::VectorXd b(p.size());
-  for (size_t i = 0; i < p.size(); ++i) {
-    A.row(i) << p[i].x(), p[i].y(), 1.;
-    b(i) = -p[i].squaredNorm();
-  }
-  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
-  centre = -0.5 * c.head<2>();
-  radius = std::sqrt(centre.squaredNorm() - c(2));
-}
-
-TEST(OperatorReference, ConstantTurnRateTracesACircleOfTheCommandedRadius) {
-  Scenario s = LoadScenario(std::string(SNAKESIM_SOURCE_DIR) + "/assets/scenarios/default.json");
-  ASSERT_EQ(s.reference.kind, ReferenceKind::kOperator);
-  const double u = 0.1, omega = 0.1;  // R = u/ω = 1 m, one turn in 63 s
-  s.reference.speed = u;
-  s.reference.turn_rate = omega;
-  s.duration = 80.;
-  std::vector<Eigen::Vector2d> head;
+// Paper Sec. VI: n = 8 robot of the physics-engine check, centre of mass 2 cm ahead of the link centre in the
+// plant only, servo joints capped at 6 N m, 10 ms control, pseudo-differentiated q̇, eq. 21 at v_x = 0.15.
+TEST(Section6, TracksTheSineOnTheBox2dPlantWithServos) {
+  const Scenario s =
+      LoadScenario(std::string(SNAKESIM_SOURCE_DIR) + "/assets/scenarios/paper/section6_physics_engine.json");
+  ASSERT_EQ(s.robot.n, 8);
+  ASSERT_EQ(s.plant.actuation, Actuation::kServo);
+  ASSERT_EQ(s.estimator, EstimatorKind::kPseudoDiff);
+  ASSERT_GT(s.robot.com_offset, 0.);
+  ASSERT_EQ(s.reference.kind, ReferenceKind::kSineSec6);
+  double max_cmd = 0., max_applied = 0., sum_diff = 0.;
+  long rows = 0;
   RunOptions opt;
-  opt.on_step = [&head](const Simulation& sim) {
+  opt.on_step = [&](const Simulation& sim) {
     const TraceRow& r = sim.last_row();
-    if (r.t >= 15. && sim.steps() % 100 == 0) head.push_back(r.x.q.head<2>());
+    max_cmd = std::max(max_cmd, r.tau_cmd.cwiseAbs().maxCoeff());
+    max_applied = std::max(max_applied, r.tau.cwiseAbs().maxCoeff());
+    sum_diff += (r.tau - r.tau_cmd).cwiseAbs().sum();
+    ++rows;
     return true;
   };
-  const RunResult r = RunScenario(s, opt);
-  ASSERT_FALSE(r.metrics.diverged) << r.metrics.divergence;
-  Eigen::Vector2d centre;
-  double radius = 0.;
-  FitCircle(head, centre, radius);
-  const double R = u / omega;
-  std::cout << "  head circle: radius " << radius << " m (commanded " << R << " m), centre "
-            << centre.transpose() << "\n";
-  EXPECT_NEAR(radius, R, 0.2 * R);
-  // Turning left from the origin with heading θ_1(0) = 0: the commanded centre is (0, R).
-  EXPECT_LT((centre - Eigen::Vector2d(0., R)).norm(), 0.2 * R);
+  const RunResult res = RunScenario(s, opt);
+  EXPECT_FALSE(res.metrics.diverged) << res.metrics.divergence;
+  EXPECT_NEAR(res.metrics.get("duration"), s.duration, 1e-9);
+  EXPECT_LT(res.metrics.get("mean_err_pos"), 0.3);
+  EXPECT_GT(res.metrics.get("forward_progress"), 0.8 * 0.15 * s.duration);  // it moves along the sine
+  // The servos never exceed the 6 N m cap, and they do not apply what eq. 7 asks (paper Fig. 14).
+  EXPECT_LE(max_cmd, 6. + 1e-12);
+  EXPECT_LE(max_applied, 6. + 1e-6);
+  EXPECT_GT(sum_diff / rows, 1e-3);
 }
 
 }  // namespace

@@ -1,10 +1,9 @@
 // The pseudo-differentiator of paper Sec. VI (sim/pseudo_diff_estimator.h) against the continuous filter
-// s / (T s + 1) it discretises, and the Section VI scenario on the Box2D plant with servo actuation.
+// s / (T s + 1) it discretises, and its scenario keys.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "batch/run.h"
 #include "io/scenario_file.h"
 #include "sim/pseudo_diff_estimator.h"
 #include "sim/simulation.h"
@@ -94,38 +93,6 @@ TEST(PseudoDiff, ScenarioKeysAreValidated) {
       EXPECT_NE(m.find("estimator."), std::string::npos) << m;
     }
   }
-}
-
-// Paper Sec. VI: n = 8 robot of the physics-engine check, centre of mass 2 cm ahead of the link centre in the
-// plant only, servo joints capped at 6 N m, 10 ms control, pseudo-differentiated q̇, eq. 21 at v_x = 0.15.
-TEST(Section6, TracksTheSineOnTheBox2dPlantWithServos) {
-  const Scenario s =
-      LoadScenario(std::string(SNAKESIM_SOURCE_DIR) + "/assets/scenarios/paper/section6_physics_engine.json");
-  ASSERT_EQ(s.robot.n, 8);
-  ASSERT_EQ(s.plant.actuation, Actuation::kServo);
-  ASSERT_EQ(s.estimator, EstimatorKind::kPseudoDiff);
-  ASSERT_GT(s.robot.com_offset, 0.);
-  ASSERT_EQ(s.reference.kind, ReferenceKind::kSineSec6);
-  double max_cmd = 0., max_applied = 0., sum_diff = 0.;
-  long rows = 0;
-  RunOptions opt;
-  opt.on_step = [&](const Simulation& sim) {
-    const TraceRow& r = sim.last_row();
-    max_cmd = std::max(max_cmd, r.tau_cmd.cwiseAbs().maxCoeff());
-    max_applied = std::max(max_applied, r.tau.cwiseAbs().maxCoeff());
-    sum_diff += (r.tau - r.tau_cmd).cwiseAbs().sum();
-    ++rows;
-    return true;
-  };
-  const RunResult res = RunScenario(s, opt);
-  EXPECT_FALSE(res.metrics.diverged) << res.metrics.divergence;
-  EXPECT_NEAR(res.metrics.get("duration"), s.duration, 1e-9);
-  EXPECT_LT(res.metrics.get("mean_err_pos"), 0.3);
-  EXPECT_GT(res.metrics.get("forward_progress"), 0.8 * 0.15 * s.duration);  // it moves along the sine
-  // The servos never exceed the 6 N m cap, and they do not apply what eq. 7 asks (paper Fig. 14).
-  EXPECT_LE(max_cmd, 6. + 1e-12);
-  EXPECT_LE(max_applied, 6. + 1e-6);
-  EXPECT_GT(sum_diff / rows, 1e-3);
 }
 
 }  // namespace

@@ -1,15 +1,26 @@
 #pragma once
 // Helpers shared by the test files: a file read whole, a fresh scratch directory, a scenario's paper
-// figure, the default robot of n links. Header-only (inline), so that the test files can be compiled one
-// by one or together (the unity build of snakesim_tests, tests/CMakeLists.txt).
+// figure, the default robot of n links, the default scenario, Gaussian random matrices, scenario documents
+// of the extreme settings, a controller that records its gains, GLFW's gamepad state, and the snakesim
+// executable that ctest names. Header-only (inline), so that the test files can be compiled one by one or
+// together (the unity build of snakesim_tests, tests/CMakeLists.txt); the names here are the test files'
+// too, so no test file defines one of its own.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 
+#include "io/scenario_file.h"
+#include "session/gamepad.h"
+#include "sim/controller.h"
 #include "sim/robot.h"
 #include "sim/scenario.h"
 
@@ -45,6 +56,74 @@ inline RobotParams Robot(int n) {
   RobotParams r;
   r.n = n;
   return r;
+}
+
+// The shipped default scenario (assets/scenarios/default.json).
+inline Scenario Default() { return LoadScenario(ResolveScenarioPath("default")); }
+
+// An r × c matrix of independent standard normal entries, filled column by column from rng.
+inline Eigen::MatrixXd GaussianMatrix(int r, int c, std::mt19937& rng) {
+  std::normal_distribution<double> g(0., 1.);
+  Eigen::MatrixXd M(r, c);
+  for (int j = 0; j < c; ++j)
+    for (int i = 0; i < r; ++i) M(i, j) = g(rng);
+  return M;
+}
+
+inline Eigen::VectorXd RandomVector(int r, std::mt19937& rng) { return GaussianMatrix(r, 1, rng); }
+
+// A cost-descent scenario (paper gains, serpenoid start, straight reference) with the given overrides.
+inline nlohmann::json Doc(int n, const std::string& plant, double dt, double duration) {
+  return nlohmann::json{{"duration", duration},
+                        {"robot", {{"n", n}}},
+                        {"plant", {{"type", plant}, {"dt", dt}}},
+                        {"controller", {{"type", "cost_descent"}}},
+                        {"initial", {{"shape", "serpenoid"}}},
+                        {"reference", {{"type", "straight"}, {"speed", 0.1}}}};
+}
+
+// K_w1 = 300 (150 times the paper's) on the model plant at a 10 ms step: tracks for a while, then explodes.
+inline nlohmann::json Diverging(const std::string& plant = "model", double k = 300.) {
+  nlohmann::json d = Doc(10, plant, 0.01, 5.);
+  d["controller"]["gains"] = {{"K_w1", {k, k, k}}};
+  return d;
+}
+
+// A controller that records the gains it computed with; with nan set, its first torque is NaN.
+class RecordingController : public Controller {
+ public:
+  ControlOutput compute(double, const State& x, const RefSample&, const JointMask&) override {
+    used = g_;
+    ControlOutput o;
+    o.tau = Eigen::VectorXd::Zero(x.links() - 1);
+    if (nan) o.tau(0) = std::numeric_limits<double>::quiet_NaN();
+    return o;
+  }
+  std::string name() const override { return "recording"; }
+  void set_gains(const ControllerGains& g) override { g_ = g; }
+  ControllerGains gains() const override { return g_; }
+  ControllerGains g_, used;
+  bool nan = false;
+};
+
+// GLFW's gamepad state as glfwGetGamepadState fills it: 6 axes, 15 buttons.
+struct PadState {
+  float axes[gamepad::kAxes] = {0, 0, 0, 0, -1, -1};  // triggers rest at −1
+  unsigned char buttons[gamepad::kButtons] = {};
+};
+
+// The snakesim executable, whose path ctest passes in SNAKESIM_EXE (tests/CMakeLists.txt): a failure that
+// says so when the variable is not set (the test binary was run by hand) or the file is not there.
+inline ::testing::AssertionResult SnakesimExe(std::string* exe) {
+  const char* env = std::getenv("SNAKESIM_EXE");
+  if (env == nullptr || *env == '\0')
+    return ::testing::AssertionFailure() << "SNAKESIM_EXE is not set: run this test through ctest, which "
+                                            "sets it to the snakesim executable's path, or set it by hand";
+  if (!std::filesystem::exists(env))
+    return ::testing::AssertionFailure()
+           << "SNAKESIM_EXE = " << env << " does not exist: build the snakesim target";
+  *exe = env;
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace snakesim::test

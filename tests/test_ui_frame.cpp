@@ -1,6 +1,6 @@
 // The whole UI frame (ui/frame.h) driven through Dear ImGui with synthetic input and no window or GL
 // context (ImGui builds draw lists without a renderer): hovering and clicking a joint in the viewport
-// fails it; holding A steers the operator reference left; Space pauses; the plot widget's ticks.
+// fails it; holding A steers the operator reference left; Space pauses; a gamepad steers, stops and pauses.
 #include <gtest/gtest.h>
 #include <imgui.h>
 
@@ -9,12 +9,14 @@
 #include "session/gamepad.h"
 #include "session/keys.h"
 #include "session/loop.h"
+#include "tests/test_support.h"
 #include "ui/frame.h"
-#include "ui/plot.h"
 #include "ui/view_update.h"
 
 namespace snakesim::ui {
 namespace {
+
+using test::PadState;
 
 // An ImGui context with a built font atlas and a 1280×800 display, nothing else.
 class HeadlessUi {
@@ -121,44 +123,6 @@ TEST(UiFrame, SpacePausesAndHelpOpens) {
   EXPECT_TRUE(h.ui.show_help);
 }
 
-// GLFW's gamepad state as glfwGetGamepadState fills it: 6 axes, 15 buttons.
-struct PadState {
-  float axes[gamepad::kAxes] = {0, 0, 0, 0, -1, -1};  // triggers rest at −1
-  unsigned char buttons[gamepad::kButtons] = {};
-};
-
-TEST(UiGamepad, StateBecomesInputAndButtonsActOnThePress) {
-  gamepad::Edges edges;
-  PadState st;
-  st.axes[gamepad::kAxisLeftY] = -1.f;   // stick pushed forward
-  st.axes[gamepad::kAxisLeftX] = -0.5f;  // and to the left
-  st.buttons[gamepad::kButtonStart] = gamepad::kPress;
-  GamepadInput in = gamepad::FromState(st.axes, st.buttons, "test pad", &edges);
-  EXPECT_TRUE(in.present);
-  EXPECT_STREQ(in.name, "test pad");
-  EXPECT_TRUE(in.start);
-  EXPECT_FALSE(in.stop);
-  OperatorCommand c;
-  const SteeringLimits lim;
-  ASSERT_TRUE(CommandFromGamepad(in, lim, &c));
-  EXPECT_DOUBLE_EQ(c.speed, lim.max_speed);
-  EXPECT_NEAR(c.turn_rate, lim.max_turn * (0.5 - lim.dead_zone) / (1. - lim.dead_zone), 1e-6);  // left: > 0
-  // Held: no second press. Released and pressed again: a press.
-  EXPECT_FALSE(gamepad::FromState(st.axes, st.buttons, "", &edges).start);
-  st.buttons[gamepad::kButtonStart] = 0;
-  EXPECT_FALSE(gamepad::FromState(st.axes, st.buttons, "", &edges).start);
-  st.buttons[gamepad::kButtonStart] = gamepad::kPress;
-  st.buttons[gamepad::kButtonB] = gamepad::kPress;
-  in = gamepad::FromState(st.axes, st.buttons, nullptr, &edges);
-  EXPECT_TRUE(in.start);
-  EXPECT_TRUE(in.stop);
-  EXPECT_STREQ(in.name, "");
-  // Inside the dead zone the stick does nothing (the keys keep the say).
-  PadState idle;
-  idle.axes[gamepad::kAxisLeftX] = 0.1f;
-  EXPECT_FALSE(CommandFromGamepad(gamepad::FromState(idle.axes, idle.buttons, "", &edges), lim, &c));
-}
-
 TEST(UiFrame, AGamepadSteersLeftStopsAndPauses) {
   HeadlessUi h;
   h.frame();
@@ -184,17 +148,6 @@ TEST(UiFrame, AGamepadSteersLeftStopsAndPauses) {
   rest.buttons[gamepad::kButtonStart] = gamepad::kPress;
   for (int i = 0; i < 3; ++i) h.frame(1. / 30., gamepad::FromState(rest.axes, rest.buttons, "pad", &edges));
   EXPECT_FALSE(h.ui.run.playing);
-}
-
-TEST(UiPlot, NiceTicks) {
-  const std::vector<double> t = NiceTicks(-0.37, 1.2, 6);
-  ASSERT_FALSE(t.empty());
-  const double step = t[1] - t[0];
-  EXPECT_NEAR(step, 0.5, 1e-12);
-  EXPECT_NEAR(t.front(), 0., 1e-12);
-  EXPECT_NEAR(t.back(), 1.0, 1e-12);
-  EXPECT_TRUE(NiceTicks(1., 1., 5).empty());
-  EXPECT_EQ(NiceTicks(0., 100., 5).size(), 6u);  // 0, 20, …, 100
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// `snakesim bench --quick`: a smoke run that every figure of issue 7 is produced under its JSON key. No
-// timing is checked here (targets are for the bench, never for a timed unit test).
+// `snakesim bench --quick` (the executable, tests/CMakeLists.txt): a smoke run that every figure of issue 7
+// is produced under its JSON key. No timing is checked here (targets are for the bench, never for a timed
+// unit test).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -10,11 +11,16 @@
 #include <sstream>
 #include <string>
 
+#include "tests/test_support.h"
+
+namespace snakesim {
 namespace {
 
-TEST(Bench, QuickRunWritesEveryFigure) {
-  const std::string exe = std::string(SNAKESIM_BINARY_DIR) + "/app/snakesim";
-  if (!std::filesystem::exists(exe)) GTEST_SKIP() << exe << " not built";
+using test::SnakesimExe;
+
+TEST(CliBench, QuickRunWritesEveryFigure) {
+  std::string exe;
+  ASSERT_TRUE(SnakesimExe(&exe));
   const auto dir = std::filesystem::temp_directory_path() / "snakesim_bench_quick";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -44,3 +50,4 @@ TEST(Bench, QuickRunWritesEveryFigure) {
 }
 
 }  // namespace
+}  // namespace snakesim
