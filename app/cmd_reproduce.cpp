@@ -1,27 +1,24 @@
-// `snakesim reproduce [--out DIR] [--jobs N] [--quick]`: runs every paper scenario on both plants (Section
-// VI's servo scenario on Box2D only), Case 1 with Table I's literal J, a seed spread (case1_right_turn,
-// case2_sine) and the Fig. 11 sweep of v_x in one parallel batch, draws the figures headless with the app's
-// plot widget and writes DIR/report.md (io/reproduce_report.h), DIR/summary.md (the README's table),
+// `snakesim reproduce [--out DIR] [--jobs N] [--quick]`: runs batch/reproduce_plan.h's plan (every paper
+// scenario on both plants, Section VI's servo scenario on Box2D only, Case 1 with Table I's literal J, a seed
+// spread, other initial shapes and the Fig. 11 sweep of v_x) in one parallel batch, draws the figures
+// headless with the app's plot widget and writes DIR/report.md and DIR/summary.md (batch/reproduce_report.h),
 // DIR/table.csv, DIR/sweep.csv, DIR/runs/… (trace.csv, metrics.json) and DIR/fig/*.png.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "app/commands.h"
 #include "batch/paper_table.h"
-#include "batch/parallel.h"
+#include "batch/reproduce_plan.h"
 #include "batch/reproduce_report.h"
 #include "batch/sweep.h"
 #include "io/atomic_file.h"
-#include "io/json_reader.h"
-#include "io/scenario_edit.h"
-#include "io/scenario_file.h"
+#include "io/input_error.h"
+#include "io/trace_csv.h"
 #include "ui/headless/renderer.h"
 #include "ui/report_figures.h"
 #include "ui/screenshot.h"
@@ -40,34 +37,6 @@ struct ReproduceArgs {
   std::string command;
 };
 
-// Quick mode (tests): every run shortened to this, the sweep to three values.
-constexpr double kQuickDuration = 4.;
-// Traces are written at about this period (the report's figures need no more).
-constexpr double kTracePeriod = 0.01;
-
-struct Job {
-  Scenario scenario;
-  RunOptions options;
-  std::string rel_dir;  // relative to the output directory
-};
-
-Scenario Checked(Scenario s, const std::string& what) {
-  const std::string err = ValidateScenario(s);
-  if (!err.empty()) throw InputError(s.source + " (" + what + "): " + err);
-  return s;
-}
-
-Job MakeJob(Scenario s, const std::string& out, const std::string& rel, bool trace, bool quick) {
-  if (quick) s.duration = std::min(s.duration, kQuickDuration);
-  Job j;
-  j.rel_dir = rel;
-  j.options.out_dir = (fs::path(out) / rel).string();
-  j.options.write_trace = trace;
-  j.options.trace_every = std::max(1, static_cast<int>(std::lround(kTracePeriod / s.control_dt())));
-  j.scenario = std::move(s);
-  return j;
-}
-
 // Draws one figure into DIR/fig/<file> and records it under key.
 template <typename Fn>
 void DrawFigure(ui::HeadlessRenderer& r, ReproduceData& d, const std::string& out, const std::string& key,
@@ -82,19 +51,23 @@ void DrawFigure(ui::HeadlessRenderer& r, ReproduceData& d, const std::string& ou
   d.figures[key] = rel;
 }
 
-void DrawFigures(ReproduceData& d, const std::string& out, const std::vector<Job>& jobs) {
+void DrawFigures(ReproduceData& d, const std::string& out) {
   ui::HeadlessRenderer r(1400, 1000);
   if (!r.ok()) {
     d.figure_error = r.error();
     return;
   }
   fs::create_directories(fs::path(out) / "fig");
-  auto trace_of = [&](const std::string& name) -> std::string {
+  // The run whose trace a scenario's figure shows: Box2D's, else the model plant's.
+  auto run_of = [&](const std::string& name) -> const ReproRun* {
     for (PlantType p : {PlantType::kBox2d, PlantType::kModel})
       for (const ReproRun& run : d.cases)
-        if (run.scenario.name == name && run.scenario.plant.type == p)
-          return (fs::path(out) / run.dir / "trace.csv").string();
-    return "";
+        if (run.scenario.name == name && run.scenario.plant.type == p) return &run;
+    return nullptr;
+  };
+  auto trace_of = [&](const std::string& name) -> std::string {
+    const ReproRun* run = run_of(name);
+    return run ? (fs::path(out) / run->dir / "trace.csv").string() : "";
   };
   std::vector<std::string> names;
   for (const ReproRun& run : d.cases)
@@ -110,9 +83,7 @@ void DrawFigures(ReproduceData& d, const std::string& out, const std::vector<Job
   }
   if (const std::string p = trace_of("case1_right_turn"); !p.empty()) {
     const TraceData t = LoadTrace(p);
-    SerpenoidParams sp;
-    for (const Job& j : jobs)
-      if (j.scenario.name == "case1_right_turn") sp = j.scenario.serpenoid();
+    const SerpenoidParams sp = run_of("case1_right_turn")->scenario.serpenoid();
     DrawFigure(r, d, out, "fig3", "fig3_serpenoid_difference.png", [&](ImDrawList* dl, ImVec2 a, ImVec2 b) {
       const std::vector<double> m = ui::DrawSerpenoidDifference(
           dl, a, b, t, sp, {1, 5}, "Fig. 3: joint angle minus serpenoid reference, case1_right_turn (Box2D)");
@@ -147,123 +118,27 @@ int DoReproduce(const ReproduceArgs& a) {
   fs::create_directories(out, ec);
   if (ec) throw InputError(out + ": cannot create output directory (" + ec.message() + ")");
 
-  // 1. Every paper scenario on both plants (servo actuation exists only in Box2D).
-  std::vector<Job> cases, literal, seeds, shapes, sweep;
-  for (const std::string& name : ListScenarios()) {
-    if (name.rfind("paper/", 0) != 0) continue;
-    const std::string path = ResolveScenarioPath(name);
-    const Scenario base = ParseScenario(LoadScenarioJson(path), path);
-    for (PlantType p : {PlantType::kBox2d, PlantType::kModel}) {
-      if (p == PlantType::kModel && base.plant.actuation == Actuation::kServo) continue;
-      Scenario s = base;
-      s.plant.type = p;
-      cases.push_back(
-          MakeJob(Checked(s, ToString(p)), out, "runs/" + base.name + "." + ToString(p), true, a.quick));
-    }
-  }
-  // 2. Case 1 with Table I's J = 0.22 kg m², and 3. the seed spread of case1_right_turn (Box2D).
-  for (const std::string name : {"case1_right_turn", "case1_sine"}) {
-    const std::string path = ResolveScenarioPath("paper/" + name);
-    Scenario s = ParseScenario(LoadScenarioJson(path), path);
-    s.robot.J = RobotParams::TableILiteral().J;
-    s.name = name + "_J0.22";
-    literal.push_back(MakeJob(Checked(s, "J = 0.22"), out, "runs/J0.22/" + name, true, a.quick));
-  }
-  for (const std::string name : {"case1_right_turn", "case2_sine"}) {
-    const std::string path = ResolveScenarioPath("paper/" + name);
-    const Scenario base = ParseScenario(LoadScenarioJson(path), path);
-    for (unsigned seed = 2; seed <= (a.quick ? 3u : 5u); ++seed) {
-      Scenario s = base;
-      s.seed = seed;
-      s.name = fmt::format("{}_seed{}", name, seed);
-      seeds.push_back(
-          MakeJob(Checked(s, "seed"), out, fmt::format("runs/seed/{}.{}", name, seed), false, a.quick));
-    }
-  }
-  // 4. Case 2 from the other initial shapes (the paper does not give its initial joint angles).
-  for (const std::string name : {"case2_right_turn", "case2_sine"}) {
-    const std::string path = ResolveScenarioPath("paper/" + name);
-    const Scenario base = ParseScenario(LoadScenarioJson(path), path);
-    for (const auto& [shape, label] : {std::pair{InitialShape::kSerpenoidPlain, "serpenoid_plain"},
-                                       std::pair{InitialShape::kStraight, "straight"}}) {
-      Scenario s = base;
-      s.initial.shape = shape;
-      s.name = fmt::format("{}_shape_{}", name, label);
-      shapes.push_back(
-          MakeJob(Checked(s, label), out, fmt::format("runs/shape/{}.{}", name, label), false, a.quick));
-    }
-  }
-  // 5. Fig. 11: case1_sine with v_x swept over [0.01, 0.15] (paper Sec. V-E), Box2D plant.
-  const std::string sweep_name = "case1_sine";
-  const std::string sweep_path = ResolveScenarioPath("paper/" + sweep_name);
-  const nlohmann::json sweep_doc = LoadScenarioJson(sweep_path);
-  const std::vector<double> values =
-      a.quick ? std::vector<double>{0.01, 0.08, 0.15} : SweepValues(0.01, 0.15, 0.005);
-  for (double v : values) {
-    nlohmann::json doc = sweep_doc;
-    SetNumberAtPath(doc, "reference.vx", v, sweep_path);
-    Scenario s = ParseScenario(doc, sweep_path);
-    s.name = fmt::format("{}_vx{:g}", sweep_name, v);
-    sweep.push_back(MakeJob(Checked(s, fmt::format("reference.vx = {:g}", v)), out,
-                            fmt::format("runs/fig11/vx_{:.3f}", v), false, a.quick));
-  }
-
-  std::vector<Job> all;
-  for (auto* group : {&cases, &literal, &seeds, &shapes, &sweep})
-    all.insert(all.end(), group->begin(), group->end());
-  std::vector<Scenario> scenarios;
-  std::vector<RunOptions> options;
-  for (const Job& j : all) scenarios.push_back(j.scenario), options.push_back(j.options);
-  std::cerr << fmt::format("snakesim reproduce: {} runs into {}\n", all.size(), out);
-  const std::vector<RunResult> results =
-      RunScenariosInParallel(scenarios, a.jobs, options, [](int done, int total) {
-        std::cerr << fmt::format("\r  {}/{} runs done", done, total) << std::flush;
-      });
+  const ReproducePlan plan = MakeReproducePlan(out, a.quick);
+  std::cerr << fmt::format("snakesim reproduce: {} runs into {}\n", plan.jobs.size(), out);
+  ReproduceData d = RunReproducePlan(plan, a.jobs, [](int done, int total) {
+    std::cerr << fmt::format("\r  {}/{} runs done", done, total) << std::flush;
+  });
   std::cerr << "\n";
-
-  ReproduceData d;
   d.command = a.command;
-  d.quick = a.quick;
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  d.jobs = std::min<int>(static_cast<int>(all.size()), a.jobs > 0 ? a.jobs : static_cast<int>(hw));
-  d.sweep_scenario = sweep_name;
-  size_t k = 0;
-  auto take = [&](const std::vector<Job>& group, std::vector<ReproRun>* into, const std::string& variant_of) {
-    for (const Job& j : group) {
-      const RunResult& r = results[k++];
-      if (into) {
-        std::string base = variant_of;
-        if (base == "*") base = j.scenario.name.substr(0, j.scenario.name.find("_J0.22"));
-        if (base == "seed") base = j.scenario.name.substr(0, j.scenario.name.rfind("_seed"));
-        std::string label;
-        if (base == "shape") {
-          const size_t at = j.scenario.name.rfind("_shape_");
-          base = j.scenario.name.substr(0, at), label = j.scenario.name.substr(at + 7);
-        }
-        into->push_back(ReproRun{j.scenario, base, label, r.metrics, r.wall_seconds, j.rel_dir});
-      } else {
-        d.sweep.push_back(SweepRow{values[d.sweep.size()], r.metrics, r.wall_seconds});
-      }
-    }
-  };
-  take(cases, &d.cases, "");
-  take(literal, &d.literal_j, "*");
-  take(seeds, &d.seed_runs, "seed");
-  take(shapes, &d.shape_runs, "shape");
-  take(sweep, nullptr, "");
 
-  DrawFigures(d, out, all);
+  DrawFigures(d, out);
   d.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::vector<TableRow> rows;
   for (const ReproRun& r : d.cases) rows.push_back(TableRow{r.scenario, r.metrics, r.wall_seconds});
   for (const ReproRun& r : d.literal_j) rows.push_back(TableRow{r.scenario, r.metrics, r.wall_seconds});
   WriteFileAtomically((fs::path(out) / "table.csv").string(), TableCsv(rows));
-  WriteFileAtomically((fs::path(out) / "sweep.csv").string(), SweepCsv("reference.vx", d.sweep));
-  WriteFileAtomically((fs::path(out) / "summary.md").string(), ReproduceSummaryMarkdown(d));
+  WriteFileAtomically((fs::path(out) / "sweep.csv").string(), SweepCsv(plan.sweep_param, d.sweep));
+  const std::string summary = ReproduceSummaryMarkdown(d);
+  WriteFileAtomically((fs::path(out) / "summary.md").string(), summary);
   WriteFileAtomically((fs::path(out) / "report.md").string(), ReproduceReportMarkdown(d));
-  std::cout << ReproduceSummaryMarkdown(d)
-            << fmt::format("wrote {}/report.md ({} runs, {} figures, {:.0f} s)\n", out, all.size(),
+  std::cout << summary
+            << fmt::format("wrote {}/report.md ({} runs, {} figures, {:.0f} s)\n", out, plan.jobs.size(),
                            d.figures.size(), d.wall_seconds);
   if (!d.figure_error.empty()) {
     std::cerr << "snakesim: reproduce: figures not drawn: " << d.figure_error << "\n";
