@@ -113,6 +113,7 @@ void DrawFigures(ReproduceData& d, const std::string& out) {
 
 int DoReproduce(const ReproduceArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
+  const ReportTemplate report = LoadReproduceTemplate();  // a broken template stops before the runs
   const std::string out = a.out;
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -134,9 +135,9 @@ int DoReproduce(const ReproduceArgs& a) {
   for (const ReproRun& r : d.literal_j) rows.push_back(TableRow{r.scenario, r.metrics, r.wall_seconds});
   WriteFileAtomically((fs::path(out) / "table.csv").string(), TableCsv(rows));
   WriteFileAtomically((fs::path(out) / "sweep.csv").string(), SweepCsv(plan.sweep_param, d.sweep));
-  const std::string summary = ReproduceSummaryMarkdown(d);
+  const std::string summary = ReproduceSummaryMarkdown(d, report);
   WriteFileAtomically((fs::path(out) / "summary.md").string(), summary);
-  WriteFileAtomically((fs::path(out) / "report.md").string(), ReproduceReportMarkdown(d));
+  WriteFileAtomically((fs::path(out) / "report.md").string(), ReproduceReportMarkdown(d, report));
   std::cout << summary
             << fmt::format("wrote {}/report.md ({} runs, {} figures, {:.0f} s)\n", out, plan.jobs.size(),
                            d.figures.size(), d.wall_seconds);

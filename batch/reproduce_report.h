@@ -1,8 +1,11 @@
 #pragma once
 // The reproduction report of `snakesim reproduce --out DIR` (app/cmd_reproduce.cpp): every paper scenario on
 // both plants, the Fig. 11 sweep of v_x, Section VI and Case 1 with Table I's literal J, written as
-// DIR/report.md beside the paper's figures. This file turns the runs' results into Markdown; running them
-// and drawing the PNG figures is the command's job, so the text can be tested without a GL context.
+// DIR/report.md beside the paper's figures. This file turns the runs' results (batch/reproduce_plan.h) into
+// Markdown; drawing the PNG figures is the command's job, so the text can be tested without a GL context.
+//
+// Its prose is in assets/report/reproduce.md (batch/reproduce_template.h): revise the text there; this
+// generator computes the numbers, cells, rows and figure links and fills the template's sections.
 //
 // Fig. 11's outlier handling: the paper drops v_x = 0.145 from its e_o panel "because it is reasonable to
 // regard it as an outlier with e_o = 7.03 × 10³". Here a sweep run is an outlier when it diverged, or when
@@ -12,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "batch/report_template.h"
+#include "batch/reproduce_template.h"
 #include "batch/sweep.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
@@ -56,10 +61,13 @@ constexpr double kOutlierFactor = 10.;
 // One flag per sweep row: diverged, or e_p or e_o above kOutlierFactor × the median of the finite values.
 std::vector<bool> SweepOutliers(const std::vector<SweepRow>& rows);
 
-// The short table the README shows: one row per scenario, max e_x, max e_y and mean e_θ on both plants
-// beside the paper's.
-std::string ReproduceSummaryMarkdown(const ReproduceData& d);
+// The short table the README shows (DIR/summary.md): one row per scenario, max e_x, max e_y and mean e_θ on
+// both plants beside the paper's.
+std::string ReproduceSummaryMarkdown(const ReproduceData& d, const ReportTemplate& t);
 // DIR/report.md.
+std::string ReproduceReportMarkdown(const ReproduceData& d, const ReportTemplate& t);
+// The same with LoadReproduceTemplate().
+std::string ReproduceSummaryMarkdown(const ReproduceData& d);
 std::string ReproduceReportMarkdown(const ReproduceData& d);
 
 }  // namespace snakesim

@@ -1,4 +1,4 @@
-// The reproduction report's text from given results (io/reproduce_report.h): the Fig. 11 outlier rule, the
+// The reproduction report's text from given results (batch/reproduce_report.h): the Fig. 11 outlier rule, the
 // paper's figures beside the measured ones, and the verdict on Table I's J taken from the numbers.
 #include <gtest/gtest.h>
 
