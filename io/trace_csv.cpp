@@ -37,24 +37,35 @@ std::string TraceHeader(int n) {
   return s + "\n";
 }
 
-std::string TraceLine(const TraceRow& r) {
+int TraceWidth(int n) { return 1 + 4 * (n + 2) + 3 * (n - 1) + 5; }
+
+void TraceValues(const TraceRow& r, double* out) {
+  *out++ = r.t;
+  for (Eigen::Index i = 0; i < r.x.q.size(); ++i) *out++ = r.x.q(i);
+  for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) *out++ = r.x.qd(i);
+  for (Eigen::Index i = 0; i < r.tau.size(); ++i) *out++ = r.tau(i);
+  for (int i = 0; i < 3; ++i) *out++ = r.ref.w(i);
+  *out++ = r.V;
+  *out++ = r.tau_norm;
+  for (size_t i = 0; i < r.failed.size(); ++i) *out++ = r.failed[i] ? 1. : 0.;
+  for (Eigen::Index i = 0; i < r.x.q.size(); ++i) *out++ = i < r.estimate.q.size() ? r.estimate.q(i) : NAN;
+  for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) *out++ = i < r.estimate.qd.size() ? r.estimate.qd(i) : NAN;
+  for (Eigen::Index i = 0; i < r.tau.size(); ++i) *out++ = i < r.tau_cmd.size() ? r.tau_cmd(i) : NAN;
+}
+
+std::string TraceLine(const double* v, int width) {
+  // "{}" prints the shortest decimal that reads back to the same double (1 and 0 for the failed flags).
   fmt::memory_buffer b;
-  auto put = [&b](double v) { fmt::format_to(std::back_inserter(b), "{},", v); };
-  put(r.t);
-  for (Eigen::Index i = 0; i < r.x.q.size(); ++i) put(r.x.q(i));
-  for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) put(r.x.qd(i));
-  for (Eigen::Index i = 0; i < r.tau.size(); ++i) put(r.tau(i));
-  for (int i = 0; i < 3; ++i) put(r.ref.w(i));
-  put(r.V);
-  put(r.tau_norm);
-  for (size_t i = 0; i < r.failed.size(); ++i)
-    fmt::format_to(std::back_inserter(b), "{},", r.failed[i] ? 1 : 0);
-  for (Eigen::Index i = 0; i < r.x.q.size(); ++i) put(i < r.estimate.q.size() ? r.estimate.q(i) : NAN);
-  for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) put(i < r.estimate.qd.size() ? r.estimate.qd(i) : NAN);
-  for (Eigen::Index i = 0; i < r.tau.size(); ++i) put(i < r.tau_cmd.size() ? r.tau_cmd(i) : NAN);
-  b.resize(b.size() - 1);
+  for (int i = 0; i < width; ++i) fmt::format_to(std::back_inserter(b), i ? ",{}" : "{}", v[i]);
   b.push_back('\n');
   return fmt::to_string(b);
+}
+
+std::string TraceLine(const TraceRow& r) {
+  const int width = TraceWidth(static_cast<int>(r.x.q.size()) - 2);
+  std::vector<double> v(width);
+  TraceValues(r, v.data());
+  return TraceLine(v.data(), width);
 }
 
 const std::vector<double>* TraceData::column(const std::string& name) const {

@@ -89,7 +89,7 @@ void Session::rebuild(const Scenario& s) {
   rows_ = 0;
   if (spool_) std::fclose(spool_);
   spool_ = std::tmpfile();
-  if (spool_) std::fputs(TraceHeader(scenario_.robot.n).c_str(), spool_);
+  spool_row_.assign(TraceWidth(scenario_.robot.n), 0.);
 }
 
 void Session::fire_schedule() {
@@ -109,7 +109,12 @@ bool Session::step() {
   metrics_.add(row);
   history_.add(row);
   ++rows_;
-  if (spool_) std::fputs(TraceLine(row).c_str(), spool_);
+  if (spool_) {
+    // The row's numbers as they are (TraceWidth doubles); export_to formats them as trace.csv. Formatting
+    // every step (~80 shortest round-trip decimals) took longer than the n = 10 step itself.
+    TraceValues(row, spool_row_.data());
+    std::fwrite(spool_row_.data(), sizeof(double), spool_row_.size(), spool_);
+  }
   return true;
 }
 
@@ -233,11 +238,13 @@ std::string Session::export_to(const std::string& dir, std::string* trace_path, 
   try {
     if (spool_) {
       AtomicFile out(tp);
+      out.write(TraceHeader(scenario_.robot.n));
       std::fflush(spool_);
       std::rewind(spool_);
-      char buf[1 << 16];
-      std::size_t got;
-      while ((got = std::fread(buf, 1, sizeof buf, spool_)) > 0) std::fwrite(buf, 1, got, out.get());
+      const int width = static_cast<int>(spool_row_.size());
+      std::vector<double> v(width);
+      for (long k = 0; k < rows_ && std::fread(v.data(), sizeof(double), width, spool_) == v.size(); ++k)
+        out.write(TraceLine(v.data(), width));
       std::fseek(spool_, 0, SEEK_END);
       out.commit();
     }

@@ -136,7 +136,9 @@ class Session {
   History history_;
   MetricsAccumulator metrics_;
   long rows_ = 0;
-  std::FILE* spool_ = nullptr;  // trace.csv so far (a temporary file: a long session is large)
+  std::FILE* spool_ =
+      nullptr;  // the trace rows so far, as numbers (a temporary file: a long session is large)
+  std::vector<double> spool_row_;  // one row's numbers (TraceValues)
 };
 
 }  // namespace snakesim
