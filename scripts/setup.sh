@@ -5,7 +5,9 @@ packages=(build-essential cmake pkg-config git
   libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth xdotool imagemagick)
+  xvfb xauth xdotool imagemagick
+  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest
+  python3-matplotlib python3-pandas python3-h5py)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -21,6 +21,10 @@
 #   window under Xvfb. Mesa's GLX driver keeps a few small blocks (2 × 56 bytes) that LSan reports with a
 #   stack it cannot unwind (no frame pointers), so they cannot be suppressed by library; with the slow
 #   unwinder the window runs past the tests' time limits.
+# Not built here: the Python module and its pytest suite (SNAKESIM_PYTHON is OFF by default with
+#   SNAKESIM_SANITIZE): an ASan-instrumented extension cannot be loaded by the uninstrumented python3 without
+#   preloading libasan into the interpreter. The C++ it binds (Session, batch/, io/) runs here through the
+#   GoogleTest suites; scripts/test.sh runs the Python tests.
 # Stack: 64 MB (ulimit -s). The fuzz test serialises its own mutants with nlohmann::json's recursive dump(),
 #   up to ~6000 levels deep; ASan's redzones make each level ~2.8 KB of stack, past the default 8 MB.
 # Prints the step's wall time at the end.

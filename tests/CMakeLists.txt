@@ -30,3 +30,22 @@ set_tests_properties(e2e_config PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME e2e_reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.sh $<TARGET_FILE:snakesim>
                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_reproduce)
 set_tests_properties(e2e_reproduce PROPERTIES TIMEOUT 400)
+# The Python module (tests/python, pytest; python/CMakeLists.txt): one ctest test per file, run by the
+# module's interpreter on the build tree's package, with the `snakesim` executable to compare against.
+if(SNAKESIM_PYTHON)
+  execute_process(COMMAND ${SNAKESIM_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE snakesim_pytest_rc
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(NOT snakesim_pytest_rc EQUAL 0)
+    message(FATAL_ERROR "snakesim's Python tests need pytest for ${SNAKESIM_PYTHON_EXECUTABLE}: install the Debian "
+                        "package 'python3-pytest' (or configure with -DSNAKESIM_PYTHON=OFF)")
+  endif()
+  file(GLOB SNAKESIM_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(f ${SNAKESIM_PY_TESTS})
+    get_filename_component(name ${f} NAME_WE)
+    add_test(NAME python_${name} COMMAND ${SNAKESIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${f})
+    set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${SNAKESIM_PYTHON_DIR};SNAKESIM_EXE=$<TARGET_FILE:snakesim>;MPLBACKEND=Agg")
+  endforeach()
+  # `snakesim bench --quick` then measures py_step_us too (tests/test_bench.cpp).
+  target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_PYTHON_BUILT=1)
+endif()

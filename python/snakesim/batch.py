@@ -1,0 +1,40 @@
+"""snakesim.run and snakesim.sweep: the batch commands (batch/run.h, batch/sweep.h) as functions."""
+from . import _snakesim
+
+
+def run(scenario, out=None, *, duration=None, plant=None, source=None):
+    """Runs a scenario headless, as `snakesim run` does, and returns its metrics (the keys of metrics.json).
+
+    scenario: a dict (load_scenario) or a scenario name or path. out: a directory to write trace.csv and
+    metrics.json into (None: nothing is written). duration [s] and plant ("box2d" or "model") override the
+    scenario's, like the command's --duration and --plant. Raises InputError for bad input.
+    """
+    metrics, _trace, _metrics_path, _wall = _snakesim._run(
+        scenario, None if out is None else str(out), duration, plant, source
+    )
+    return metrics
+
+
+def sweep(scenario, param, values=None, *, start=None, stop=None, step=None, out=None, jobs=0, duration=None,
+          plant=None, traces=False, source=None, as_dataframe=False):
+    """Runs a scenario once per value of one numeric key, in parallel, as `snakesim sweep` does.
+
+    param: a dotted key of the scenario document ("reference.vx", "controller.gains.K_w2.0"); every value
+    goes through the file reader. values: the values, or start, stop (inclusive) and step (sweep_values).
+    out: a directory for sweep.csv (and runs/NNN/ with traces=True). jobs: parallel runs (0: every core).
+    Returns the columns of sweep.csv: a dict of numpy arrays (failed_joints and divergence as lists of str),
+    or a pandas DataFrame with as_dataframe=True.
+    """
+    if values is None:
+        if start is None or stop is None or step is None:
+            raise TypeError("sweep: give values, or start, stop and step")
+        values = _snakesim.sweep_values(start, stop, step)
+    elif start is not None or stop is not None or step is not None:
+        raise TypeError("sweep: give values, or start, stop and step, not both")
+    columns = _snakesim._sweep(scenario, param, [float(v) for v in values], None if out is None else str(out),
+                               int(jobs), duration, plant, bool(traces), source)
+    if as_dataframe:
+        from .trace import _dataframe
+
+        return _dataframe(columns)
+    return columns
