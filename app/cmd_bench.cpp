@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "bench/frame_bench.h"
 #include "bench/loop_bench.h"
+#include "bench/python_bench.h"
 #include "bench/reproduce_bench.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
@@ -59,6 +60,10 @@ int DoBench(const BenchArgs& a) {
       "reproduce in wall time on every core; load average {:.2f} at the start\n",
       o.repeats, o.batch_seconds, CpuNote(a.cpu), bench::LoadAverage());
   std::vector<bench::Figure> figs = bench::LoopFigures(o);
+  double loop_truth_n10 = 0.;
+  for (const bench::Figure& f : figs)
+    if (f.key == "step_us.loop_truth.n10" && f.missing.empty()) loop_truth_n10 = f.value;
+  figs.push_back(bench::PythonStepFigure(o, loop_truth_n10));  // still pinned: the same core as the C++ step
   sched_setaffinity(0, sizeof(all), &all);  // llvmpipe's threads and `reproduce --jobs 2` use both cores
   for (bench::Figure& f : bench::FrameFigures(o)) figs.push_back(std::move(f));
   figs.push_back(bench::ReproduceFigure(o));

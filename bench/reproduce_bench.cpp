@@ -1,10 +1,6 @@
 #include "bench/reproduce_bench.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -12,52 +8,11 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "bench/child_process.h"
 
 namespace snakesim::bench {
 
 namespace {
-
-std::string SelfExe() {
-  std::array<char, 4096> buf{};
-  const ssize_t len = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
-  return len > 0 ? std::string(buf.data(), static_cast<size_t>(len)) : std::string();
-}
-
-// Runs exe with args, stdout and stderr to log. Returns the exit status, or −1 if it could not start.
-int Spawn(const std::string& exe, const std::vector<std::string>& args, const std::string& log) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
-std::string LastLine(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "r");
-  if (!f) return "";
-  std::string last, line;
-  for (int c; (c = std::fgetc(f)) != EOF;) {
-    if (c == '\n') {
-      if (!line.empty()) last = line;
-      line.clear();
-    } else {
-      line += static_cast<char>(c);
-    }
-  }
-  std::fclose(f);
-  return line.empty() ? last : line;
-}
 
 bool HasSubcommand(const std::string& help_log, const std::string& name) {
   std::FILE* f = std::fopen(help_log.c_str(), "r");

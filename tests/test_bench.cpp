@@ -37,6 +37,14 @@ TEST(Bench, QuickRunWritesEveryFigure) {
     ASSERT_TRUE(j.contains(key)) << key << "\n" << out.str();
     EXPECT_TRUE(j[key].is_number() && j[key].get<double>() > 0.) << key << "\n" << out.str();
   }
+  // The Python module's step (bench/python_bench.h), with its target beside it; null where it is not built.
+  ASSERT_TRUE(j.contains("py_step_us")) << out.str();
+#ifdef SNAKESIM_PYTHON_BUILT
+  EXPECT_TRUE(j["py_step_us"].is_number() && j["py_step_us"].get<double>() > 0.) << out.str();
+  EXPECT_NE(out.str().find("py_step_us"), std::string::npos);
+#else
+  EXPECT_TRUE(j["py_step_us"].is_null()) << out.str();
+#endif
   // --quick does not run `snakesim reproduce` (minutes): the key is there, null, and the table says why.
   ASSERT_TRUE(j.contains("reproduce_s"));
   EXPECT_TRUE(j["reproduce_s"].is_null());
