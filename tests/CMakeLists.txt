@@ -56,6 +56,6 @@ if(SNAKESIM_PYTHON)
     set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${SNAKESIM_PYTHON_DIR};SNAKESIM_EXE=$<TARGET_FILE:snakesim>;MPLBACKEND=Agg")
   endforeach()
-  # `snakesim bench --quick` then measures py_step_us too (tests/test_bench.cpp).
-  target_compile_definitions(snakesim_tests PRIVATE SNAKESIM_PYTHON_BUILT=1)
+  # `snakesim bench --quick` then measures py_step_us too (tests/cli/test_bench.cpp).
+  target_compile_definitions(snakesim_cli_tests PRIVATE SNAKESIM_PYTHON_BUILT=1)
 endif()

@@ -1,6 +1,5 @@
 #include "ui/headless/render.h"
 
-#include <limits>
 #include <sstream>
 
 #include "session/requests.h"
@@ -35,7 +34,10 @@ Image RenderSession(Session& s, UiState& ui, const RenderOptions& o, std::string
   RequestQueue q;
   for (int j : o.fail) q.post(SetJointFailed{j, true});
   ApplyRequests(s, q);
-  if (o.at > s.sim().time()) s.advance(o.at - s.sim().time(), std::numeric_limits<double>::infinity());
+  // Whole control steps up to the first at or after o.at (advance() would sum the steps' durations, and the
+  // rounding of that sum can take one step more).
+  while (s.sim().time() < o.at - 1e-9 && s.step()) {
+  }
   HeadlessRenderer r(o.width, o.height, o.scale);
   if (!r.ok()) {
     if (error) *error = r.error();
