@@ -42,9 +42,14 @@ Action AddGuiCommand(CLI::App& app) {
   };
 }
 
-int RunGuiOrHeadless() {
+void AddWindowSizeOptions(CLI::App& app, GuiOptions* opt) {
+  app.add_option("--width", opt->width, "Window width (as gui --width)")->check(CLI::Range(0, 16384));
+  app.add_option("--height", opt->height, "Window height (as gui --height)")->check(CLI::Range(0, 16384));
+}
+
+int RunGuiOrHeadless(const GuiOptions& opt) {
   std::string why;
-  const int rc = RunWindow(GuiOptions{}, &why);
+  const int rc = RunWindow(opt, &why);
   return rc == kNoDisplay ? NoDisplay(why, "default") : rc;
 }
 

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/window_glfw.h"
 
 namespace snakesim::app {
 
@@ -15,6 +16,8 @@ Action AddScriptCommand(CLI::App& app);
 // `snakesim plot TRACE.csv --out fig.png`: the paper's panels, headless (app/cmd_plot.cpp).
 Action AddPlotCommand(CLI::App& app);
 // No subcommand: the window with the default scenario, or the headless default run without a display.
-int RunGuiOrHeadless();
+int RunGuiOrHeadless(const GuiOptions& opt = {});
+// `snakesim --width 800 --height 500` (no subcommand): the window's size, as `gui --width/--height`.
+void AddWindowSizeOptions(CLI::App& app, GuiOptions* opt);
 
 }  // namespace snakesim::app

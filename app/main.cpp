@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   KeepFreedMemory();
   CLI::App app{"snakesim: head-trajectory tracking control of a planar snake robot"};
   app.require_subcommand(0, 1);
+  snakesim::app::GuiOptions window;
+  snakesim::app::AddWindowSizeOptions(app, &window);
   std::vector<snakesim::app::Action> actions;
   actions.push_back(snakesim::app::AddRunCommand(app));
   actions.push_back(snakesim::app::AddSweepCommand(app));
@@ -51,7 +53,7 @@ int main(int argc, char** argv) {
       const int rc = a();
       if (rc >= 0) return rc;
     }
-    return snakesim::app::RunGuiOrHeadless();
+    return snakesim::app::RunGuiOrHeadless(window);
   } catch (const snakesim::InputError& e) {
     std::cerr << "snakesim: error: " << e.what() << "\n";
     return 2;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -21,6 +22,7 @@
 #include "session/gamepad.h"
 #include "session/keys.h"
 #include "session/loop.h"
+#include "session/output_dir.h"
 #include "session/registry.h"
 #include "session/state_dump.h"
 #include "ui/frame.h"
@@ -137,6 +139,12 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   io.IniFilename = cfg.imgui_ini.empty() ? nullptr : cfg.imgui_ini.c_str();
   ui::SetupStyle(scale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  // Tab is the control panel's key. ImGui 1.86 also "tabs" with it into the next widget of the focused
+  // window (UpdateTabFocus reads io.KeyMap[ImGuiKey_Tab], with or without NavEnableKeyboard), where a slider
+  // turns into a text field that swallows every later shortcut. Unmapped, ImGui never sees Tab;
+  // HandleKeys (ui/panels_run.cpp) reads the key itself.
+  io.KeyMap[ImGuiKey_Tab] = -1;
+  io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
   KeyRelay keys;
   keys.install(window);
   ImGui_ImplOpenGL3_Init("#version 330");
@@ -147,6 +155,13 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   ui.config_dir = cfg.dir;
   ui.scenario_names = ListScenarios();
   ui.run.playing = !opt.paused;
+  ui.export_dir = DefaultOutputDir();
+  if (ui.export_dir.empty()) ui.export_dir = std::filesystem::absolute("snakesim-output").string();
+  // The panels' layout: a saved one was laid out in the window size saved with it.
+  for (PanelPlacement* p : {&ui.layout.controls, &ui.layout.plots}) {
+    p->display_w = static_cast<float>(cfg.width) * scale;
+    p->display_h = static_cast<float>(cfg.height) * scale;
+  }
   ui.log(std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + ", " +
          reinterpret_cast<const char*>(glGetString(0x1F01 /* GL_RENDERER */)));
   RequestQueue queue;
@@ -179,6 +194,7 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
       script_t += ui::ScriptPlayer::kFrame;
     }
     ImGui::NewFrame();
+    ui.keep_dir = ui.export_dir;  // a long session's reset keeps it there
     ui::DrawFrame(ui, session, queue, {dt, pad.read()});
     ImGui::Render();
     int fw = 0, fh = 0;
@@ -197,9 +213,9 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     }
     if (ui.screenshot_requested) {
       ui.screenshot_requested = false;
-      const std::string path = ui::ScreenshotPath(ui.screenshot_dir);
+      const std::string path = ui::ScreenshotPath(ui.export_dir);
       const std::string e = ui::WritePng(path, ui::ReadFramebuffer(fw, fh), fw, fh);
-      ui.log(e.empty() ? "screenshot: " + path : "screenshot failed: " + e);
+      ui.log(e.empty() ? "screenshot: " + path : "screenshot failed: " + e, !e.empty());
     }
     const auto swap0 = Clock::now();
     glfwSwapBuffers(window);

@@ -39,11 +39,23 @@ struct FrontEnd {
   // Messages shown in the status line and the log
   struct Message {
     std::string text;
-    double wall_time;
+    double wall_time;      // seconds since start
+    double sim_time = 0.;  // the run's t when it was logged [s]
+    std::string clock;     // local wall-clock time, 21:40:12
+    bool error = false;    // shown red
   };
   std::deque<Message> messages;
   double wall_time = 0.;  // seconds since start
-  void log(const std::string& text);
+  double sim_time = 0.;   // the run's t, as of the last AdvanceFrame
+  void log(const std::string& text, bool error = false);
+  // "[21:40:12  t = 12.345 s] text": a log line with its timestamps.
+  static std::string Stamped(const Message& m);
+
+  // Nothing lost by a click: a reset or another scenario after this much sim time first exports the old
+  // session into keep_dir (timestamped, session/output_dir.h). "" (scripts, tests): no export.
+  std::string keep_dir;
+  double keep_after_s = 60.;
+  bool duration_noted = false;  // the one-time notice that the run went past the scenario's duration
 };
 
 }  // namespace snakesim

@@ -8,12 +8,13 @@ namespace snakesim::key {
 
 constexpr int kSpace = 32, kPeriod = 46;
 constexpr int k0 = 48, k1 = 49, k9 = 57;
-constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kN = 78, kO = 79, kP = 80, kQ = 81, kR = 82,
-              kS = 83, kT = 84, kW = 87, kX = 88;
+constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kL = 76, kN = 78, kO = 79, kP = 80, kQ = 81,
+              kR = 82, kS = 83, kT = 84, kW = 87, kX = 88;
 constexpr int kLeftBracket = 91, kRightBracket = 93;
-constexpr int kEscape = 256, kTab = 258, kRight = 262, kLeft = 263, kDown = 264, kUp = 265, kHome = 268;
+constexpr int kEscape = 256, kEnter = 257, kTab = 258, kRight = 262, kLeft = 263, kDown = 264, kUp = 265,
+              kHome = 268;
 constexpr int kF1 = 290, kF12 = 301;
-constexpr int kLeftControl = 341;
+constexpr int kLeftShift = 340, kLeftControl = 341, kRightShift = 344;
 
 struct Binding {
   const char* keys;
@@ -22,7 +23,8 @@ struct Binding {
 
 inline constexpr Binding kBindings[] = {
     {"Space", "play / pause"},
-    {"N  or  .", "single control step (paused)"},
+    {"N  or  .", "step (paused; repeats while held; the step size is in View)"},
+    {"Shift+N", "step 100 ms (paused)"},
     {"R", "reset the run to t = 0"},
     {"[  /  ]", "speed ×½ / ×2 (0.05× … 20×)"},
     {"W A S D  or  arrows", "steer: hold W/S to speed up/slow down, A/D to turn (takes over as operator)"},
@@ -36,10 +38,12 @@ inline constexpr Binding kBindings[] = {
     {"mouse wheel", "zoom about the cursor (about the centre while following)"},
     {"F", "follow the robot on / off (its centre of mass stays in the middle)"},
     {"C  or  Home", "fit the robot in view"},
-    {"Tab", "show / hide the control panel"},
+    {"Tab", "show / hide the control panel (never moves the keyboard into a field)"},
     {"P", "show / hide the plots"},
-    {"Ctrl+E", "export trace.csv + metrics.json of the session so far"},
-    {"F12", "save a screenshot (PNG)"},
+    {"L", "reset the panel layout (also View -> Reset layout)"},
+    {"Enter  or  Esc", "leave a text field (keys act as shortcuts again)"},
+    {"Ctrl+E", "export trace.csv + metrics.json of the session so far (a new timestamped folder)"},
+    {"F12", "save a screenshot (a new timestamped PNG)"},
     {"F1", "show / hide this list"},
     {"Esc", "close this list"},
     {"Ctrl+Q", "quit"},

@@ -1,20 +1,56 @@
 #include "session/loop.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iostream>
+#include <variant>
 
 namespace snakesim {
 
-void FrontEnd::log(const std::string& text) {
-  messages.push_back({text, wall_time});
-  while (messages.size() > 50) messages.pop_front();
+void FrontEnd::log(const std::string& text, bool error) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&now, &tm);
+  char clock[16];
+  std::strftime(clock, sizeof clock, "%H:%M:%S", &tm);
+  messages.push_back({text, wall_time, sim_time, clock, error});
+  while (messages.size() > 200) messages.pop_front();
 }
+
+std::string FrontEnd::Stamped(const Message& m) {
+  return fmt::format("[{}  t = {:.3f} s] {}", m.clock, m.sim_time, m.text);
+}
+
+namespace {
+
+bool Resets(const Request& r) {
+  return std::holds_alternative<ResetRun>(r) || std::holds_alternative<RebuildRun>(r);
+}
+
+// Before the first reset or rebuild of a session longer than keep_after_s: an export of it into keep_dir.
+void KeepOldSession(const FrontEnd& ui, const Session& session, RequestQueue& queue) {
+  if (ui.keep_dir.empty() || session.sim().time() <= ui.keep_after_s) return;
+  const auto it = std::find_if(queue.items.begin(), queue.items.end(), Resets);
+  if (it == queue.items.end()) return;
+  ExportSession e{ui.keep_dir, true, "before-reset"};
+  queue.items.insert(it, e);
+}
+
+}  // namespace
 
 void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double real_dt, double budget_s) {
   const bool was_diverged = session.sim().diverged();
-  for (const std::string& m : ApplyRequests(session, queue)) ui.log(m);
+  ui.sim_time = session.sim().time();
+  KeepOldSession(ui, session, queue);
+  for (const std::string& m : ApplyRequests(session, queue)) {
+    ui.log(m, IsErrorMessage(m));
+    ui.sim_time = session.sim().time();
+  }
+  if (session.sim().time() < session.scenario().duration) ui.duration_noted = false;
   if (was_diverged && !session.sim().diverged()) ui.run.diverged_noted = false;  // reset or rebuilt
   real_dt = std::clamp(real_dt, 0., 0.1);
   ui.wall_time += real_dt;
@@ -27,7 +63,7 @@ void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double re
   if (session.sim().diverged()) {
     if (!r.diverged_noted) {
       const std::string msg = "simulation diverged: " + session.sim().divergence_message() + "; paused";
-      ui.log(msg);
+      ui.log(msg, true);
       std::cerr << "snakesim: " << msg << "\n";
       r.diverged_noted = true;
     }
@@ -48,6 +84,12 @@ void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double re
   r.sim_ms += a * (1e3 * spent - r.sim_ms);
   if (real_dt > 0.) r.rtf += a * (res.sim_seconds / real_dt - r.rtf);
   r.lagging += a * ((res.limited ? 1. : 0.) - r.lagging);
+  ui.sim_time = session.sim().time();
+  if (!ui.duration_noted && ui.sim_time >= session.scenario().duration) {
+    ui.duration_noted = true;
+    ui.log(fmt::format("t passed the scenario's duration ({:.1f} s): the run goes on until paused or reset",
+                       session.scenario().duration));
+  }
   if (res.diverged) AdvanceFrame(ui, session, queue, 0.);  // note it and pause
 }
 

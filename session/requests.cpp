@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+
+#include "session/output_dir.h"
 #include "session/session.h"
 
 namespace snakesim {
@@ -14,6 +19,13 @@ struct Overloaded : Ts... {
 };
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
+
+// The gains a user edits live (K_w1, K_w2, K_φ, the serpenoid, the torque limit) agree.
+bool SameGains(const ControllerGains& a, const ControllerGains& b) {
+  return a.K_w1 == b.K_w1 && a.K_w2 == b.K_w2 && a.K_phi.size() == b.K_phi.size() && a.K_phi == b.K_phi &&
+         a.serpenoid.alpha == b.serpenoid.alpha && a.serpenoid.v == b.serpenoid.v &&
+         a.serpenoid.T == b.serpenoid.T && a.torque_limit == b.torque_limit;
+}
 
 std::string Apply(Session& s, const Request& r) {
   return std::visit(
@@ -42,6 +54,8 @@ std::string Apply(Session& s, const Request& r) {
           },
           [&](const ResetRun&) {
             s.reset();
+            if (s.gains_supported() && !SameGains(s.gains(), s.built_gains()))
+              return std::string("reset to t = 0; the gains changed live are kept (not the scenario's)");
             return std::string("reset to t = 0");
           },
           [&](const RebuildRun& q) {
@@ -50,8 +64,10 @@ std::string Apply(Session& s, const Request& r) {
             s.rebuild(q.scenario);
             return fmt::format("scenario '{}' rebuilt: run reset", q.scenario.name);
           },
-          [&](const StepOnce&) {
-            s.step();
+          [&](const StepOnce& q) {
+            const long n = std::max(1L, std::lround(q.seconds / s.control_dt()));
+            for (long k = 0; k < n && s.step(); ++k) {
+            }
             return std::string();
           },
           [&](const UseOperator& q) {
@@ -77,8 +93,14 @@ std::string Apply(Session& s, const Request& r) {
           },
           [&](const ExportSession& q) {
             std::string tp, mp;
-            const std::string err = s.export_to(q.dir, &tp, &mp);
+            if (q.timestamped && q.dir.empty()) return std::string("export failed: no output folder set");
+            const std::string dir =
+                q.timestamped ? UniqueOutputPath(q.dir, q.prefix, "", std::time(nullptr)) : q.dir;
+            const std::string err = s.export_to(dir, &tp, &mp);
             if (!err.empty()) return "export failed: " + err;
+            if (q.timestamped)
+              return fmt::format("exported {}/ (trace.csv, metrics.json, {} rows, t = {:.2f} s)", dir,
+                                 s.rows(), s.sim().time());
             return fmt::format("exported {} and {} ({} rows)", tp, mp, s.rows());
           },
       },
@@ -86,6 +108,12 @@ std::string Apply(Session& s, const Request& r) {
 }
 
 }  // namespace
+
+bool IsErrorMessage(const std::string& m) {
+  for (const char* p : {"export failed", "not applied", "screenshot failed", "error"})
+    if (m.rfind(p, 0) == 0) return true;
+  return false;
+}
 
 std::vector<std::string> ApplyRequests(Session& session, RequestQueue& queue) {
   std::vector<std::string> messages;

@@ -36,7 +36,9 @@ struct ResetRun {};
 struct RebuildRun {  // plant, friction, n or the scenario changed: a new Simulation (a reset)
   Scenario scenario;
 };
-struct StepOnce {};
+struct StepOnce {       // while paused: whole control steps
+  double seconds = 0.;  // how much sim time: rounded to control steps, at least one (0: one step)
+};
 struct UseOperator {
   OperatorCommand command;
 };
@@ -52,6 +54,10 @@ struct SetTarget {  // steer the operator reference towards a world point
 struct ClearTarget {};
 struct ExportSession {
   std::string dir;
+  // true: dir is the output folder (session/output_dir.h), and the export goes to a new timestamped folder
+  // in it, dir/PREFIX-20261217-214012[-2]/, never over an earlier one
+  bool timestamped = false;
+  std::string prefix = "session";
 };
 
 using Request = std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains,
@@ -65,7 +71,9 @@ struct RequestQueue {
 };
 
 // Applies and clears the queue. Returns one message per request worth telling the user about
-// ("exported out/session/trace.csv", "scenario changed: run reset", errors, ...).
+// ("exported out/session/trace.csv", "scenario changed: run reset", errors, ...). Errors start with one of
+// the prefixes IsErrorMessage knows.
+bool IsErrorMessage(const std::string& message);
 std::vector<std::string> ApplyRequests(Session& session, RequestQueue& queue);
 
 }  // namespace snakesim

@@ -84,6 +84,7 @@ void Session::rebuild(const Scenario& s) {
     install_scripted(source_, true);
   }
   carry_ = 0.;
+  serpenoid_fade_ = applied_fade_ = 1.;  // the new controller has the full α
   history_.clear(joints);
   metrics_ = MetricsAccumulator{};
   rows_ = 0;
@@ -100,9 +101,30 @@ void Session::fire_schedule() {
     }
 }
 
+void Session::update_serpenoid_fade() {
+  double want = 1.;
+  if (fade_on_stop_ && mode_ == ReferenceMode::kOperator && op_)
+    want = std::min(1., std::abs(op_->command().speed) / kSerpenoidFullSpeed);
+  serpenoid_fade_ += (1. - std::exp(-control_dt() / kSerpenoidFadeTime)) * (want - serpenoid_fade_);
+  if (want == 1. && serpenoid_fade_ > 0.999) serpenoid_fade_ = 1.;
+  if (!gains_supported_ || serpenoid_fade_ == applied_fade_) return;
+  if (serpenoid_fade_ != 1. && std::abs(serpenoid_fade_ - applied_fade_) < 1e-3) return;
+  ControllerGains g = live_gains_ ? *live_gains_ : built_gains_;
+  g.serpenoid.alpha *= serpenoid_fade_;
+  sim_->controller().set_gains(g);  // the controller only: the control period stays
+  applied_fade_ = serpenoid_fade_;
+}
+
+ControllerGains Session::gains() const {
+  ControllerGains g = sim_->controller().gains();
+  if (applied_fade_ != 1.) g.serpenoid.alpha = (live_gains_ ? *live_gains_ : built_gains_).serpenoid.alpha;
+  return g;
+}
+
 bool Session::step() {
   if (sim_->diverged()) return false;
   fire_schedule();
+  update_serpenoid_fade();
   if (!sim_->step()) return false;
   std::fill(pending_.begin(), pending_.end(), -1);
   const TraceRow& row = sim_->last_row();
@@ -171,6 +193,7 @@ void Session::set_gains(const ControllerGains& g) {
   live_gains_ = SnappedPeriod(g, scenario_.plant.dt);
   // Through the Simulation, so that a new control period changes the plant steps per control step.
   sim_->set_gains(*live_gains_);
+  applied_fade_ = 1.;  // full α now; the next step fades it again if the robot is stopped
 }
 
 double Session::control_dt() const { return sim_->substeps() * scenario_.plant.dt; }

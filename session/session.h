@@ -86,9 +86,20 @@ class Session {
   void set_gains(const ControllerGains& g);
   // The control period in force [s]: the scenario's, or the live gains' period.
   double control_dt() const;
-  ControllerGains gains() const { return sim_->controller().gains(); }
+  // The gains in force as the user set them (the serpenoid's α unfaded, see below).
+  ControllerGains gains() const;
   const ControllerGains& built_gains() const { return built_gains_; }  // the controller's at build
   bool gains_supported() const { return gains_supported_; }            // false for controllers without gains
+
+  // A sane stop (operator mode only): the serpenoid term of the controller (α of eq. 14) fades with the
+  // commanded speed, α·min(1, |u| / kSerpenoidFullSpeed), low-passed with kSerpenoidFadeTime, so that a
+  // robot told to stop (X, O to an idle operator, a target reached) comes to rest instead of undulating on
+  // the spot and folding through itself. Scripted references (the paper's cases) keep the full α. A choice
+  // of this app, not of the paper; off with set_serpenoid_fade(false).
+  static constexpr double kSerpenoidFullSpeed = 0.02;  // [m/s]
+  static constexpr double kSerpenoidFadeTime = 1.;     // [s]
+  void set_serpenoid_fade(bool on) { fade_on_stop_ = on; }
+  double serpenoid_fade() const { return serpenoid_fade_; }  // the factor on α now (1: none)
 
   ReferenceMode reference_mode() const { return mode_; }
   int scripted_source() const { return source_; }
@@ -133,6 +144,9 @@ class Session {
   ControllerGains built_gains_;
   bool gains_supported_ = false;
   double carry_ = 0.;
+  void update_serpenoid_fade();
+  bool fade_on_stop_ = true;
+  double serpenoid_fade_ = 1., applied_fade_ = 1.;
   History history_;
   MetricsAccumulator metrics_;
   long rows_ = 0;

@@ -49,9 +49,15 @@ std::string StateJson(const FrontEnd& ui, const Session& s) {
   j["display"] = {ui.view.size.x(), ui.view.size.y()};
   const ScreenRect& cr = ui.controls_rect;
   j["controls_rect"] = {cr.x, cr.y, cr.w, cr.h};
+  j["plots_rect"] = {ui.plots_rect.x, ui.plots_rect.y, ui.plots_rect.w, ui.plots_rect.h};
+  j["toolbar_rect"] = {ui.toolbar_rect.x, ui.toolbar_rect.y, ui.toolbar_rect.w, ui.toolbar_rect.h};
   j["control_period"] = s.control_dt();
   nlohmann::json msgs = nlohmann::json::array();
-  for (const auto& m : ui.messages) msgs.push_back(m.text);
+  for (const auto& m : ui.messages) msgs.push_back(m.text);  // errors are also in "errors"
+  nlohmann::json errors = nlohmann::json::array();
+  for (const auto& m : ui.messages)
+    if (m.error) errors.push_back(m.text);
+  j["errors"] = errors;
   j["messages"] = msgs;
   return j.dump(1) + "\n";
 }
@@ -85,6 +91,12 @@ std::string StateText(const FrontEnd& ui, const Session& s) {
       fmt::format("content_scale {:.3f}\ndisplay {:.0f} {:.0f}\ncontrols_rect {:.0f} {:.0f} {:.0f} {:.0f}\n",
                   ui.content_scale, ui.view.size.x(), ui.view.size.y(), cr.x, cr.y, cr.w, cr.h);
   out += fmt::format("control_period {:.6f}\n", s.control_dt());
+  for (const ScreenRect* r : {&ui.plots_rect, &ui.toolbar_rect}) {
+    out += r == &ui.plots_rect ? "plots_rect" : "toolbar_rect";
+    out += fmt::format(" {:.0f} {:.0f} {:.0f} {:.0f}\n", r->x, r->y, r->w, r->h);
+  }
+  // The log, oldest first, one line each ("error" lines are shown red).
+  for (const auto& m : ui.messages) out += fmt::format("{} {}\n", m.error ? "error" : "message", m.text);
   return out;
 }
 

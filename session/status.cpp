@@ -18,7 +18,8 @@ std::vector<Banner> StatusBanners(const FrontEnd& ui, const Session& s) {
   // The latest message, unless it is the divergence the red banner already says.
   if (!ui.messages.empty() && ui.wall_time - ui.messages.back().wall_time < 4. &&
       !(s.sim().diverged() && ui.messages.back().text.rfind("simulation diverged", 0) == 0))
-    out.push_back({BannerKind::kMessage, ui.messages.back().text});
+    out.push_back(
+        {ui.messages.back().error ? BannerKind::kError : BannerKind::kMessage, ui.messages.back().text});
   return out;
 }
 

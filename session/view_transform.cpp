@@ -41,4 +41,17 @@ void ViewTransform::fit(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, co
   center_in(0.5 * (lo + hi), area_lo, area_hi);
 }
 
+std::optional<Eigen::Vector2d> EdgeMarker(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
+                                          const Eigen::Vector2d& hi, double margin) {
+  const Eigen::Vector2d a = lo.array() + margin, b = hi.array() - margin;
+  if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) return std::nullopt;
+  if (!((b - a).array() > 0.).all() || !p.allFinite()) return std::nullopt;
+  const Eigen::Vector2d c = 0.5 * (a + b), d = p - c, half = 0.5 * (b - a);
+  // The largest s with c + s d inside [a, b].
+  double s = 1.;
+  for (int k = 0; k < 2; ++k)
+    if (std::abs(d(k)) > 1e-12) s = std::min(s, half(k) / std::abs(d(k)));
+  return Eigen::Vector2d(c + s * d);
+}
+
 }  // namespace snakesim

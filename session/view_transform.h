@@ -3,6 +3,7 @@
 // left of the display. s = o + c + k [x − x_c, −(y − y_c)], with o the viewport's top-left corner, c half
 // its size, k pixels per metre and x_c the world point at the viewport centre.
 #include <Eigen/Core>
+#include <optional>
 
 namespace snakesim {
 
@@ -29,5 +30,10 @@ struct ViewTransform {
   // Put world point w at the centre of the screen sub-rectangle [area_lo, area_hi].
   void center_in(const Eigen::Vector2d& w, const Eigen::Vector2d& area_lo, const Eigen::Vector2d& area_hi);
 };
+
+// A screen point outside the area [lo, hi] (a steering target scrolled off screen): where to mark it on the
+// area's edge, inset by margin px, on the line from the area's centre to it. Nothing if it is inside.
+std::optional<Eigen::Vector2d> EdgeMarker(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
+                                          const Eigen::Vector2d& hi, double margin);
 
 }  // namespace snakesim

@@ -36,6 +36,10 @@ set_tests_properties(e2e_script_window PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
 add_test(NAME e2e_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_config.sh $<TARGET_FILE:snakesim>
                                  ${CMAKE_CURRENT_BINARY_DIR}/e2e_config)
 set_tests_properties(e2e_config PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+# Keys that always work, a layout that survives resizes, exports that never overwrite (tests/e2e_window_ux.sh).
+add_test(NAME e2e_window_ux COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_window_ux.sh $<TARGET_FILE:snakesim>
+                                    ${CMAKE_CURRENT_BINARY_DIR}/e2e_window_ux)
+set_tests_properties(e2e_window_ux PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 # `snakesim reproduce --quick`: the report's sections, figures and CSVs (tests/e2e_reproduce.sh).
 add_test(NAME e2e_reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.sh $<TARGET_FILE:snakesim>
                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_reproduce)

@@ -14,6 +14,8 @@ if [ -z "${DISPLAY:-}" ]; then
 fi
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK"
 export XDG_CONFIG_HOME="$WORK/config"  # a fresh layout, nothing from the user's
+export XDG_DATA_HOME="$WORK/data"      # where Ctrl+E and F12 write (timestamped names)
+OUT="$XDG_DATA_HOME/snakesim"
 STATE="$WORK/state.txt"
 JOINT=5
 
@@ -70,7 +72,8 @@ gt "$TURN" 0.1 || fail "the reference heading changed by $TURN rad (expected a l
 # Export, the app's screenshot, and one of the whole screen.
 xdotool key ctrl+e
 xdotool key F12
-wait_for 10 '[ -f snakesim-session/trace.csv ] && ls snakesim-*.png > /dev/null' "the export and the F12 screenshot"
+wait_for 10 'ls "$OUT"/session-*/metrics.json > /dev/null && ls "$OUT"/snakesim-*.png > /dev/null' \
+  "the export and the F12 screenshot in $OUT"
 import -window root "$WORK/screen.png"
 xdotool key ctrl+q
 for _ in $(seq 50); do kill -0 "$PID" 2>/dev/null || break; sleep 0.1; done
@@ -79,18 +82,19 @@ wait "$PID" || fail "snakesim exited with status $?"
 trap - EXIT
 
 # The export: the failed joint's column is 1 in the last row, and there is a row per control step.
-COL=$(head -1 snakesim-session/trace.csv | tr ',' '\n' | grep -n "^failed_$JOINT\$" | cut -d: -f1)
+EXPORT=$(ls -d "$OUT"/session-* | head -1)
+COL=$(head -1 "$EXPORT"/trace.csv | tr ',' '\n' | grep -n "^failed_$JOINT\$" | cut -d: -f1)
 [ -n "$COL" ] || fail "trace.csv has no failed_$JOINT column"
-LAST=$(tail -1 snakesim-session/trace.csv | cut -d, -f"$COL")
+LAST=$(tail -1 "$EXPORT"/trace.csv | cut -d, -f"$COL")
 [ "$LAST" = 1 ] || fail "failed_$JOINT = $LAST in the exported trace's last row"
-grep -q '"control_steps"' snakesim-session/metrics.json || fail "metrics.json has no control_steps"
+grep -q '"control_steps"' "$EXPORT"/metrics.json || fail "metrics.json has no control_steps"
 
 # Not blank, and the failed joint's red is on screen (pixels within 12 % of rgb(235, 50, 50)).
 red_pixels() {
   convert "$1" -alpha off -fuzz 12% -fill black +opaque 'rgb(235,50,50)' -fill white -opaque 'rgb(235,50,50)' \
     -colorspace Gray -format '%[fx:round(mean*w*h)]' info:
 }
-for png in "$WORK/screen.png" snakesim-*.png; do
+for png in "$WORK/screen.png" "$OUT"/snakesim-*.png; do
   SD=$(convert "$png" -colorspace Gray -format '%[fx:standard_deviation]' info:)
   RED=$(red_pixels "$png")
   echo "e2e_gui: $png: grey standard deviation $SD, $RED failed-red pixels"

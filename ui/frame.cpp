@@ -10,12 +10,17 @@ namespace snakesim::ui {
 void DrawFrame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput& in) {
   ui.widgets.clear();  // the panels name the buttons they draw this frame
   HandleKeys(ui, s, q, in.gamepad, in.dt);
+  if (ui.layout.reset_requested) ui.show_controls = ui.show_plots = ui.show_toolbar = true;
   DrawViewport(ui, s, q);
   DrawToolbar(ui, s, q);
   DrawControls(ui, s, q);
   DrawPlots(ui, s);
   DrawHelp(ui);
   DrawStatus(ui, s);
+  if (ui.layout.reset_requested) {
+    ui.layout.reset_requested = false;
+    ui.log("layout reset");
+  }
 }
 
 }  // namespace snakesim::ui

@@ -14,6 +14,11 @@ namespace snakesim::ui {
 // Remembers the last item's rectangle as ui.widgets[name] (a script's `click_widget NAME`).
 void RememberWidget(UiState& ui, const char* name);
 
+// ImGui::Begin for the control panel or the plots, placed by session/panel_layout.h (kept inside the
+// window, docked panels follow a resize, reset on request); returns the panel's rectangle this frame.
+ScreenRect BeginPanel(const char* name, bool* open, Panel which, PanelPlacement* place, const UiState& ui,
+                      int flags);
+
 // Keyboard shortcuts and steering (when no text field has the keyboard).
 void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt);
 

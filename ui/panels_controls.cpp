@@ -19,6 +19,25 @@ bool Section(const UiState& ui, const char* label, const char* key, bool default
 }
 }  // namespace
 
+ScreenRect BeginPanel(const char* name, bool* open, Panel which, PanelPlacement* place, const UiState& ui,
+                      int flags) {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  const ScreenRect def = which == Panel::kControls ? DefaultControlsRect(d.x, d.y, ui.content_scale)
+                                                   : DefaultPlotsRect(d.x, d.y, ui.content_scale);
+  const std::optional<ScreenRect> r =
+      PlacePanel(*place, which, d.x, d.y, ui.content_scale, ui.layout.reset_requested);
+  const ScreenRect& to = r ? *r : def;
+  const ImGuiCond cond = r ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos(ImVec2(to.x, to.y), cond);
+  ImGui::SetNextWindowSize(ImVec2(to.w, to.h), cond);
+  if (r) ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
+  ImGui::Begin(name, open, flags);
+  const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
+  const ScreenRect now{p.x, p.y, sz.x, sz.y};
+  NotePanel(place, now, d.x, d.y);
+  return now;
+}
+
 void RememberWidget(UiState& ui, const char* name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   ui.widgets[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
@@ -29,13 +48,7 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
     ui.controls_rect = {};
     return;
   }
-  const ImGuiIO& io = ImGui::GetIO();
-  const float w = 370.f * static_cast<float>(ui.content_scale);
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - w, 0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(w, io.DisplaySize.y), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Controls", &ui.show_controls);
-  const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
-  ui.controls_rect = {p.x, p.y, sz.x, sz.y};
+  ui.controls_rect = BeginPanel("Controls", &ui.show_controls, Panel::kControls, &ui.layout.controls, ui, 0);
   ImGui::TextWrapped("%s", s.scenario().name.c_str());
   if (!s.scenario().description.empty() && ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", s.scenario().description.c_str());

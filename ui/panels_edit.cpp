@@ -104,7 +104,7 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
           q.post(RebuildRun{LoadScenario(ResolveScenarioPath(name))});
           ui.scenario_edit_valid = false;
         } catch (const std::exception& e) {
-          ui.log(e.what());
+          ui.log(e.what(), true);
         }
       }
     ImGui::EndCombo();

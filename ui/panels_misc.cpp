@@ -36,26 +36,41 @@ void ViewSection(UiState& ui, const Session& s) {
   ImGui::SliderScalar("ahead [s]", ImGuiDataType_Double, &o.ahead_seconds, &t0, &t1, "%.0f",
                       ImGuiSliderFlags_Logarithmic);
   ImGui::TextDisabled("zoom %.0f px/m", ui.view.pixels_per_meter);
+  const double st0 = 1e-4, st1 = 10.;
+  ImGui::SliderScalar("N step [s]", ImGuiDataType_Double, &ui.step_seconds, &st0, &st1, "%.4f",
+                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "how far N and Step advance a paused run (whole control steps, at least one; "
+        "Shift+N: 100 ms)");
+  if (ImGui::Button("Reset layout (L)")) ui.layout.reset_requested = true;
+  RememberWidget(ui, "view.reset_layout");
 }
 
 void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::TextWrapped(
       "The session so far (%ld control steps, %.2f s) as trace.csv and metrics.json, the formats of "
-      "snakesim run.",
+      "snakesim run, in a new timestamped folder; screenshots as timestamped PNGs. Both go to:",
       s.rows(), s.sim().time());
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.f);
   ImGui::InputText("##dir", &ui.export_dir);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the output folder (default $XDG_DATA_HOME/snakesim or ~/.local/share/snakesim)");
   ImGui::SameLine();
-  if (ImGui::Button("export")) q.post(ExportSession{ui.export_dir});
+  if (ImGui::Button("export")) q.post(ExportSession{ui.export_dir, true});
   RememberWidget(ui, "export.export");
-  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.f);
-  ImGui::InputText("##shots", &ui.screenshot_dir);
-  ImGui::SameLine();
   if (ImGui::Button("screenshot")) ui.screenshot_requested = true;
+  ImGui::SameLine();
   ImGui::TextDisabled("Ctrl+E exports, F12 saves a screenshot");
-  if (ImGui::TreeNode("log")) {
-    for (auto it = ui.messages.rbegin(); it != ui.messages.rend(); ++it)
-      ImGui::TextWrapped("%s", it->text.c_str());
+  ImGui::TextDisabled("A reset or another scenario after %.0f s keeps the old session as before-reset-*.",
+                      ui.keep_after_s);
+  if (ImGui::TreeNodeEx("log", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (auto it = ui.messages.rbegin(); it != ui.messages.rend(); ++it) {
+      const std::string line = FrontEnd::Stamped(*it);
+      if (it->error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.4f, 0.4f, 1.f));
+      ImGui::TextWrapped("%s", line.c_str());
+      if (it->error) ImGui::PopStyleColor();
+    }
     ImGui::TreePop();
   }
 }

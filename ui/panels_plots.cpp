@@ -60,13 +60,16 @@ void Row(const UiState& ui, const Session& s, float height,
   o.x_sorted = false;
   o.equal_aspect = true;
   o.legend = false;
+  // The path of the plots' window only (the last ui.plot_window seconds): after half an hour the whole
+  // history would be a thin line, and drawing it all would cost more every minute.
+  const auto first = std::lower_bound(h.t.begin(), h.t.end(), s.sim().time() - ui.plot_window);
+  const std::size_t i0 = std::min<std::size_t>(static_cast<std::size_t>(first - h.t.begin()), h.size());
   PlotSeries head;
-  head.x = h.x_h.data(), head.y = h.y_h.data(), head.count = static_cast<int>(h.size());
+  head.x = h.x_h.data() + i0, head.y = h.y_h.data() + i0, head.count = static_cast<int>(h.size() - i0);
   head.color = SeriesColor(0);
   PlotSeries ref = head;
-  ref.x = h.xr.data(), ref.y = h.yr.data(), ref.color = kRefColor, ref.dashed = true;
+  ref.x = h.xr.data() + i0, ref.y = h.yr.data() + i0, ref.color = kRefColor, ref.dashed = true;
   Plot("##path", ImVec2(path_w, height), o, {ref, head});
-  (void)ui;
 }
 
 ImGuiTabItemFlags Selected(const UiState& ui, const char* key) {
@@ -80,15 +83,8 @@ void DrawPlots(UiState& ui, const Session& s) {
     ui.plots_rect = {};
     return;
   }
-  const ImGuiIO& io = ImGui::GetIO();
-  const float sc = static_cast<float>(ui.content_scale);
-  const float right = io.DisplaySize.x - 370.f * sc;
-  const float h0 = 280.f * sc;
-  ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - h0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(right, h0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Plots", &ui.show_plots, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-  const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
-  ui.plots_rect = {p.x, p.y, sz.x, sz.y};
+  ui.plots_rect = BeginPanel("Plots", &ui.show_plots, Panel::kPlots, &ui.layout.plots, ui,
+                             ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   const History& h = s.history();
   if (ImGui::BeginTabBar("plots")) {
     const float fs = ImGui::GetFontSize();

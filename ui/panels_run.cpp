@@ -1,8 +1,10 @@
 // Keys, the run-control toolbar and the status banners.
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID: Tab leaves a field
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "session/commands.h"
 #include "session/keys.h"
@@ -14,6 +16,7 @@ namespace snakesim::ui {
 
 namespace {
 bool Pressed(int k) { return ImGui::IsKeyPressed(k, false); }
+bool Repeated(int k) { return ImGui::IsKeyPressed(k, true); }
 bool Down(int k) { return ImGui::IsKeyDown(k); }
 
 void Remember(ScreenRect* r) {
@@ -25,6 +28,9 @@ void Remember(ScreenRect* r) {
 void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) {
+    // A field is being edited: its keys are text. Enter and Esc leave it (ImGui), and so does Tab (the
+    // app unmaps Tab from ImGui's tabbing, so it never moves the keyboard into the next field).
+    if (Pressed(key::kTab)) ImGui::ClearActiveID();
     SteerFrame({}, pad, dt, ui.steering, ui.steering_state, s, q);
     return;
   }
@@ -33,11 +39,13 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   if (Pressed(key::kF12)) ui.screenshot_requested = true;
   if (io.KeyCtrl) {
     if (Pressed(key::kQ)) ui.quit_requested = true;
-    if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir});
+    if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir, true});
     return;  // Ctrl+letter is never a plain shortcut
   }
   if (Pressed(key::kSpace) && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
-  if ((Pressed(key::kN) || Pressed(key::kPeriod)) && !ui.run.playing) q.post(StepOnce{});
+  // N steps, and repeats while held (ImGui's key repeat); Shift+N steps 100 ms.
+  if ((Repeated(key::kN) || Repeated(key::kPeriod)) && !ui.run.playing)
+    q.post(StepOnce{io.KeyShift ? 0.1 : ui.step_seconds});
   if (Pressed(key::kR) || pad.reset) q.post(ResetRun{});
   if (Pressed(key::kLeftBracket)) ui.run.speed = std::max(0.05, ui.run.speed * 0.5);
   if (Pressed(key::kRightBracket)) ui.run.speed = std::min(20., ui.run.speed * 2.);
@@ -45,6 +53,7 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   if (Pressed(key::kC) || Pressed(key::kHome)) ui.fit_requested = true;
   if (Pressed(key::kTab)) ui.show_controls = !ui.show_controls;
   if (Pressed(key::kP)) ui.show_plots = !ui.show_plots;
+  if (Pressed(key::kL)) ui.layout.reset_requested = true;
   if (Pressed(key::kT)) q.post(ClearTarget{});
   if (Pressed(key::kO)) {
     if (s.reference_mode() == ReferenceMode::kOperator)
@@ -87,7 +96,7 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(ui.run.playing || diverged);
-  if (ImGui::Button("Step")) q.post(StepOnce{});
+  if (ImGui::Button("Step")) q.post(StepOnce{ui.step_seconds});
   RememberWidget(ui, "toolbar.step");
   ImGui::EndDisabled();
   ImGui::SameLine();
@@ -101,22 +110,38 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("sim seconds per wall second ([ and ] halve and double it)");
   ImGui::SameLine();
   if (ImGui::SmallButton("1x")) ui.run.speed = 1.;
-  ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
-  ImGui::Text("t = %8.3f s", s.sim().time());
-  ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
+  // The rest wraps onto a second line rather than run past the window's edge (an 800 px window).
+  const float gap = ImGui::GetFontSize() * 1.2f;
+  const float right_edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  auto next = [&](const char* text) {
+    if (ImGui::GetItemRectMax().x + gap + ImGui::CalcTextSize(text).x <= right_edge) ImGui::SameLine(0, gap);
+  };
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "t = %8.3f s", s.sim().time());
+  next(buf);
+  ImGui::TextUnformatted(buf);
   const bool lagging = Lagging(ui);
-  if (lagging)
-    ImGui::TextColored(ImVec4(1.f, 0.75f, 0.2f, 1.f), "%.2fx real time (asked %.2fx)", ui.run.rtf,
-                       ui.run.speed);
+  if (lagging) {
+    std::snprintf(buf, sizeof buf, "%.2fx real time (asked %.2fx)", ui.run.rtf, ui.run.speed);
+    next(buf);
+    ImGui::TextColored(ImVec4(1.f, 0.75f, 0.2f, 1.f), "%s", buf);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("This machine cannot step the simulation at the requested speed: it runs slower.");
+  } else {
+    std::snprintf(buf, sizeof buf, "%.2fx real time", ui.run.playing ? ui.run.rtf : 0.);
+    next(buf);
+    ImGui::TextUnformatted(buf);
+  }
+  // A rendered picture has no frame rate to show.
+  if (ui.rendered)
+    std::snprintf(buf, sizeof buf, "render");
   else
-    ImGui::Text("%.2fx real time", ui.run.playing ? ui.run.rtf : 0.);
-  if (lagging && ImGui::IsItemHovered())
-    ImGui::SetTooltip("This machine cannot step the simulation at the requested speed: it runs slower.");
-  ImGui::SameLine(0, ImGui::GetFontSize() * 1.2f);
-  ImGui::TextDisabled("%4.0f FPS  %5.1f ms", ui.run.fps, ui.run.frame_ms);
+    std::snprintf(buf, sizeof buf, "%4.0f FPS  %5.1f ms", ui.run.fps, ui.run.frame_ms);
+  next(buf);
+  ImGui::TextDisabled("%s", buf);
   const char* help = "F1 help";
   const float w = ImGui::CalcTextSize(help).x;
-  if (ImGui::GetContentRegionAvail().x > w + 2.f * ImGui::GetFontSize()) {
+  if (ImGui::GetItemRectMax().x + 2.f * gap + w <= right_edge) {
     ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - w);
     ImGui::TextDisabled("%s", help);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "ui/draw_util.h"
 
@@ -220,25 +221,58 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
   for (const PlotSeries& s : series)
     if (s.count > 0) DrawSeries(dl, s, m, o.x_sorted);
   if (o.legend) {
-    float w = 0.f;
+    float w = 0.f, row_w = 0.f;
     int rows = 0;
+    const float sample = 1.6f * fs, rh = fs + 2.f;
     for (const PlotSeries& s : series)
-      if (!s.label.empty()) w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x), ++rows;
+      if (!s.label.empty()) {
+        const float tw = font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x;
+        w = std::max(w, tw), row_w += sample + pad + tw + 3 * pad, ++rows;
+      }
+    auto entry = [&](const PlotSeries& s, float x, float y) {  // the line sample and the label at (x, y)
+      const ImVec2 la(x, y + 0.5f * fs), lb(x + sample, y + 0.5f * fs);
+      if (s.dashed) {
+        const ImVec2 seg[2] = {la, lb};
+        AddDashedPolyline(dl, seg, 2, s.color, s.thickness, 5.f, 3.f);
+      } else {
+        dl->AddLine(la, lb, s.color, s.thickness);
+      }
+      dl->AddText(font, fs, ImVec2(lb.x + pad, y), o.text, s.label.c_str());
+      return lb.x + pad + font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x + 3 * pad;
+    };
+    const float header_room =
+        p1.x - pad - hx -
+        (o.y_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.y_label.c_str()).x + 2 * pad);
+    if (rows > 0 && header > 0.f && row_w <= header_room) {
+      // In the header row, right-aligned: it never covers a curve.
+      dl->PopClipRect();
+      float x = p1.x - pad - row_w + 3 * pad;
+      for (const PlotSeries& s : series)
+        if (!s.label.empty()) x = entry(s, x, p0.y + pad);
+      return;
+    }
     if (rows > 0) {
-      const float sample = 1.6f * fs, rh = fs + 2.f;
-      const ImVec2 l0(b.x - w - sample - 4 * pad, a.y + pad), l1(b.x - pad, a.y + 2 * pad + rows * rh);
+      // Inside the frame (no room in the header): in the corner that the curves cross least.
+      const float lw = w + sample + 4 * pad, lh = pad + rows * rh;
+      const ImVec2 corners[4] = {ImVec2(b.x - pad - lw, a.y + pad), ImVec2(a.x + pad, a.y + pad),
+                                 ImVec2(b.x - pad - lw, b.y - pad - lh), ImVec2(a.x + pad, b.y - pad - lh)};
+      int best = 0, best_n = std::numeric_limits<int>::max();
+      for (int c = 0; c < 4; ++c) {
+        const ImVec2 l0 = corners[c], l1(l0.x + lw, l0.y + lh);
+        int n = 0;
+        for (const PlotSeries& s : series)
+          for (int k = 0, step = std::max(1, s.count / 400); k < s.count; k += step) {
+            const ImVec2 q = m(s.x[k], s.y[k]);
+            n += q.x >= l0.x && q.x <= l1.x && q.y >= l0.y && q.y <= l1.y;
+          }
+        if (n < best_n) best = c, best_n = n;
+      }
+      const ImVec2 l0 = corners[best], l1(l0.x + lw, l0.y + lh);
       dl->AddRectFilled(l0, l1, o.legend_background, 3.f);
       float y = l0.y + pad;
       for (const PlotSeries& s : series) {
         if (s.label.empty()) continue;
-        const ImVec2 la(l0.x + pad, y + 0.5f * fs), lb(l0.x + pad + sample, y + 0.5f * fs);
-        if (s.dashed) {
-          const ImVec2 seg[2] = {la, lb};
-          AddDashedPolyline(dl, seg, 2, s.color, s.thickness, 5.f, 3.f);
-        } else {
-          dl->AddLine(la, lb, s.color, s.thickness);
-        }
-        dl->AddText(font, fs, ImVec2(lb.x + pad, y), o.text, s.label.c_str());
+        entry(s, l0.x + pad, y);
         y += rh;
       }
     }

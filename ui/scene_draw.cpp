@@ -166,6 +166,23 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   if (scene.target) {
     const ImVec2 p = ToIm(v.to_screen(*scene.target));
     const float r = 9.f * sc;
+    // Off screen (or under a panel): a marker on the view's edge pointing at it, with its distance.
+    Eigen::Vector2d alo, ahi;
+    ViewArea(ui, &alo, &ahi);
+    const Eigen::Vector2d ps = v.to_screen(*scene.target);
+    if (const auto m = EdgeMarker(ps, alo, ahi, 18. * sc)) {
+      const Eigen::Vector2d dir = (ps - *m).normalized(), nrm(-dir.y(), dir.x());
+      const Eigen::Vector2d tip = *m + 10. * sc * dir, b0 = *m - 6. * sc * dir + 7. * sc * nrm,
+                            b1 = *m - 6. * sc * dir - 7. * sc * nrm;
+      dl->AddTriangleFilled(ToIm(tip), ToIm(b0), ToIm(b1), col::kTarget);
+      const double dist = (*scene.target - s.head_pose().head<2>()).norm();
+      char label[32];
+      std::snprintf(label, sizeof label, "target %.1f m", dist);
+      const ImVec2 ts = ImGui::CalcTextSize(label);
+      const Eigen::Vector2d at = *m - (14. * sc + 0.5 * ts.x) * dir;
+      dl->AddText(ImVec2(static_cast<float>(at.x()) - 0.5f * ts.x, static_cast<float>(at.y()) - 0.5f * ts.y),
+                  col::kTarget, label);
+    }
     dl->AddCircle(p, r, col::kTarget, 0, 2.f);
     dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
     dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);

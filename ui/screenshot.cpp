@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "imgui_impl_opengl3_loader.h"
+#include "session/output_dir.h"
 
 namespace snakesim::ui {
 
@@ -37,14 +38,7 @@ std::string WritePng(const std::string& path, const std::vector<unsigned char>& 
 }
 
 std::string ScreenshotPath(const std::string& dir) {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  const std::filesystem::path base = std::filesystem::path(dir.empty() ? "." : dir);
-  std::filesystem::path p = base / (std::string("snakesim-") + stamp + ".png");
-  for (int k = 2; std::filesystem::exists(p); ++k)
-    p = base / (std::string("snakesim-") + stamp + "-" + std::to_string(k) + ".png");
-  return p.string();
+  return UniqueOutputPath(dir, "snakesim", ".png", std::time(nullptr));
 }
 
 }  // namespace snakesim::ui

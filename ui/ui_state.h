@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "session/front_end.h"
+#include "session/panel_layout.h"
 #include "session/steering.h"
 #include "session/view_transform.h"
 #include "sim/scenario.h"
@@ -46,9 +47,11 @@ struct UiState : FrontEnd {
   std::string select_plot_tab;             // if set: select this plots tab next frame
   bool show_controls = true;
   bool show_plots = true;
+  PanelLayout layout;  // where the control panel and the plots are, kept inside the window
   std::map<std::string, ScreenRect> widgets;  // last frame's named buttons (scripts click them)
   double plot_window = 30.;                   // [s] of the scrolling plots
   int plot_joint = -1;                        // per-joint torque plot: −1 all joints
+  double step_seconds = 0.01;  // [s] N and the Step button step this much (whole control steps)
 
   // Edits in progress (applied by the panels' buttons through requests)
   std::vector<std::string> scenario_names;  // the registry, for the scenario picker
@@ -62,10 +65,12 @@ struct UiState : FrontEnd {
 
   // Output
   std::string config_dir;  // where the window size and panel layout persist ("": nowhere; set by the app)
-  std::string export_dir = "snakesim-session";
-  std::string screenshot_dir = ".";
+  // The output folder of Ctrl+E, F12 and the kept sessions (session/output_dir.h; the app sets it, the Export
+  // panel edits it); each export or screenshot gets a new timestamped name in it.
+  std::string export_dir;
   bool screenshot_requested = false;
   bool quit_requested = false;
+  bool rendered = false;  // a picture drawn by `snakesim render`: no frame rate to show
 };
 
 }  // namespace snakesim::ui

@@ -52,8 +52,7 @@ Image RenderSession(Session& s, UiState& ui, const RenderOptions& o, std::string
   ui.fit_requested = true;
   for (int k = 0; k < std::max(2, o.frames); ++k) {
     ui.run.playing = !s.sim().diverged();
-    ui.run.fps = 60.;
-    ui.run.frame_ms = 1000. / 60.;
+    ui.rendered = true;  // the toolbar says "render", not a frame rate
     ui.run.rtf = ui.run.playing ? ui.run.speed : 0.;
     ui.run.lagging = 0.;
     if (k == 1) {  // the panels have their sizes now: fit the robot into what they leave free
