@@ -98,10 +98,12 @@ void DrawHelp(UiState& ui) {
   }
   ImGui::Separator();
   if (ui.config_dir.empty())
-    ImGui::TextDisabled("Panels move and resize (the layout is not saved: no user config directory).");
+    ImGui::TextDisabled(
+        "Panels move and resize, L restores them (the layout is not saved: no config directory).");
   else
-    ImGui::TextDisabled("Panels move and resize; the layout and window size are saved in %s.",
-                        ui.config_dir.c_str());
+    ImGui::TextDisabled(
+        "Panels move and resize, L restores them; the layout and window size are saved in %s.",
+        ui.config_dir.c_str());
   ImGui::End();
 }
 

@@ -157,7 +157,9 @@ void DrawStatus(UiState& ui, const Session& s) {
   const float cx = static_cast<float>(0.5 * (lo.x() + hi.x()));
   auto banner = [&](const std::string& text, ImU32 bg) {
     const ImVec2 sz = ImGui::CalcTextSize(text.c_str());
-    const ImVec2 a(cx - 0.5f * sz.x - fs, y), b(cx + 0.5f * sz.x + fs, y + sz.y + 0.8f * fs);
+    // Centred over the view, but never starting left of it (a long path in a narrow window).
+    const float left = std::max(cx - 0.5f * sz.x - fs, static_cast<float>(lo.x()) + 0.3f * fs);
+    const ImVec2 a(left, y), b(left + sz.x + 2.f * fs, y + sz.y + 0.8f * fs);
     dl->AddRectFilled(a, b, bg, 4.f);
     dl->AddText(ImVec2(a.x + fs, a.y + 0.4f * fs), IM_COL32(255, 255, 255, 255), text.c_str());
     y = b.y + 0.4f * fs;
