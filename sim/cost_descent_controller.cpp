@@ -29,11 +29,10 @@ void CostDescentController::errors(double t, const State& x, const RefSample& re
   Eigen::Vector3d e_w = ref.w - x.q.head<3>();
   e_w(2) = WrapAngle(e_w(2));
   s = (ref.wd - x.qd.head<3>()) + gains_.K_w1.cwiseProduct(e_w);
-  // δ = φ̇ʳ − φ̇ with φ̇ʳ of paper eq. 14 (as SerpenoidRates, without its allocation).
+  // δ = φ̇ʳ − φ̇ with φ̇ʳ of paper eq. 14.
   const int n = model_.n();
-  const SerpenoidParams& sp = gains_.serpenoid;
-  const double k = 2. * M_PI * sp.T / n;
-  for (int i = 1; i < n; ++i) dphi(i - 1) = k * sp.alpha * sp.v * std::cos(sp.v * t - k * i) - x.qd(2 + i);
+  SerpenoidRatesInto(gains_.serpenoid, n, t, SerpenoidRate::kPaperEq14, dphi);
+  dphi -= x.qd.tail(n - 1);
 }
 
 double CostDescentController::cost(double t, const State& x, const RefSample& ref) const {

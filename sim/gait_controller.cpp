@@ -3,12 +3,10 @@
 namespace snakesim {
 
 ControlOutput GaitController::compute(double t, const State& x, const RefSample&, const JointMask& failed) {
-  const SerpenoidParams& s = options_.serpenoid;
-  const Eigen::VectorXd phi_r = SerpenoidAngles(s, n_, t);
-  Eigen::VectorXd phid_r(n_ - 1);
-  for (int i = 1; i < n_; ++i) phid_r(i - 1) = s.alpha * s.v * std::cos(s.v * t - 2. * M_PI * s.T * i / n_);
+  SerpenoidAnglesInto(options_.serpenoid, n_, t, phi_r_);
+  SerpenoidRatesInto(options_.serpenoid, n_, t, SerpenoidRate::kAngleDerivative, phid_r_);
   ControlOutput out;
-  out.tau = options_.kp * (phi_r - x.q.tail(n_ - 1)) + options_.kd * (phid_r - x.qd.tail(n_ - 1));
+  out.tau = options_.kp * (phi_r_ - x.q.tail(n_ - 1)) + options_.kd * (phid_r_ - x.qd.tail(n_ - 1));
   for (int i = 0; i < n_ - 1; ++i)
     if (failed[i]) out.tau(i) = 0.;
   return out;

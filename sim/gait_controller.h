@@ -1,6 +1,7 @@
 #pragma once
 // A plain serpenoid gait: PD control of each joint towards the serpenoid shape, no head tracking.
-//   τ_i = k_p (φ_i^r − φ_i) + k_d (φ̇_i^r − φ̇_i),  φ_i^r = α sin(v t − 2πT i/n),  φ̇_i^r its time derivative.
+//   τ_i = k_p (φ_i^r − φ_i) + k_d (φ̇_i^r − φ̇_i),  φ_i^r = α sin(v t − 2πT i/n),  φ̇_i^r its time derivative
+// (sim/serpenoid.h: SerpenoidRate::kAngleDerivative, not eq. 14's rate).
 // It moves the robot head-first (the body wave travels tailwards) and serves as a baseline.
 #include "sim/controller.h"
 #include "sim/serpenoid.h"
@@ -23,6 +24,7 @@ class GaitController : public Controller {
  private:
   int n_;
   GaitOptions options_;
+  Eigen::VectorXd phi_r_, phid_r_;  // workspaces: φʳ(t), dφʳ/dt
 };
 
 }  // namespace snakesim

@@ -2,7 +2,9 @@
 // The serpenoid joint reference (paper eq. 14 and its integral):
 //   φ_i^r(t)  = α sin(v t − 2πT i / n),            i = 1..n−1
 //   φ̇_i^r(t) = (2πT/n) α v cos(v t − 2πT i / n)   (paper eq. 14, as printed: note the factor 2πT/n)
-// Eq. 14 is what the cost-descent controller tracks; the shape α sin(·) drives the open gait below.
+// Eq. 14 is what the cost-descent controller tracks; the shape α sin(·) drives the open gait below. Eq. 14
+// as printed is 2πT/n times the time derivative of the shape, dφ_i^r/dt = α v cos(v t − 2πT i/n), which is
+// what the gait's PD loop tracks; SerpenoidRatesInto computes both, so the law lives here once.
 #include <Eigen/Core>
 #include <cmath>
 
@@ -14,19 +16,25 @@ struct SerpenoidParams {
   double T = 1.5;            // spatial frequency: periods along the body (paper Sec. V)
 };
 
-// φ^r_i = α sin(v t − 2πT i/n), i = 1..n−1.
-inline Eigen::VectorXd SerpenoidAngles(const SerpenoidParams& s, int n, double t) {
-  Eigen::VectorXd phi(n - 1);
+// φ^r_i = α sin(v t − 2πT i/n), i = 1..n−1, into phi (resized to n − 1: no allocation once it has that size).
+inline void SerpenoidAnglesInto(const SerpenoidParams& s, int n, double t, Eigen::VectorXd& phi) {
+  phi.resize(n - 1);
   for (int i = 1; i < n; ++i) phi(i - 1) = s.alpha * std::sin(s.v * t - 2. * M_PI * s.T * i / n);
-  return phi;
 }
 
-// φ̇^r_i of paper eq. 14.
-inline Eigen::VectorXd SerpenoidRates(const SerpenoidParams& s, int n, double t) {
-  Eigen::VectorXd phid(n - 1);
+// Which serpenoid rate (header): the paper's eq. 14 as printed, or the time derivative of φ^r.
+enum class SerpenoidRate {
+  kPaperEq14,  // φ̇ʳ_i = (2πT/n) α v cos(v t − 2πT i/n): the cost-descent controller's reference
+  kAngleDerivative,  // dφʳ_i/dt = α v cos(v t − 2πT i/n): the gait's PD reference
+};
+
+// The serpenoid rate `which` at time t into phid (resized to n − 1: no allocation once it has that size).
+inline void SerpenoidRatesInto(const SerpenoidParams& s, int n, double t, SerpenoidRate which,
+                               Eigen::VectorXd& phid) {
+  phid.resize(n - 1);
   const double k = 2. * M_PI * s.T / n;
-  for (int i = 1; i < n; ++i) phid(i - 1) = k * s.alpha * s.v * std::cos(s.v * t - k * i);
-  return phid;
+  const double amplitude = (which == SerpenoidRate::kPaperEq14 ? k * s.alpha : s.alpha) * s.v;
+  for (int i = 1; i < n; ++i) phid(i - 1) = amplitude * std::cos(s.v * t - k * i);
 }
 
 }  // namespace snakesim

@@ -44,7 +44,9 @@ Eigen::VectorXd GradientByHand(const ControllerGains& g, int n, double t, const 
   Eigen::Vector3d e = r.w - x.q.head<3>();
   e(2) = WrapAngle(e(2));
   const Eigen::Vector3d s = (r.wd - x.qd.head<3>()) + g.K_w1.asDiagonal() * e;
-  const Eigen::VectorXd d = SerpenoidRates(g.serpenoid, n, t) - x.qd.tail(n - 1);
+  Eigen::VectorXd d;
+  SerpenoidRatesInto(g.serpenoid, n, t, SerpenoidRate::kPaperEq14, d);
+  d -= x.qd.tail(n - 1);
   Eigen::VectorXd grad = Eigen::VectorXd::Zero(2 * k);
   grad.head<3>() = -2. * (g.K_w1.asDiagonal() * (g.K_w2.asDiagonal() * s));
   grad.segment<3>(k) = -2. * (g.K_w2.asDiagonal() * s);
@@ -198,7 +200,9 @@ TEST(CostDescentController, VdotOfEq8PlusReferenceTermMatchesFiniteDifferenceAlo
     const double k = 2. * M_PI * sp.T / n;
     Eigen::VectorXd phidd(n - 1);
     for (int i = 1; i < n; ++i) phidd(i - 1) = -k * sp.alpha * sp.v * sp.v * std::sin(sp.v * t - k * i);
-    const Eigen::VectorXd delta = SerpenoidRates(sp, n, t) - x.qd.tail(n - 1);
+    Eigen::VectorXd delta;
+    SerpenoidRatesInto(sp, n, t, SerpenoidRate::kPaperEq14, delta);
+    delta -= x.qd.tail(n - 1);
     const double dVdt = 2. * sv.dot(g.K_w2.cwiseProduct(wdd + g.K_w1.cwiseProduct(ref.wd))) +
                         2. * delta.dot(g.K_phi_for(n).cwiseProduct(phidd));
     const double predicted = VdotEq8(ctl.model(), grad, x.eta(), none) + dVdt;
