@@ -88,15 +88,13 @@ void Box2dPlant::apply_friction() {
   const FrictionParams& f = friction_;
   const double mg = robot_.m * f.g;
   for (b2Body* body : links_) {
-    // Everything at the geometric centre (the body origin), as LinkFriction in sim/snake_dynamics.h.
+    // The model's law (LinkForce, sim/snake_dynamics.h), everything at the geometric centre (the body
+    // origin) as in LinkFriction.
     const b2Transform& xf = body->GetTransform();  // p = geometric centre, q = (cos θ, sin θ)
     const Eigen::Vector2d v = ToEigen(body->GetLinearVelocityFromLocalPoint(b2Vec2(0.f, 0.f)));
-    const Eigen::Vector2d e(xf.q.c, xf.q.s), en(-e.y(), e.x());
-    const double vt = e.dot(v), vn = en.dot(v);
-    double ft = -f.c_t * vt, fn = -f.c_n * vn;
-    if (f.mu_t != 0.) ft -= mg * f.mu_t * RegularisedSign<double>(vt, f.v_reg);
-    if (f.mu_n != 0.) fn -= mg * f.mu_n * RegularisedSign<double>(vn, f.v_reg);
-    body->ApplyForce(ToB2(ft * e + fn * en), xf.p, true);
+    Eigen::Vector2d F;
+    LinkForce<double>(f, mg, xf.q.c, xf.q.s, v.x(), v.y(), F.x(), F.y());
+    body->ApplyForce(ToB2(F), xf.p, true);
     body->ApplyTorque(static_cast<float>(-f.c_theta * body->GetAngularVelocity()), true);
   }
 }
