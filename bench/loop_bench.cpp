@@ -9,6 +9,7 @@
 #include "io/scenario_file.h"
 #include "sim/cost_descent_controller.h"
 #include "sim/ekf.h"
+#include "sim/factories.h"
 #include "sim/simulation.h"
 
 namespace snakesim::bench {

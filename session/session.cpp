@@ -9,6 +9,7 @@
 #include "io/metrics_json.h"
 #include "io/trace_csv.h"
 #include "session/anchored_reference.h"
+#include "sim/factories.h"
 
 namespace snakesim {
 

@@ -2,7 +2,8 @@
 // The plant: what the controller acts on. Two implementations share this interface:
 //   ModelPlant  — the analytic model (paper eqs. 1-5) integrated with RK4 at the plant step;
 //   Box2dPlant  — a Box2D 2.4 world with per-link anisotropic ground friction.
-// Both take joint commands for one plant step and report q, q̇ in the model's coordinates (model.md).
+// MakePlant (sim/factories.h) builds one. Both take joint commands for one plant step and report q, q̇ in the
+// model's coordinates (model.md).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -42,9 +43,6 @@ class Plant {
   virtual const FrictionParams& friction() const = 0;
   virtual std::string name() const = 0;
 };
-
-std::unique_ptr<Plant> MakePlant(const PlantOptions& options, const RobotParams& robot,
-                                 const FrictionParams& friction);
 
 const char* ToString(PlantType t);
 const char* ToString(Actuation a);

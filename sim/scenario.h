@@ -1,7 +1,8 @@
 #pragma once
 // A scenario: everything one run needs, as plain data. Files under assets/scenarios/ describe scenarios
 // (io/scenario_file.h reads them); the app, the batch runner, the benchmarks and the tests all build their
-// runs from this struct through BuildSimulation (sim/simulation.h), so they run the same thing.
+// runs from this struct through Simulation (sim/simulation.h) and the Make* builders (sim/factories.h), so
+// they run the same thing.
 #include <Eigen/Core>
 #include <limits>
 #include <string>

@@ -96,9 +96,4 @@ class Simulation {
   std::normal_distribution<double> normal_;
 };
 
-// Builders shared by every executable: a scenario's controller and reference.
-std::unique_ptr<Controller> MakeController(const Scenario& s);
-std::unique_ptr<Reference> MakeReference(const Scenario& s);
-std::unique_ptr<Estimator> MakeEstimator(const Scenario& s);
-
 }  // namespace snakesim

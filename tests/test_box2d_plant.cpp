@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/box2d_plant.h"
+#include "sim/factories.h"
 #include "sim/model_plant.h"
 #include "sim/plant.h"
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/angles.h"
+#include "sim/factories.h"
 #include "sim/operator_reference.h"
 #include "sim/references.h"
 #include "sim/simulation.h"
