@@ -20,7 +20,6 @@
 //   E = [0_{3×(n−1)}; I_{n−1}].
 #include <Eigen/Dense>
 #include <cmath>
-#include <type_traits>
 
 #include "sim/robot.h"
 #include "sim/small_cholesky.h"
@@ -219,26 +218,6 @@ VecX<T> BiasForces(const RobotParams& rp, const FrictionParams& fp, const VecX<T
   VecX<T> h;
   BiasForcesInto<T>(rp, fp, LinkTrigOf<T>(q), qd, h);
   return h;
-}
-
-// q̈ = H⁻¹(E τ − h) (paper eq. 3).
-template <typename T>
-VecX<T> ForwardDynamics(const RobotParams& rp, const FrictionParams& fp, const VecX<T>& q, const VecX<T>& qd,
-                        const VecX<T>& tau) {
-  const int n = static_cast<int>(q.size()) - 2;
-  const LinkTrig<T> tr = LinkTrigOf<T>(q);
-  VecX<T> rhs;
-  BiasForcesInto<T>(rp, fp, tr, qd, rhs);
-  rhs = -rhs;
-  rhs.segment(3, n - 1) += tau;
-  MatX<T> H;
-  InertiaMatrixInto<T>(rp, tr, H);
-  if constexpr (std::is_same_v<T, double>) {
-    SmallCholesky(H).solveInPlace(rhs);
-    return rhs;
-  } else {
-    return H.ldlt().solve(rhs);
-  }
 }
 
 // Storage for ForwardDynamicsInto, kept by the caller between calls: nothing is allocated once it is sized.

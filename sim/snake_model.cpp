@@ -33,18 +33,6 @@ Eigen::VectorXd SnakeModel::eta_dot(const Eigen::VectorXd& eta, const Eigen::Vec
   return out;
 }
 
-Eigen::VectorXd SnakeModel::Q_f(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  // h with the friction switched off is the centrifugal part alone; the difference is −Q_f.
-  FrictionParams none;
-  none.c_t = none.c_n = none.c_theta = 0.;
-  none.mu_t = none.mu_n = 0.;
-  return BiasForces<double>(robot_, none, q, qd) - h(q, qd);
-}
-
-double SnakeModel::kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  return 0.5 * qd.dot(H(q) * qd);
-}
-
 std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
   const int n = robot_.n;
   const double l = robot_.l;
@@ -61,20 +49,6 @@ std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::V
     v -= 2. * l * en * thd(i);
   }
   return out;
-}
-
-double SnakeModel::angular_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  double L = 0.;
-  for (const LinkPose& k : links(q, qd)) {
-    L += robot_.m * (k.p.x() * k.v.y() - k.p.y() * k.v.x()) + robot_.J * k.omega;
-  }
-  return L;
-}
-
-Eigen::Vector2d SnakeModel::linear_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  Eigen::Vector2d P = Eigen::Vector2d::Zero();
-  for (const LinkPose& k : links(q, qd)) P += robot_.m * k.v;
-  return P;
 }
 
 }  // namespace snakesim

@@ -2,7 +2,8 @@
 // The analytic snake model in double precision (paper eqs. 1-5; derivation in sim/snake_dynamics.h).
 //
 //   H(q) q̈ + h(q, q̇) = E τ,   η̇ = f(η) + B(η) τ,   f = [q̇; −H⁻¹h],   B = [0; H⁻¹E].
-//   Kinetic energy T = ½ q̇ᵀ H q̇; friction power q̇ᵀ Q_f with Q_f = −h at zero centrifugal terms.
+//   (The energy and momentum checks, T = ½ q̇ᵀ H q̇ and Q_f, live with their tests:
+//   tests/test_snake_model.cpp.)
 #include <Eigen/Dense>
 #include <vector>
 
@@ -52,13 +53,6 @@ class SnakeModel {
   Eigen::MatrixXd B(const Eigen::VectorXd& eta) const;
   // η̇ = f + Bτ, without forming B.
   Eigen::VectorXd eta_dot(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau) const;
-
-  // Generalised friction force Q_f (so that h = centrifugal − Q_f).
-  Eigen::VectorXd Q_f(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
-  double kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
-  // Σ m p_i × ṗ_i + J θ̇_i about the origin, and Σ m ṗ_i.
-  double angular_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
-  Eigen::Vector2d linear_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
 
   std::vector<LinkPose> links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
   std::vector<LinkPose> links(const State& s) const { return links(s.q, s.qd); }

@@ -14,6 +14,37 @@ namespace {
 
 using test::Robot;
 
+// Diagnostics of the model that only the tests use.
+// Generalised friction force Q_f (so that h = centrifugal − Q_f): h with the friction switched off is the
+// centrifugal part alone, the difference is −Q_f.
+Eigen::VectorXd ModelQf(const SnakeModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  FrictionParams none;
+  none.c_t = none.c_n = none.c_theta = 0.;
+  none.mu_t = none.mu_n = 0.;
+  return BiasForces<double>(model.robot(), none, q, qd) - model.h(q, qd);
+}
+
+// Kinetic energy T = ½ q̇ᵀ H q̇.
+double ModelKineticEnergy(const SnakeModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  return 0.5 * qd.dot(model.H(q) * qd);
+}
+
+// Σ m p_i × ṗ_i + J θ̇_i about the origin.
+double ModelAngularMomentum(const SnakeModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  double L = 0.;
+  for (const LinkPose& k : model.links(q, qd))
+    L += model.robot().m * (k.p.x() * k.v.y() - k.p.y() * k.v.x()) + model.robot().J * k.omega;
+  return L;
+}
+
+// Σ m ṗ_i.
+Eigen::Vector2d ModelLinearMomentum(const SnakeModel& model, const Eigen::VectorXd& q,
+                                    const Eigen::VectorXd& qd) {
+  Eigen::Vector2d P = Eigen::Vector2d::Zero();
+  for (const LinkPose& k : model.links(q, qd)) P += model.robot().m * k.v;
+  return P;
+}
+
 State RandomState(int n, std::mt19937& rng, double qd_scale = 1.) {
   std::uniform_real_distribution<double> u(-1., 1.);
   State s(n);
@@ -107,7 +138,7 @@ TEST(SnakeModel, ViscousFrictionIsRayleighGradient) {
   };
   for (int trial = 0; trial < 10; ++trial) {
     const State s = RandomState(n, rng);
-    const Eigen::VectorXd Qf = model.Q_f(s.q, s.qd);
+    const Eigen::VectorXd Qf = ModelQf(model, s.q, s.qd);
     for (int j = 0; j < n + 2; ++j) {
       const double eps = 1e-6;
       Eigen::VectorXd p = s.qd, m = s.qd;
@@ -130,11 +161,11 @@ double EnergyBalanceError(double dt, bool coulomb) {
   std::mt19937 rng(4);
   const State s = RandomState(n, rng, 0.3);
   plant.reset(s);
-  const double T0 = model.kinetic_energy(s.q, s.qd);
+  const double T0 = ModelKineticEnergy(model, s.q, s.qd);
   double work = 0., worst = 0.;
   ActuatorCommand cmd;
   const int steps = static_cast<int>(std::lround(2.0 / dt));
-  auto power = [&](const State& x) { return x.qd.dot(model.E() * cmd.tau + model.Q_f(x.q, x.qd)); };
+  auto power = [&](const State& x) { return x.qd.dot(model.E() * cmd.tau + ModelQf(model, x.q, x.qd)); };
   for (int k = 0; k < steps; k += 2) {
     // Torque held over each pair of steps so that Simpson's rule sees a smooth integrand.
     cmd.tau = Eigen::VectorXd(n - 1);
@@ -145,7 +176,7 @@ double EnergyBalanceError(double dt, bool coulomb) {
     plant.step(cmd, dt);
     const State b = plant.state();
     work += dt / 3. * (power(a) + 4. * power(m) + power(b));
-    worst = std::max(worst, std::abs(model.kinetic_energy(b.q, b.qd) - T0 - work));
+    worst = std::max(worst, std::abs(ModelKineticEnergy(model, b.q, b.qd) - T0 - work));
   }
   return worst;
 }
@@ -170,15 +201,15 @@ TEST(SnakeModel, NoFrictionNoTorqueConservesEnergyAndMomentum) {
   std::mt19937 rng(5);
   const State s0 = RandomState(n, rng, 0.5);
   plant.reset(s0);
-  const double E0 = model.kinetic_energy(s0.q, s0.qd), L0 = model.angular_momentum(s0.q, s0.qd);
-  const Eigen::Vector2d P0 = model.linear_momentum(s0.q, s0.qd);
+  const double E0 = ModelKineticEnergy(model, s0.q, s0.qd), L0 = ModelAngularMomentum(model, s0.q, s0.qd);
+  const Eigen::Vector2d P0 = ModelLinearMomentum(model, s0.q, s0.qd);
   ActuatorCommand cmd;
   cmd.tau = Eigen::VectorXd::Zero(n - 1);
   for (int k = 0; k < 10000; ++k) plant.step(cmd, 1e-3);
   const State s = plant.state();
-  const double dE = std::abs(model.kinetic_energy(s.q, s.qd) - E0) / E0;
-  const double dL = std::abs(model.angular_momentum(s.q, s.qd) - L0) / std::abs(L0);
-  const double dP = (model.linear_momentum(s.q, s.qd) - P0).norm() / P0.norm();
+  const double dE = std::abs(ModelKineticEnergy(model, s.q, s.qd) - E0) / E0;
+  const double dL = std::abs(ModelAngularMomentum(model, s.q, s.qd) - L0) / std::abs(L0);
+  const double dP = (ModelLinearMomentum(model, s.q, s.qd) - P0).norm() / P0.norm();
   std::cout << "10 s, 1 ms, no friction: relative drift energy " << dE << ", angular momentum " << dL
             << ", linear momentum " << dP << "\n";
   EXPECT_LT(dE, 1e-6);
@@ -195,11 +226,11 @@ TEST(SnakeModel, FrictionWithoutTorqueNeverAddsEnergy) {
   plant.reset(RandomState(n, rng, 0.5));
   ActuatorCommand cmd;
   cmd.tau = Eigen::VectorXd::Zero(n - 1);
-  double prev = model.kinetic_energy(plant.state().q, plant.state().qd);
+  double prev = ModelKineticEnergy(model, plant.state().q, plant.state().qd);
   for (int k = 0; k < 3000; ++k) {
     plant.step(cmd, 1e-3);
     const State s = plant.state();
-    const double E = model.kinetic_energy(s.q, s.qd);
+    const double E = ModelKineticEnergy(model, s.q, s.qd);
     ASSERT_LE(E, prev * (1. + 1e-12)) << "step " << k;
     prev = E;
   }
