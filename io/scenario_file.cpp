@@ -107,7 +107,6 @@ void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
   const std::string type = r.choice("type", "gait", {"gait", "cost_descent"});
   s.controller = type == "gait" ? ControllerKind::kGait : ControllerKind::kCostDescent;
   s.control_period = r.number("period", s.control_period, 0., 1.);
-  s.gains.period = s.control_period;
   if (auto f = r.object("friction")) {
     ReadFriction(*f, s.controller_friction);
     friction_given = true;
@@ -309,15 +308,7 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
     p->finish();
   }
   r.finish();
-  if (s.control_period > 0.) {
-    const double ratio = s.control_period / s.plant.dt;
-    if (std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1.) {
-      std::ostringstream m;  // not std::to_string, which shows 1e-7 as 0.000000
-      m << file << ": controller.period = " << s.control_period
-        << ": must be a whole multiple of plant.dt = " << s.plant.dt;
-      throw InputError(m.str());
-    }
-  }
+  // ValidateScenario checks controller.period too (ValidateControlPeriod, sim/scenario.h).
   const std::string err = ValidateScenario(s);
   if (!err.empty()) throw InputError(file + ": " + err);
   return s;

@@ -40,6 +40,10 @@ std::string Apply(Session& s, const Request& r) {
             s.set_gains(q.gains);
             return std::string();
           },
+          [&](const SetControlPeriod& q) {
+            s.set_control_period(q.period);
+            return std::string();
+          },
           [&](const ResetRun&) {
             s.reset();
             return std::string("reset to t = 0");

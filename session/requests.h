@@ -32,6 +32,9 @@ struct CancelScheduled {
 struct SetGains {
   ControllerGains gains;
 };
+struct SetControlPeriod {  // [s], snapped to whole plant steps (Session::set_control_period)
+  double period;
+};
 struct ResetRun {};
 struct RebuildRun {  // plant, friction, n or the scenario changed: a new Simulation (a reset)
   Scenario scenario;
@@ -55,8 +58,8 @@ struct ExportSession {
 };
 
 using Request = std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains,
-                             ResetRun, RebuildRun, StepOnce, UseOperator, UseScripted, SetOperatorCommand,
-                             SetTarget, ClearTarget, ExportSession>;
+                             SetControlPeriod, ResetRun, RebuildRun, StepOnce, UseOperator, UseScripted,
+                             SetOperatorCommand, SetTarget, ClearTarget, ExportSession>;
 
 struct RequestQueue {
   std::vector<Request> items;

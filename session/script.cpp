@@ -158,9 +158,10 @@ bool PlaySessionAction(const ScriptAction& a, const std::string& f, const Sessio
       g.serpenoid.v = num(1);
     else if (name == "T")
       g.serpenoid.T = num(1);
-    else if (name == "period")
-      g.period = num(1);
-    else if (name == "torque_limit")
+    else if (name == "period") {
+      q.post(SetControlPeriod{num(1)});  // the Simulation's, not a gain (sim/simulation.h)
+      return true;
+    } else if (name == "torque_limit")
       g.torque_limit = num(1);
     else
       throw InputError(fmt::format("{}:{}: unknown gain '{}'", f, a.line, name));

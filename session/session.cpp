@@ -39,13 +39,13 @@ void Session::rebuild(const Scenario& s) {
   if (sim_ && s.name != scenario_.name) {
     // Another scenario brings its own gains, reference and failures.
     live_gains_.reset();
+    live_period_.reset();
     mode_ = ReferenceMode::kScripted;
     source_ = 0;
     schedule_.clear();
   }
   // A control period edited in the scenario section replaces a live one (the newer choice wins).
-  if (sim_ && live_gains_ && s.control_period != scenario_.control_period)
-    live_gains_->period = s.control_period;
+  if (sim_ && s.control_period != scenario_.control_period) live_period_.reset();
   scenario_ = s;
   sources_.assign(1, {"this scenario's reference", s});
   for (const ScriptedSource& o : offered_)
@@ -69,9 +69,9 @@ void Session::rebuild(const Scenario& s) {
   c.set_gains(built_gains_);
   if (live_gains_) {
     if (live_gains_->K_phi.size() != joints) live_gains_->K_phi.resize(0);
-    *live_gains_ = SnappedPeriod(*live_gains_, scenario_.plant.dt);
     sim_->set_gains(*live_gains_);
   }
+  if (live_period_) sim_->set_control_period(*live_period_);
   // The reference: the scenario's own at t = 0, or what the user chose, restarted at the initial pose.
   make_scripted_ = [sc = scenario_]() { return MakeReference(sc); };
   if (auto* own = dynamic_cast<OperatorReference*>(&sim_->reference())) {
@@ -158,23 +158,19 @@ void Session::set_joint_failed(int joint, bool failed) {
   pending_[joint] = failed ? 1 : 0;
 }
 
-ControllerGains SnappedPeriod(ControllerGains g, double plant_dt) {
-  if (!(g.period > 0.)) {
-    g.period = 0.;
-    return g;
-  }
-  g.period = plant_dt * std::max(1., std::round(g.period / plant_dt));
-  return g;
-}
-
 void Session::set_gains(const ControllerGains& g) {
   if (!gains_supported_) return;  // the panel is disabled then; a script's gain is ignored too
-  live_gains_ = SnappedPeriod(g, scenario_.plant.dt);
-  // Through the Simulation, so that a new control period changes the plant steps per control step.
+  live_gains_ = g;
   sim_->set_gains(*live_gains_);
 }
 
-double Session::control_dt() const { return sim_->substeps() * scenario_.plant.dt; }
+void Session::set_control_period(double period) {
+  if (!gains_supported_) return;  // as set_gains: the period sits in the gains panel
+  sim_->set_control_period(period);
+  live_period_ = sim_->control_period();
+}
+
+double Session::control_dt() const { return sim_->control_period(); }
 
 Eigen::Vector3d Session::head_pose() const {
   const State& x = sim_->true_state();

@@ -43,9 +43,6 @@ struct AdvanceResult {
   bool diverged = false;  // the run has diverged (it stays paused until reset)
 };
 
-// g with its control period rounded to a whole number of plant steps (at least one); 0 stays 0.
-ControllerGains SnappedPeriod(ControllerGains g, double plant_dt);
-
 class Session {
  public:
   // sources: scripted references offered besides the scenario's own (index 0 is always the scenario's).
@@ -80,11 +77,15 @@ class Session {
   std::vector<ScheduledFailure>& schedule() { return schedule_; }
   const std::vector<ScheduledFailure>& schedule() const { return schedule_; }
 
-  // Live gains: reach the controller now (so its next compute() uses them) and after every rebuild,
-  // through Simulation::set_gains, so that gains.period changes the control period from the next step on
-  // (snapped to a multiple of the plant step, 0 = every plant step). Ignored when !gains_supported().
+  // Live gains: reach the controller now (so its next compute() uses them) and after every rebuild.
+  // Ignored when !gains_supported().
   void set_gains(const ControllerGains& g);
-  // The control period in force [s]: the scenario's, or the live gains' period.
+  // Live control period [s]: from the next control step on and after every rebuild of this scenario, through
+  // Simulation::set_control_period (snapped to a whole number of plant steps; <= 0: every plant step). An
+  // edit of the scenario's own control period replaces it. Ignored when !gains_supported() (it sits in the
+  // gains panel).
+  void set_control_period(double period);
+  // The control period in force [s]: the scenario's, or the live one.
   double control_dt() const;
   ControllerGains gains() const { return sim_->controller().gains(); }
   const ControllerGains& built_gains() const { return built_gains_; }  // the controller's at build
@@ -130,6 +131,7 @@ class Session {
   std::vector<int> pending_;  // −1, or the failed state requested since the last step
   std::vector<ScheduledFailure> schedule_;
   std::optional<ControllerGains> live_gains_;
+  std::optional<double> live_period_;  // [s], as the Simulation snapped it
   ControllerGains built_gains_;
   bool gains_supported_ = false;
   double carry_ = 0.;

@@ -16,7 +16,7 @@ struct ControllerGains {
   Eigen::VectorXd K_phi;      // n−1 entries; empty means the paper's diag(10, 20, …, 20) (eq. 15)
   SerpenoidParams serpenoid;  // paper Sec. V
   double torque_limit = std::numeric_limits<double>::infinity();  // per-joint |τ_i| cap [N m]; ∞ = none
-  double period = 0.;                                             // control period [s]; 0 = the plant step
+  // (The control period is the Simulation's, from Scenario::control_period: sim/simulation.h.)
 
   // K_φ for n links: the given entries, or the paper's diag(10, 20, …, 20).
   Eigen::VectorXd K_phi_for(int n) const {

@@ -20,10 +20,8 @@ std::unique_ptr<Plant> MakePlant(const PlantOptions& options, const RobotParams&
 
 std::unique_ptr<Controller> MakeController(const Scenario& s) {
   if (s.controller == ControllerKind::kGait) return std::make_unique<GaitController>(s.robot.n, s.gait);
-  ControllerGains g = s.gains;
-  g.period = s.control_period;
   // The controller's model has the controller's friction, which may differ from the plant's (Case 3).
-  return std::make_unique<CostDescentController>(s.robot, s.controller_friction, g);
+  return std::make_unique<CostDescentController>(s.robot, s.controller_friction, s.gains);
 }
 
 std::unique_ptr<Reference> MakeReference(const Scenario& s) {

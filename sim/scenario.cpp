@@ -1,5 +1,6 @@
 #include "sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -45,6 +46,21 @@ State InitialStateOf(const Scenario& s) {
   return x;
 }
 
+std::string ValidateControlPeriod(double period, double plant_dt) {
+  if (period <= 0.) return "";  // the plant step
+  const double ratio = period / plant_dt;
+  if (std::round(ratio) >= 1. && std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio) return "";
+  std::ostringstream m;  // not std::to_string, which shows 1e-7 as 0.000000
+  m << "controller.period = " << period << ": must be a whole multiple of plant.dt = " << plant_dt;
+  return m.str();
+}
+
+int ControlSubsteps(double period, double plant_dt) {
+  if (!(period > 0.)) return 1;
+  // Capped so that a huge period (a script's typo) cannot overflow the int.
+  return static_cast<int>(std::clamp(std::round(period / plant_dt), 1., 1e9));
+}
+
 std::string ValidateScenario(const Scenario& s) {
   std::ostringstream e;
   const RobotParams& r = s.robot;
@@ -65,11 +81,8 @@ std::string ValidateScenario(const Scenario& s) {
     e << "plant.dt = " << s.plant.dt << ": must be > 0";
   else if (!(s.duration >= 0.))
     e << "duration = " << s.duration << ": must be >= 0";
-  else if (s.control_period > 0. &&
-           std::abs(s.control_period / s.plant.dt - std::round(s.control_period / s.plant.dt)) >
-               1e-9 * s.control_period / s.plant.dt)
-    e << "controller.period = " << s.control_period
-      << ": must be a whole multiple of plant.dt = " << s.plant.dt;
+  else if (const std::string pe = ValidateControlPeriod(s.control_period, s.plant.dt); !pe.empty())
+    e << pe;
   else if (s.initial.shape == InitialShape::kExplicit && s.initial.phi.size() != r.n - 1)
     e << "initial.phi has " << s.initial.phi.size() << " entries: need n - 1 = " << r.n - 1;
   else if (s.plant.actuation == Actuation::kServo && s.plant.type != PlantType::kBox2d)

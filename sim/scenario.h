@@ -88,7 +88,7 @@ struct Scenario {
   InitialState initial;
   ControllerKind controller = ControllerKind::kGait;
   GaitOptions gait;       // kGait
-  ControllerGains gains;  // kCostDescent (paper eqs. 9, 14, 15); gains.period mirrors control_period
+  ControllerGains gains;  // kCostDescent (paper eqs. 9, 14, 15)
   ReferenceSpec reference;
   std::vector<FailureSpec> failures;
   EstimatorKind estimator = EstimatorKind::kTruth;
@@ -123,5 +123,13 @@ constexpr double kMinInertiaRatio = 1e-5;  // J >= this × m l² (a uniform rod:
 
 // Checks a scenario's values for consistency; returns "" or a message naming the offending field.
 std::string ValidateScenario(const Scenario& s);
+
+// The control period's one validator (the scenario file and ValidateScenario): "" when period is <= 0 (the
+// plant step) or a whole multiple of plant_dt (to rounding, 1e-9 relative), else a message naming
+// controller.period.
+std::string ValidateControlPeriod(double period, double plant_dt);
+// Plant steps per control step for a period [s]: the nearest whole number, at least 1; period <= 0 (or
+// NaN) means 1. A live change (the gains panel, a script's `gain period`) snaps through this.
+int ControlSubsteps(double period, double plant_dt);
 
 }  // namespace snakesim

@@ -18,7 +18,7 @@ void Simulation::reset() {
   reference_ = MakeReference(scenario_);
   estimator_ = MakeEstimator(scenario_);
   servo_model_ = std::make_unique<SnakeModel>(scenario_.robot, scenario_.controller_friction);
-  substeps_ = std::max(1, static_cast<int>(std::lround(scenario_.control_dt() / scenario_.plant.dt)));
+  set_control_period(scenario_.control_period);
   t_ = 0.;
   steps_ = 0;
   plant_steps_ = 0;
@@ -36,10 +36,10 @@ void Simulation::reset() {
   update_failures();
 }
 
-void Simulation::set_gains(const ControllerGains& g) {
-  controller_->set_gains(g);
-  const double period = g.period > 0. ? g.period : scenario_.plant.dt;
-  substeps_ = std::max(1, static_cast<int>(std::lround(period / scenario_.plant.dt)));
+void Simulation::set_gains(const ControllerGains& g) { controller_->set_gains(g); }
+
+void Simulation::set_control_period(double period) {
+  substeps_ = ControlSubsteps(period, scenario_.plant.dt);
 }
 
 void Simulation::set_joint_failed(int joint, bool failed) {

@@ -57,10 +57,13 @@ class Simulation {
   // Requests, applied at the next control step: force joint i (0-based) failed or active, overriding the
   // scenario's failure schedule from now on.
   void set_joint_failed(int joint, bool failed);
-  // New controller gains from the next control step on, including the control period (gains.period, a
-  // multiple of the plant step; 0 = the plant step). Use this rather than controller().set_gains() so that
-  // the period takes effect. reset() goes back to the scenario's gains.
+  // New controller gains from the next control step on. reset() goes back to the scenario's gains.
   void set_gains(const ControllerGains& g);
+  // The control period, owned here: Scenario::control_period at reset(), or a live change from the next
+  // control step on, snapped to a whole number of plant steps (ControlSubsteps, sim/scenario.h; <= 0: the
+  // plant step). reset() goes back to the scenario's.
+  void set_control_period(double period);
+  double control_period() const { return substeps_ * scenario_.plant.dt; }
   // Plant steps per control step (the torque is held over them).
   int substeps() const { return substeps_; }
 

@@ -115,7 +115,6 @@ TEST(ScenarioSchema, GoodValuesArrive) {
   EXPECT_EQ(s.gains.K_w2, Eigen::Vector3d(4, 5, 6));
   EXPECT_EQ(s.gains.K_phi, Eigen::Vector3d(7, 8, 9));
   EXPECT_EQ(s.gains.torque_limit, 2.5);
-  EXPECT_EQ(s.gains.period, 0.004);
   EXPECT_EQ(s.control_period, 0.004);
   EXPECT_EQ(s.gains.serpenoid.alpha, 0.3);
   EXPECT_EQ(s.serpenoid().v, 1.5);

@@ -56,32 +56,30 @@ TEST(SessionGains, AControlPeriodChangeChangesThePlantStepsPerControlStep) {
   Session s(Default());
   const double dt = s.scenario().plant.dt;
   ASSERT_NEAR(s.control_dt(), s.scenario().control_dt(), 1e-15);
-  ControllerGains g = s.gains();
-  g.period = 10.4 * dt;  // not a whole number of plant steps: snapped to 10
   RequestQueue q;
-  q.post(SetGains{g});
+  q.post(SetControlPeriod{10.4 * dt});  // not a whole number of plant steps: snapped to 10
   ApplyRequests(s, q);
   EXPECT_EQ(s.sim().substeps(), 10);
-  EXPECT_NEAR(s.gains().period, 10. * dt, 1e-15);
+  EXPECT_NEAR(s.sim().control_period(), 10. * dt, 1e-15);
   EXPECT_NEAR(s.control_dt(), 10. * dt, 1e-15);
   double t = s.sim().time();
   ASSERT_TRUE(s.step());
   EXPECT_NEAR(s.sim().time() - t, 10. * dt, 1e-12);
   // The torque is held over the period: one trace row per control step.
   EXPECT_EQ(s.rows(), 1);
-  // A reset keeps the live period; the scenario's gains bring the scenario's back.
+  // A reset keeps the live period; the scenario's (the gains panel's "scenario's" button) brings it back.
   q.post(ResetRun{});
   ApplyRequests(s, q);
   EXPECT_EQ(s.sim().substeps(), 10);
   q.post(SetGains{s.built_gains()});
+  q.post(SetControlPeriod{s.scenario().control_period});
   ApplyRequests(s, q);
   EXPECT_NEAR(s.control_dt(), s.scenario().control_dt(), 1e-15);
   t = s.sim().time();
   ASSERT_TRUE(s.step());
   EXPECT_NEAR(s.sim().time() - t, s.scenario().control_dt(), 1e-12);
   // A control period changed in the scenario section (a rebuild) replaces the live one.
-  g.period = 5. * dt;
-  q.post(SetGains{g});
+  q.post(SetControlPeriod{5. * dt});
   Scenario sc = s.scenario();
   sc.control_period = 20. * dt;
   q.post(RebuildRun{sc});

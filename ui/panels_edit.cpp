@@ -56,10 +56,8 @@ void GainsSection(UiState& ui, const Session& s, RequestQueue& q) {
   int steps = static_cast<int>(std::lround(s.control_dt() / dt));
   char label[48];
   std::snprintf(label, sizeof label, "%%d × %g s = %.4g s", dt, steps * dt);
-  if (ImGui::DragInt("control period", &steps, 0.1f, 1, 1000, label, ImGuiSliderFlags_AlwaysClamp)) {
-    g.period = std::clamp(steps, 1, 1000) * dt;
-    ch = true;
-  }
+  if (ImGui::DragInt("control period", &steps, 0.1f, 1, 1000, label, ImGuiSliderFlags_AlwaysClamp))
+    q.post(SetControlPeriod{std::clamp(steps, 1, 1000) * dt});
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "control period in plant steps: the torque is held over them; a change acts from the next control "
@@ -77,14 +75,16 @@ void GainsSection(UiState& ui, const Session& s, RequestQueue& q) {
   }
   if (ch) q.post(SetGains{g});
   if (ImGui::Button("paper defaults (eq. 15)")) {
-    ControllerGains p = ControllerGains::Paper();
-    p.period = g.period;
+    ControllerGains p = ControllerGains::Paper();  // the control period stays
     p.torque_limit = g.torque_limit;
     q.post(SetGains{p});
   }
   RememberWidget(ui, "gains.paper_defaults");
   ImGui::SameLine();
-  if (ImGui::Button("scenario's")) q.post(SetGains{s.built_gains()});
+  if (ImGui::Button("scenario's")) {
+    q.post(SetGains{s.built_gains()});
+    q.post(SetControlPeriod{s.scenario().control_period});
+  }
   RememberWidget(ui, "gains.scenario");
   ImGui::EndDisabled();
 }
