@@ -59,17 +59,13 @@ void Session::rebuild(const Scenario& s) {
   schedule_.erase(std::remove_if(schedule_.begin(), schedule_.end(),
                                  [joints](const ScheduledFailure& f) { return f.joint >= joints; }),
                   schedule_.end());
-  // Does the controller take gains? Those without (the gait) ignore set_gains and report defaults.
-  Controller& c = sim_->controller();
-  built_gains_ = c.gains();
-  ControllerGains probe = built_gains_;
-  probe.K_w1(0) += 1.;
-  c.set_gains(probe);
-  gains_supported_ = c.gains().K_w1(0) == probe.K_w1(0);
-  c.set_gains(built_gains_);
+  // Does the controller take gains? Those without (the gait) say so.
+  const std::optional<ControllerGains> built = sim_->controller().gains();
+  gains_supported_ = built.has_value();
+  built_gains_ = built.value_or(ControllerGains{});
   if (live_gains_) {
     if (live_gains_->K_phi.size() != joints) live_gains_->K_phi.resize(0);
-    sim_->set_gains(*live_gains_);
+    sim_->controller().set_gains(*live_gains_);
   }
   if (live_period_) sim_->set_control_period(*live_period_);
   // The reference: the scenario's own at t = 0, or what the user chose, restarted at the initial pose.
@@ -161,7 +157,7 @@ void Session::set_joint_failed(int joint, bool failed) {
 void Session::set_gains(const ControllerGains& g) {
   if (!gains_supported_) return;  // the panel is disabled then; a script's gain is ignored too
   live_gains_ = g;
-  sim_->set_gains(*live_gains_);
+  sim_->controller().set_gains(*live_gains_);
 }
 
 void Session::set_control_period(double period) {

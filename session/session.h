@@ -87,7 +87,8 @@ class Session {
   void set_control_period(double period);
   // The control period in force [s]: the scenario's, or the live one.
   double control_dt() const;
-  ControllerGains gains() const { return sim_->controller().gains(); }
+  // The controller's gains now (defaults for a controller without gains: see gains_supported()).
+  ControllerGains gains() const { return sim_->controller().gains().value_or(ControllerGains{}); }
   const ControllerGains& built_gains() const { return built_gains_; }  // the controller's at build
   bool gains_supported() const { return gains_supported_; }            // false for controllers without gains
 

@@ -3,6 +3,7 @@
 // to a joint-torque command for the next control period.
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "sim/controller_gains.h"
@@ -22,9 +23,11 @@ class Controller {
   virtual ~Controller() = default;
   virtual ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) = 0;
   virtual std::string name() const = 0;
-  // Live tuning (the app): new gains take effect at the next compute(). Controllers without gains ignore it.
+  // The gains in use, or nullopt for a controller without gains (the gait): what the Session asks.
+  virtual std::optional<ControllerGains> gains() const { return std::nullopt; }
+  // Live tuning, the one way to change gains (the Session's set_gains calls it): they take effect at the
+  // next compute(). Controllers without gains ignore it.
   virtual void set_gains(const ControllerGains&) {}
-  virtual ControllerGains gains() const { return {}; }
 };
 
 }  // namespace snakesim

@@ -45,7 +45,7 @@ class CostDescentController : public Controller {
   ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) override;
   std::string name() const override { return "cost_descent"; }
   void set_gains(const ControllerGains& g) override;
-  ControllerGains gains() const override { return gains_; }
+  std::optional<ControllerGains> gains() const override { return gains_; }
 
   // V (paper eq. 9) and its gradient (∂V/∂η)ᵀ ∈ R^{2n+4}, at time t (for φ̇ʳ) against ref.
   double cost(double t, const State& x, const RefSample& ref) const;

@@ -36,8 +36,6 @@ void Simulation::reset() {
   update_failures();
 }
 
-void Simulation::set_gains(const ControllerGains& g) { controller_->set_gains(g); }
-
 void Simulation::set_control_period(double period) {
   substeps_ = ControlSubsteps(period, scenario_.plant.dt);
 }

@@ -57,8 +57,6 @@ class Simulation {
   // Requests, applied at the next control step: force joint i (0-based) failed or active, overriding the
   // scenario's failure schedule from now on.
   void set_joint_failed(int joint, bool failed);
-  // New controller gains from the next control step on. reset() goes back to the scenario's gains.
-  void set_gains(const ControllerGains& g);
   // The control period, owned here: Scenario::control_period at reset(), or a live change from the next
   // control step on, snapped to a whole number of plant steps (ControlSubsteps, sim/scenario.h; <= 0: the
   // plant step). reset() goes back to the scenario's.

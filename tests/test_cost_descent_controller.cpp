@@ -81,7 +81,7 @@ TEST(CostDescentController, TorqueIsThePseudoInverseSolution) {
         const double t = 10. * std::uniform_real_distribution<double>(0., 1.)(rng);
         const Eigen::VectorXd eta = x.eta();
         const Eigen::MatrixXd Bt = RemoveColumns(model.B(eta), failed);
-        const Eigen::VectorXd rhs = GradientByHand(ctl.gains(), n, t, x, ref) + model.f(eta);
+        const Eigen::VectorXd rhs = GradientByHand(*ctl.gains(), n, t, x, ref) + model.f(eta);
         // τ̃ = −B̃†((∂V/∂η)ᵀ + f)  (paper eqs. 7, 13)
         const Eigen::VectorXd tau_t = -Bt.completeOrthogonalDecomposition().pseudoInverse() * rhs;
         Eigen::VectorXd expected = Eigen::VectorXd::Zero(n - 1);
@@ -110,7 +110,7 @@ TEST(CostDescentController, GradientMatchesCentralDifferences) {
     const RefSample ref = RandomRef(x, rng);
     const double t = 3.7 * trial;
     const Eigen::VectorXd g = ctl.cost_gradient(t, x, ref);
-    EXPECT_LT((g - GradientByHand(ctl.gains(), n, t, x, ref)).norm(), 1e-12 * g.norm());
+    EXPECT_LT((g - GradientByHand(*ctl.gains(), n, t, x, ref)).norm(), 1e-12 * g.norm());
     const Eigen::VectorXd eta = x.eta();
     const double h = 1e-6;
     for (int i = 0; i < eta.size(); ++i) {
@@ -178,7 +178,7 @@ TEST(CostDescentController, VdotOfEq8PlusReferenceTermMatchesFiniteDifferenceAlo
   const RobotParams rp = Robot(n);
   const FrictionParams fp;
   CostDescentController ctl(rp, fp);
-  const ControllerGains g = ctl.gains();
+  const ControllerGains g = *ctl.gains();
   const double vx = 0.05;
   SineReference sine(Eigen::Vector2d(0.3, -0.2), vx);
   for (int trial = 0; trial < 5; ++trial) {
@@ -245,7 +245,7 @@ TEST(CostDescentController, TorqueLimitClampsEachJoint) {
   const Eigen::VectorXd t1 = capped.compute(0.5, x, ref, none).tau;
   ASSERT_GT(t0.cwiseAbs().maxCoeff(), 0.05);
   for (int j = 0; j < n - 1; ++j) EXPECT_EQ(t1(j), std::clamp(t0(j), -0.05, 0.05));
-  EXPECT_EQ(capped.gains().torque_limit, 0.05);
+  EXPECT_EQ(capped.gains()->torque_limit, 0.05);
 }
 
 }  // namespace

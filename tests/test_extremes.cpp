@@ -82,17 +82,17 @@ TEST(Extremes, GainsZeroAndHuge) {
     // The same from the app: new gains between steps.
     Simulation sim(ParseScenario(Doc(10, plant, 1e-3, 0.6), "extreme.json"));
     for (int i = 0; i < 200; ++i) sim.step();
-    ControllerGains g = sim.controller().gains();
+    ControllerGains g = *sim.controller().gains();
     g.K_w1.setConstant(1e6);
     g.K_w2.setConstant(1e6);
     g.K_phi = Eigen::VectorXd::Constant(9, 1e6);
-    sim.set_gains(g);
+    sim.controller().set_gains(g);
     for (int i = 0; i < 200 && sim.step(); ++i) {
     }
     g.K_w1.setZero();
     g.K_w2.setZero();
     g.K_phi.setZero();
-    sim.set_gains(g);
+    sim.controller().set_gains(g);
     RunClean(sim, plant + " gains set live to 1e6, then 0");
   }
   json neg = Doc(10, "box2d", 1e-3, 0.1);

@@ -101,7 +101,7 @@ class RecordingController : public Controller {
   }
   std::string name() const override { return "recording"; }
   void set_gains(const ControllerGains& g) override { g_ = g; }
-  ControllerGains gains() const override { return g_; }
+  std::optional<ControllerGains> gains() const override { return g_; }
   ControllerGains g_, used;
   bool nan = false;
 };
