@@ -1,7 +1,5 @@
 // snakesim: the command-line entry point. With no subcommand it opens the interactive window (or, with no
 // display, runs the default scenario headless).
-#include <malloc.h>
-
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <vector>
@@ -10,24 +8,7 @@
 #include "app/gui.h"
 #include "io/json_reader.h"
 
-namespace {
-
-// glibc's allocator hands the top of the heap back to the kernel whenever more than 128 KB of it is free
-// (M_TRIM_THRESHOLD), and serves blocks above a moving threshold with mmap. The EKF's matrices at large n
-// (2(n+2) squared doubles: 86 KB at n = 50, 333 KB at n = 100) are temporaries of every step, so each step
-// gave their pages back and faulted them in again, zeroed: at n = 50 a quarter of the run was spent in the
-// kernel and in memset. Keeping up to 64 MB of free heap, and the heap for blocks up to 32 MB, makes the
-// n = 50 EKF run 2.2x faster (`snakesim run` of case1_right_turn with robot.n = 50, 1 s: 1.66 -> 0.75 s)
-// at the price of resident memory staying at its peak.
-void KeepFreedMemory() {
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  KeepFreedMemory();
   CLI::App app{"snakesim: head-trajectory tracking control of a planar snake robot"};
   app.require_subcommand(0, 1);
   std::vector<snakesim::app::Action> actions;

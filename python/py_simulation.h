@@ -25,15 +25,15 @@ namespace snakesim::pyapi {
 class ExternalTorqueController : public Controller {
  public:
   explicit ExternalTorqueController(std::shared_ptr<const Eigen::VectorXd> tau) : tau_(std::move(tau)) {}
-  ControlOutput compute(double, const State&, const RefSample&, const JointMask&) override {
-    ControlOutput u;
-    u.tau = *tau_;
-    return u;
+  const ControlOutput& compute(double, const State&, const RefSample&, const JointMask&) override {
+    u_.tau = *tau_;
+    return u_;
   }
   std::string name() const override { return "external_torque"; }
 
  private:
   std::shared_ptr<const Eigen::VectorXd> tau_;
+  ControlOutput u_;
 };
 
 // Keyword arguments of Simulation.set_gains (sim/controller_gains.h); unset ones keep their value.

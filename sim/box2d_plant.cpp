@@ -131,10 +131,11 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
   }
 }
 
-State Box2dPlant::state() const {
+void Box2dPlant::state_into(State& s) const {
   const int n = robot_.n;
   const b2Vec2 head_local(static_cast<float>(robot_.l), 0.f);
-  State s(n);
+  s.q.resize(n + 2);  // every entry is written below
+  s.qd.resize(n + 2);
   const b2Body* head = links_[0];
   s.q.head<2>() = origin_ + ToEigen(head->GetWorldPoint(head_local));
   s.qd.head<2>() = ToEigen(head->GetLinearVelocityFromLocalPoint(head_local));
@@ -145,7 +146,6 @@ State Box2dPlant::state() const {
     s.q(3 + i) = static_cast<double>(links_[i + 1]->GetAngle()) - links_[i]->GetAngle();
     s.qd(3 + i) = static_cast<double>(links_[i + 1]->GetAngularVelocity()) - links_[i]->GetAngularVelocity();
   }
-  return s;
 }
 
 }  // namespace snakesim

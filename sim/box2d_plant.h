@@ -31,8 +31,8 @@ class Box2dPlant : public Plant {
   ~Box2dPlant() override;
   void reset(const State& s) override;
   void step(const ActuatorCommand& cmd, double dt) override;
-  State state() const override;
-  Eigen::VectorXd applied_torque() const override { return applied_; }
+  void state_into(State& s) const override;
+  const Eigen::VectorXd& applied_torque() const override { return applied_; }
   const RobotParams& robot() const override { return robot_; }
   const FrictionParams& friction() const override { return friction_; }
   std::string name() const override { return "box2d"; }

@@ -21,7 +21,10 @@ struct ControlOutput {
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) = 0;
+  // The command for the next control period: the controller's own storage, valid until the next call
+  // (returned by reference so that the per-step path allocates nothing).
+  virtual const ControlOutput& compute(double t, const State& x, const RefSample& ref,
+                                       const JointMask& failed) = 0;
   virtual std::string name() const = 0;
   // The gains in use, or nullopt for a controller without gains (the gait): what the Session asks.
   virtual std::optional<ControllerGains> gains() const { return std::nullopt; }

@@ -55,14 +55,14 @@ Eigen::VectorXd CostDescentController::cost_gradient(double t, const State& x, c
   return g;
 }
 
-ControlOutput CostDescentController::compute(double t, const State& x, const RefSample& ref,
-                                             const JointMask& failed) {
+const ControlOutput& CostDescentController::compute(double t, const State& x, const RefSample& ref,
+                                                    const JointMask& failed) {
   const int n = model_.n(), k = n + 2, nj = n - 1;
   Eigen::Vector3d s;
   errors(t, x, ref, s, dphi_);
-  ControlOutput out;
+  ControlOutput& out = out_;
   out.V = s.dot(gains_.K_w2.cwiseProduct(s)) + dphi_.dot(K_phi_.cwiseProduct(dphi_));
-  out.tau = Eigen::VectorXd::Zero(nj);
+  out.tau.setZero(nj);
 
   // An empty mask means no joint has failed.
   auto is_failed = [&failed](int j) { return j < static_cast<int>(failed.size()) && failed[j]; };

@@ -42,7 +42,8 @@ class CostDescentController : public Controller {
   CostDescentController(const RobotParams& robot, const FrictionParams& friction,
                         const ControllerGains& gains = ControllerGains::Paper());
 
-  ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) override;
+  const ControlOutput& compute(double t, const State& x, const RefSample& ref,
+                               const JointMask& failed) override;
   std::string name() const override { return "cost_descent"; }
   void set_gains(const ControllerGains& g) override;
   std::optional<ControllerGains> gains() const override { return gains_; }
@@ -64,6 +65,7 @@ class CostDescentController : public Controller {
   // allocate
   // (except in the model's H and h).
   Eigen::VectorXd dphi_, r_, tau_full_;
+  ControlOutput out_;  // compute()'s answer
   Eigen::MatrixXd H_, Q_;
   std::vector<int> unactuated_;
   SmallCholesky chol_;  // H = L Lᵀ

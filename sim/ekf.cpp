@@ -32,13 +32,19 @@ void SnakeEkf::reset(const State& x0) {
 }
 
 Eigen::MatrixXd SnakeEkf::ProcessNoise(const Eigen::MatrixXd& B, double T_c) const {
+  Eigen::MatrixXd Q, MMt;
+  ProcessNoiseInto(B, T_c, MMt, Q);
+  return Q;
+}
+
+void SnakeEkf::ProcessNoiseInto(const Eigen::MatrixXd& B, double T_c, Eigen::MatrixXd& MMt,
+                                Eigen::MatrixXd& Q) const {
   const int k = robot_.n + 2;
   // G = [½ T_c² M; T_c M], M = H⁻¹E = B's lower block, so σ_τ² G Gᵀ = σ_τ² [¼T_c⁴ ½T_c³; ½T_c³ T_c²] ⊗ M Mᵀ:
   // one k × k product instead of a 2k × 2k one.
-  const Eigen::MatrixXd MMt =
-      (options_.sigma_tau * options_.sigma_tau) * (B.bottomRows(k) * B.bottomRows(k).transpose());
+  MMt.noalias() = (options_.sigma_tau * options_.sigma_tau) * (B.bottomRows(k) * B.bottomRows(k).transpose());
   const double T2 = T_c * T_c;
-  Eigen::MatrixXd Q(2 * k, 2 * k);
+  Q.resize(2 * k, 2 * k);
   Q.topLeftCorner(k, k) = (0.25 * T2 * T2) * MMt;
   Q.topRightCorner(k, k) = (0.5 * T2 * T_c) * MMt;
   Q.bottomLeftCorner(k, k) = (0.5 * T2 * T_c) * MMt;
@@ -50,20 +56,24 @@ Eigen::MatrixXd SnakeEkf::ProcessNoise(const Eigen::MatrixXd& B, double T_c) con
   add(2, k - 2, options_.process_noise_angle);
   add(k, 2, options_.process_noise_vel);
   add(k + 2, k - 2, options_.process_noise_rate);
-  return Q;
 }
 
 void SnakeEkf::predict(const Eigen::VectorXd& tau, double T_c) {
   if (!(T_c > 0.)) return;
-  const Eigen::VectorXd u =
-      tau.size() == robot_.n - 1 ? tau : Eigen::VectorXd(Eigen::VectorXd::Zero(robot_.n - 1));
-  const int substeps = std::max(1, static_cast<int>(std::ceil(T_c / options_.max_substep - 1e-9)));
-  const DiscreteTransition tr =
-      PropagateEta(robot_, friction_, filter_.x(), u, T_c, substeps, options_.transition, options_.jacobian);
-  if (tr.A_bottom.size() > 0)
-    filter_.predict_second_order(tr.eta, tr.A_bottom, tr.h, ProcessNoise(tr.B, T_c));
+  // (Into the filter's workspaces: a prediction allocates nothing once they are sized.)
+  if (tau.size() == robot_.n - 1)
+    u_ = tau;
   else
-    filter_.predict(tr.eta, tr.F, ProcessNoise(tr.B, T_c));
+    u_.setZero(robot_.n - 1);
+  const int substeps = std::max(1, static_cast<int>(std::ceil(T_c / options_.max_substep - 1e-9)));
+  DiscreteTransition& tr = transition_;
+  PropagateEtaInto(robot_, friction_, filter_.x(), u_, T_c, substeps, options_.transition, options_.jacobian,
+                   propagation_, tr);
+  ProcessNoiseInto(tr.B, T_c, MMt_, Q_);
+  if (tr.A_bottom.size() > 0)
+    filter_.predict_second_order(tr.eta, tr.A_bottom, tr.h, Q_);
+  else
+    filter_.predict(tr.eta, tr.F, Q_);
 }
 
 KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
@@ -88,13 +98,16 @@ KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
   return last_update_;
 }
 
-State SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State&) {
+const State& SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State&) {
   if (have_time_) predict(tau_prev, t - t_prev_);
   have_time_ = true;
   t_prev_ = t;
   correct(y);
   ++updates_;
-  return estimate();
+  const Eigen::Index k = filter_.x().size() / 2;
+  estimate_.q = filter_.x().head(k);
+  estimate_.qd = filter_.x().tail(k);
+  return estimate_;
 }
 
 std::string SnakeEkf::failure() const {
@@ -108,7 +121,7 @@ std::string SnakeEkf::failure() const {
   }
   if (options_.pd_check_every > 1 && (updates_ - 1) % options_.pd_check_every != 0) return "";
   // P is symmetrised after every step, so LLT sees the matrix itself.
-  if (!SmallCholesky(filter_.P()).ok()) {
+  if (!pd_check_.compute(filter_.P())) {
     std::ostringstream m;
     m << "EKF diverged: covariance P lost positive definiteness (min diagonal "
       << filter_.P().diagonal().minCoeff() << ")";

@@ -37,6 +37,7 @@
 #include "sim/ekf_jacobian.h"
 #include "sim/estimator.h"
 #include "sim/robot.h"
+#include "sim/small_cholesky.h"
 
 namespace snakesim {
 
@@ -80,7 +81,8 @@ class SnakeEkf : public Estimator {
 
   void reset(const State& x0) override;
   // Predicts over t − t_prev under tau_prev, then corrects with y. `truth` is not read.
-  State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State& truth) override;
+  const State& update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y,
+                      const State& truth) override;
   std::string name() const override { return "ekf"; }
   // Non-finite η̂ or P, a non-positive variance, or P not positive definite (Cholesky fails, tested every
   // pd_check_every updates): the filter has diverged.
@@ -97,6 +99,8 @@ class SnakeEkf : public Estimator {
   const EkfOptions& options() const { return options_; }
   // Q for one period of length T_c, given B(η̂) (formula in the header comment).
   Eigen::MatrixXd ProcessNoise(const Eigen::MatrixXd& B, double T_c) const;
+  // The same into Q, with MMt = σ_τ² M Mᵀ as storage.
+  void ProcessNoiseInto(const Eigen::MatrixXd& B, double T_c, Eigen::MatrixXd& MMt, Eigen::MatrixXd& Q) const;
   Eigen::MatrixXd InitialCovariance() const;
 
  private:
@@ -108,9 +112,16 @@ class SnakeEkf : public Estimator {
   double t_prev_ = 0.;
   long updates_ = 0;  // since reset()
   KalmanUpdateInfo last_update_;
-  std::vector<int> rows_;  // measured components of η
+  State estimate_;                  // update()'s answer, η̂ split into q̂, q̂̇
+  mutable SmallCholesky pd_check_;  // failure()'s factor of P, kept (P is 83 KB at n = 100)
+  std::vector<int> rows_;           // measured components of η
   Eigen::VectorXd nu_;
   Eigen::MatrixXd R_;
+  // predict()'s storage, so that an update allocates nothing once it is sized.
+  Eigen::VectorXd u_;
+  PropagationWorkspace propagation_;
+  DiscreteTransition transition_;
+  Eigen::MatrixXd MMt_, Q_;
 };
 
 }  // namespace snakesim

@@ -32,17 +32,25 @@ void ResidualJacobian(const RobotParams& rp, const FrictionParams& fp, const Eig
   }
 }
 
-// The same dr analytically, O(n²) (ekf_jacobian.h, kAnalytic).
+// The same dr analytically, O(n²) (ekf_jacobian.h, kAnalytic), with the caller's storage.
 void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& q,
-                              const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd0, Eigen::MatrixXd& dr) {
+                              const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd0, ResidualWorkspace& w,
+                              Eigen::MatrixXd& dr) {
   const int k = static_cast<int>(q.size()), n = k - 2;
   const double m = rp.m, l = rp.l, mg = m * fp.g;
-  const Eigen::VectorXd th = LinkAngles<double>(q), om = LinkAngleRates<double>(qd);
-  const Eigen::VectorXd al = LinkAngles<double>(qdd0);
+  LinkAnglesInto<double>(q, w.th);
+  LinkAnglesInto<double>(qd, w.om);  // ω = θ̇ = S [θ̇_1; φ̇]
+  LinkAnglesInto<double>(qdd0, w.al);
+  const Eigen::VectorXd &th = w.th, &om = w.om, &al = w.al;
   // Per link: e_i, ê_i, g_i, F_i^θ, D_i; then ∂g_i/∂θ_j, ∂g_i/∂ω_j (block row i = rows 2i, 2i+1), ∂g_i/∂ṗ_h.
-  Eigen::Matrix2Xd e(2, n), en(2, n), g(2, n);
-  Eigen::MatrixXd dg_th = Eigen::MatrixXd::Zero(2 * n, n), dg_om = Eigen::MatrixXd::Zero(2 * n, n);
-  Eigen::MatrixXd dg_v(2 * n, 2);
+  w.e.resize(2, n);
+  w.en.resize(2, n);
+  w.g.resize(2, n);
+  Eigen::Matrix2Xd &e = w.e, &en = w.en, &g = w.g;
+  w.dg_th.setZero(2 * n, n);
+  w.dg_om.setZero(2 * n, n);
+  w.dg_v.resize(2 * n, 2);
+  Eigen::MatrixXd &dg_th = w.dg_th, &dg_om = w.dg_om, &dg_v = w.dg_v;
   Eigen::Vector2d v = qd.head<2>(), a = qdd0.head<2>();  // running ṗ, p̈ at the head end of link i
   for (int i = 0; i < n; ++i) {
     e.col(i) << std::cos(th(i)), std::sin(th(i));
@@ -77,7 +85,9 @@ void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, c
   // Rows of r̄_θk from G_k = 2l Σ_{i>k} g_i + l g_k and its derivatives (suffix sums S_*).
   dr.setZero(k, n + k);  // columns: θ (0..n−1), ṗ_h (n, n+1), ω (n+2..)
   Eigen::Vector2d Sg = Eigen::Vector2d::Zero();
-  Eigen::Matrix2Xd S_th = Eigen::Matrix2Xd::Zero(2, n), S_om = Eigen::Matrix2Xd::Zero(2, n);
+  w.S_th.setZero(2, n);
+  w.S_om.setZero(2, n);
+  Eigen::Matrix2Xd &S_th = w.S_th, &S_om = w.S_om;
   Eigen::Matrix2d S_v = Eigen::Matrix2d::Zero();
   for (int kk = n - 1; kk >= 0; --kk) {
     const Eigen::Vector2d G = 2. * l * Sg + l * g.col(kk);
@@ -103,14 +113,15 @@ void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, c
   }
 }
 
-Eigen::VectorXd EtaDot(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& eta,
-                       const Eigen::VectorXd& tau, DynamicsWorkspace& w) {
+// η̇ = [q̇; q̈] into out, with the caller's storage (qdd: q̈).
+void EtaDotInto(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& eta,
+                const Eigen::VectorXd& tau, DynamicsWorkspace& w, Eigen::VectorXd& qdd,
+                Eigen::VectorXd& out) {
   const Eigen::Index k = eta.size() / 2;
-  Eigen::VectorXd out(2 * k), qdd;
+  out.resize(2 * k);
   out.head(k) = eta.tail(k);
   ForwardDynamicsInto(rp, fp, eta.head(k), eta.tail(k), tau, w, qdd);
   out.tail(k) = qdd;
-  return out;
 }
 
 // A M using A = [0 I; A_21 A_22]: the top block is a copy, only the bottom half is a product.
@@ -124,49 +135,63 @@ Eigen::MatrixXd TimesA(const Eigen::MatrixXd& A, const Eigen::MatrixXd& M) {
 
 }  // namespace
 
-EtaDotLinearisation LineariseEtaDot(const RobotParams& robot, const FrictionParams& friction,
-                                    const Eigen::VectorXd& eta, const Eigen::VectorXd& tau, bool with_B,
-                                    JacobianMethod method) {
+void LineariseEtaDotInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
+                         const Eigen::VectorXd& tau, bool with_B, JacobianMethod method,
+                         LinearisationWorkspace& w, EtaDotLinearisation& out) {
   const int n = robot.n, k = n + 2;
-  const Eigen::VectorXd q = eta.head(k), qd = eta.tail(k);
-  const LinkTrig<double> tr = LinkTrigOf<double>(q);
-  Eigen::MatrixXd Hq;
-  Eigen::VectorXd rhs;
-  InertiaMatrixInto<double>(robot, tr, Hq);
-  BiasForcesInto<double>(robot, friction, tr, qd, rhs);
-  const SmallCholesky H(Hq);
+  w.q = eta.head(k);
+  w.qd = eta.tail(k);
+  const Eigen::VectorXd &q = w.q, &qd = w.qd;
+  LinkTrigInto<double>(q, w.tr);
+  InertiaMatrixInto<double>(robot, w.tr, w.Hq);
+  BiasForcesInto<double>(robot, friction, w.tr, qd, w.rhs, w.bias);
+  w.H.compute(w.Hq);
+  const SmallCholesky& H = w.H;
+  Eigen::VectorXd& rhs = w.rhs;
   rhs = -rhs;
   rhs.segment(3, n - 1) += tau;
-  Eigen::VectorXd qdd = rhs;
+  w.qdd = rhs;
+  Eigen::VectorXd& qdd = w.qdd;
   H.solveInPlace(qdd);
 
-  EtaDotLinearisation out;
   out.eta_dot.resize(2 * k);
   out.eta_dot << qd, qdd;
 
-  Eigen::MatrixXd dr;
+  Eigen::MatrixXd& dr = w.dr;
   if (method == JacobianMethod::kAnalytic) {
-    ResidualJacobianAnalytic(robot, friction, q, qd, qdd, dr);
+    ResidualJacobianAnalytic(robot, friction, q, qd, qdd, w.residual, dr);
   } else if (n + k <= kMaxFixedDirections) {
     ResidualJacobian<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFixedDirections, 1>>(robot, friction, q,
                                                                                           qd, qdd, dr);
   } else {
     ResidualJacobian<Eigen::VectorXd>(robot, friction, q, qd, qdd, dr);
   }
-  Eigen::MatrixXd X = dr;  // H⁻¹ ∂r/∂(θ_1, φ, q̇)
+  w.X = dr;  // H⁻¹ ∂r/∂(θ_1, φ, q̇)
+  Eigen::MatrixXd& X = w.X;
   H.solveInPlace(X);
-  out.A = Eigen::MatrixXd::Zero(2 * k, 2 * k);
+  out.A.setZero(2 * k, 2 * k);
   out.A.topRightCorner(k, k).setIdentity();
   out.A.block(k, 2, k, n) = -X.leftCols(n);
   out.A.bottomRightCorner(k, k) = -X.rightCols(k);
 
   if (with_B) {
-    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(k, n - 1);
+    w.E.setZero(k, n - 1);
+    Eigen::MatrixXd& E = w.E;
     E.bottomRows(n - 1).setIdentity();
-    out.B = Eigen::MatrixXd::Zero(2 * k, n - 1);
+    out.B.setZero(2 * k, n - 1);
     H.solveInPlace(E);
     out.B.bottomRows(k) = E;
+  } else {
+    out.B.resize(0, n - 1);
   }
+}
+
+EtaDotLinearisation LineariseEtaDot(const RobotParams& robot, const FrictionParams& friction,
+                                    const Eigen::VectorXd& eta, const Eigen::VectorXd& tau, bool with_B,
+                                    JacobianMethod method) {
+  LinearisationWorkspace w;
+  EtaDotLinearisation out;
+  LineariseEtaDotInto(robot, friction, eta, tau, with_B, method, w, out);
   return out;
 }
 
@@ -179,30 +204,46 @@ Eigen::MatrixXd JacobianOfEtaDot(const RobotParams& robot, const FrictionParams&
 DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& friction,
                                 const Eigen::VectorXd& eta, const Eigen::VectorXd& tau, double T_c,
                                 int substeps, TransitionJacobian kind, JacobianMethod method) {
+  PropagationWorkspace w;
+  DiscreteTransition out;
+  PropagateEtaInto(robot, friction, eta, tau, T_c, substeps, kind, method, w, out);
+  return out;
+}
+
+void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
+                      const Eigen::VectorXd& tau, double T_c, int substeps, TransitionJacobian kind,
+                      JacobianMethod method, PropagationWorkspace& w, DiscreteTransition& out) {
   const int s = std::max(1, substeps);
   const double h = T_c / s;
   const Eigen::Index N = eta.size();
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(N, N);
-  DiscreteTransition out;
   out.eta = eta;
-  DynamicsWorkspace w;  // shared by the RK4 stages
+  if (!(kind == TransitionJacobian::kEuler && s == 1)) {
+    out.A_bottom.resize(0, 0);
+    out.h = 0.;
+  }
+  EtaDotLinearisation& l1 = w.l1;
+  Eigen::VectorXd &k2 = w.k2, &k3 = w.k3, &k4 = w.k4, &stage = w.stage;
+  Eigen::MatrixXd& Fj = w.Fj;
   for (int j = 0; j < s; ++j) {
     const Eigen::VectorXd& x = out.eta;
-    EtaDotLinearisation l1 = LineariseEtaDot(robot, friction, x, tau, j == 0, method);
-    if (j == 0) out.B = std::move(l1.B);
+    LineariseEtaDotInto(robot, friction, x, tau, j == 0, method, w.linearisation, l1);
+    if (j == 0) out.B = l1.B;
     const Eigen::VectorXd& k1 = l1.eta_dot;
-    Eigen::VectorXd k2, k3, k4;
-    Eigen::MatrixXd Fj;
     if (kind == TransitionJacobian::kEuler) {
-      k2 = EtaDot(robot, friction, x + 0.5 * h * k1, tau, w);
-      k3 = EtaDot(robot, friction, x + 0.5 * h * k2, tau, w);
-      k4 = EtaDot(robot, friction, x + h * k3, tau, w);
-      Fj = I + h * l1.A;
+      stage = x + 0.5 * h * k1;
+      EtaDotInto(robot, friction, stage, tau, w.dynamics, w.qdd, k2);
+      stage = x + 0.5 * h * k2;
+      EtaDotInto(robot, friction, stage, tau, w.dynamics, w.qdd, k3);
+      stage = x + h * k3;
+      EtaDotInto(robot, friction, stage, tau, w.dynamics, w.qdd, k4);
+      Fj.setIdentity(N, N);  // F_j = I + h A
+      Fj += h * l1.A;
       if (s == 1) {
         out.A_bottom = l1.A.bottomRows(N / 2);
         out.h = h;
       }
     } else {
+      const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(N, N);
       const EtaDotLinearisation l2 = LineariseEtaDot(robot, friction, x + 0.5 * h * k1, tau, false, method);
       k2 = l2.eta_dot;
       const EtaDotLinearisation l3 = LineariseEtaDot(robot, friction, x + 0.5 * h * k2, tau, false, method);
@@ -216,9 +257,13 @@ DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& 
       Fj = I + (h / 6.) * (K1 + 2. * K2 + 2. * K3 + K4);
     }
     out.eta += (h / 6.) * (k1 + 2. * k2 + 2. * k3 + k4);
-    out.F = j == 0 ? Fj : Eigen::MatrixXd(Fj * out.F);
+    if (j == 0) {
+      out.F = Fj;
+    } else {
+      w.FF.noalias() = Fj * out.F;
+      out.F.swap(w.FF);
+    }
   }
-  return out;
 }
 
 }  // namespace snakesim

@@ -38,6 +38,7 @@
 #include <Eigen/Core>
 
 #include "sim/robot.h"
+#include "sim/small_cholesky.h"
 #include "sim/snake_dynamics.h"
 
 namespace snakesim {
@@ -95,6 +96,27 @@ EtaDotLinearisation LineariseEtaDot(const RobotParams& robot, const FrictionPara
                                     const Eigen::VectorXd& eta, const Eigen::VectorXd& tau,
                                     bool with_B = false, JacobianMethod method = JacobianMethod::kAnalytic);
 
+// Storage of the analytic ∂r/∂(θ_1, φ, q̇) (ekf_jacobian.cpp), kept by the caller.
+struct ResidualWorkspace {
+  Eigen::VectorXd th, om, al;
+  Eigen::Matrix2Xd e, en, g, S_th, S_om;
+  Eigen::MatrixXd dg_th, dg_om, dg_v;
+};
+// Storage of LineariseEtaDotInto, kept by the caller between calls: with kAnalytic nothing is allocated
+// once it is sized (the AutoDiff reference allocates its derivative vectors).
+struct LinearisationWorkspace {
+  Eigen::VectorXd q, qd, rhs, qdd;
+  LinkTrig<double> tr;
+  BiasWorkspace<double> bias;
+  Eigen::MatrixXd Hq, dr, X, E;
+  SmallCholesky H;
+  ResidualWorkspace residual;
+};
+// LineariseEtaDot into out with the caller's storage (out.B is left empty unless with_B).
+void LineariseEtaDotInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
+                         const Eigen::VectorXd& tau, bool with_B, JacobianMethod method,
+                         LinearisationWorkspace& w, EtaDotLinearisation& out);
+
 // ∂η̇/∂η at (η, τ) (the A block above).
 Eigen::MatrixXd JacobianOfEtaDot(const RobotParams& robot, const FrictionParams& friction,
                                  const Eigen::VectorXd& eta, const Eigen::VectorXd& tau,
@@ -121,5 +143,19 @@ DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& 
                                 const Eigen::VectorXd& eta, const Eigen::VectorXd& tau, double T_c,
                                 int substeps, TransitionJacobian kind,
                                 JacobianMethod method = JacobianMethod::kAnalytic);
+
+// Storage of PropagateEtaInto, kept by the caller (the EKF) between calls: for kEuler with kAnalytic
+// nothing is allocated once it is sized, so a prediction step does no heap traffic (kRk4 still allocates).
+struct PropagationWorkspace {
+  EtaDotLinearisation l1;
+  LinearisationWorkspace linearisation;
+  DynamicsWorkspace dynamics;  // shared by the RK4 stages
+  Eigen::VectorXd k2, k3, k4, stage, qdd;
+  Eigen::MatrixXd Fj, FF;
+};
+// PropagateEta into out with the caller's storage.
+void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
+                      const Eigen::VectorXd& tau, double T_c, int substeps, TransitionJacobian kind,
+                      JacobianMethod method, PropagationWorkspace& w, DiscreteTransition& out);
 
 }  // namespace snakesim

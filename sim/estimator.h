@@ -19,9 +19,10 @@ class Estimator {
   virtual ~Estimator() = default;
   virtual void reset(const State& x0) = 0;
   // tau_prev: the torque commanded over the period that just ended; truth: the plant's state, which only a
-  // truth estimator may read.
-  virtual State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y,
-                       const State& truth) = 0;
+  // truth estimator may read. The estimate is the estimator's (or truth itself), valid until the next call;
+  // returned by reference so that the per-step path copies it into the caller's storage without allocating.
+  virtual const State& update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y,
+                              const State& truth) = 0;
   virtual std::string name() const = 0;
   // "" while the estimate is usable, else why not (e.g. a covariance that lost positive definiteness); the
   // Simulation stops the run as diverged with this message.
@@ -31,7 +32,7 @@ class Estimator {
 class TruthEstimator : public Estimator {
  public:
   void reset(const State&) override {}
-  State update(double, const Eigen::VectorXd&, const Measurement&, const State& truth) override {
+  const State& update(double, const Eigen::VectorXd&, const Measurement&, const State& truth) override {
     return truth;
   }
   std::string name() const override { return "truth"; }

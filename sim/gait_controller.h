@@ -18,13 +18,15 @@ struct GaitOptions {
 class GaitController : public Controller {
  public:
   GaitController(int n, GaitOptions options) : n_(n), options_(options) {}
-  ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) override;
+  const ControlOutput& compute(double t, const State& x, const RefSample& ref,
+                               const JointMask& failed) override;
   std::string name() const override { return "gait"; }
 
  private:
   int n_;
   GaitOptions options_;
   Eigen::VectorXd phi_r_, phid_r_;  // workspaces: φʳ(t), dφʳ/dt
+  ControlOutput out_;               // compute()'s answer
 };
 
 }  // namespace snakesim

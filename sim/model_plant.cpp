@@ -14,11 +14,20 @@ void ModelPlant::reset(const State& s) {
 
 void ModelPlant::step(const ActuatorCommand& cmd, double dt) {
   tau_ = cmd.tau;
-  const Eigen::VectorXd k1 = model_.eta_dot(eta_, tau_);
-  const Eigen::VectorXd k2 = model_.eta_dot(eta_ + 0.5 * dt * k1, tau_);
-  const Eigen::VectorXd k3 = model_.eta_dot(eta_ + 0.5 * dt * k2, tau_);
-  const Eigen::VectorXd k4 = model_.eta_dot(eta_ + dt * k3, tau_);
-  eta_ += (dt / 6.) * (k1 + 2. * k2 + 2. * k3 + k4);
+  model_.eta_dot_into(eta_, tau_, k1_);
+  stage_ = eta_ + 0.5 * dt * k1_;
+  model_.eta_dot_into(stage_, tau_, k2_);
+  stage_ = eta_ + 0.5 * dt * k2_;
+  model_.eta_dot_into(stage_, tau_, k3_);
+  stage_ = eta_ + dt * k3_;
+  model_.eta_dot_into(stage_, tau_, k4_);
+  eta_ += (dt / 6.) * (k1_ + 2. * k2_ + 2. * k3_ + k4_);
+}
+
+void ModelPlant::state_into(State& s) const {
+  const Eigen::Index k = eta_.size() / 2;
+  s.q = eta_.head(k);
+  s.qd = eta_.tail(k);
 }
 
 }  // namespace snakesim

@@ -13,8 +13,8 @@ class ModelPlant : public Plant {
   ModelPlant(const RobotParams& robot, const FrictionParams& friction);
   void reset(const State& s) override;
   void step(const ActuatorCommand& cmd, double dt) override;
-  State state() const override { return State::FromEta(eta_); }
-  Eigen::VectorXd applied_torque() const override { return tau_; }
+  void state_into(State& s) const override;
+  const Eigen::VectorXd& applied_torque() const override { return tau_; }
   const RobotParams& robot() const override { return model_.robot(); }
   const FrictionParams& friction() const override { return model_.friction(); }
   std::string name() const override { return "model"; }
@@ -23,6 +23,7 @@ class ModelPlant : public Plant {
   SnakeModel model_;
   Eigen::VectorXd eta_;
   Eigen::VectorXd tau_;
+  Eigen::VectorXd k1_, k2_, k3_, k4_, stage_;  // RK4 workspaces (no allocation per step)
 };
 
 }  // namespace snakesim

@@ -36,9 +36,15 @@ class Plant {
   virtual void reset(const State& s) = 0;
   // Advance one plant step of length dt under the command (torque or servo, per the plant's actuation).
   virtual void step(const ActuatorCommand& cmd, double dt) = 0;
-  virtual State state() const = 0;
+  // The state now, into s (no allocation once s has n links: the Simulation's per-step path).
+  virtual void state_into(State& s) const = 0;
+  State state() const {
+    State s;
+    state_into(s);
+    return s;
+  }
   // Joint torques the plant actually applied during the last step (servo: the motors' torques).
-  virtual Eigen::VectorXd applied_torque() const = 0;
+  virtual const Eigen::VectorXd& applied_torque() const = 0;
   virtual const RobotParams& robot() const = 0;
   virtual const FrictionParams& friction() const = 0;
   virtual std::string name() const = 0;

@@ -14,7 +14,8 @@ void PseudoDiffEstimator::reset(const State& x0) {
   t_prev_ = 0.;
 }
 
-State PseudoDiffEstimator::update(double t, const Eigen::VectorXd&, const Measurement& y, const State&) {
+const State& PseudoDiffEstimator::update(double t, const Eigen::VectorXd&, const Measurement& y,
+                                         const State&) {
   const Eigen::Index k = est_.q.size();
   // Component i of q is measured unless it is the angle of a joint flagged unmeasured (q = [x, y, θ_1, φ]).
   auto measured = [&](Eigen::Index i) {

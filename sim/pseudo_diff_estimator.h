@@ -33,7 +33,8 @@ class PseudoDiffEstimator : public Estimator {
   // Starts at x0's q with q̂̇ = x0's q̇ (the Simulation passes the true initial state).
   void reset(const State& x0) override;
   // tau_prev and truth are not read.
-  State update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State& truth) override;
+  const State& update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y,
+                      const State& truth) override;
   std::string name() const override { return "pseudo_diff"; }
 
  private:

@@ -86,13 +86,15 @@ bool Simulation::step() {
   if (diverged()) return false;
   update_failures();
   // reference → estimate → control
+  // (Every vector below is a member, sized by the first step: a step allocates nothing after it.)
   const RefSample ref = reference_->sample(t_);
-  Measurement y;
+  Measurement& y = y_;
   y.q = x_.q;
   for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += gaussian(scenario_.noise.measurement_sigma);
   y.phi_measured.resize(failed_.size());
   for (size_t i = 0; i < failed_.size(); ++i) y.phi_measured[i] = !failed_[i];
-  const State xhat = estimator_->update(t_, tau_prev_, y, x_);
+  xhat_ = estimator_->update(t_, tau_prev_, y, x_);
+  const State& xhat = xhat_;
   divergence_ = estimator_->failure();
   if (divergence_.empty() && (!xhat.q.allFinite() || !xhat.qd.allFinite()))
     divergence_ = "non-finite estimate from the " + estimator_->name() + " estimator";
@@ -102,13 +104,14 @@ bool Simulation::step() {
     divergence_ = m.str();
     return false;
   }
-  ControlOutput u = controller_->compute(t_, xhat, ref, failed_);
+  u_ = controller_->compute(t_, xhat, ref, failed_);
+  ControlOutput& u = u_;
   for (size_t i = 0; i < failed_.size(); ++i)
     if (failed_[i]) u.tau(i) = 0.;  // a failed joint is passive, whatever the controller says
   divergence_ = check_finite(x_, u.tau);
   if (!divergence_.empty()) return false;
   // plant
-  ActuatorCommand cmd;
+  ActuatorCommand& cmd = cmd_;
   cmd.tau = u.tau;
   // Torque noise, one draw per joint and control step (failed joints draw too, so that failing a joint does
   // not shift the other joints' noise, but stay at exactly 0).
@@ -125,7 +128,8 @@ bool Simulation::step() {
     cmd.servo_speed = xhat.qd.tail(nj) + (substeps_ * scenario_.plant.dt) * qdd.tail(nj);
     cmd.servo_max_torque = cmd.tau.cwiseAbs();
   }
-  Eigen::VectorXd applied = Eigen::VectorXd::Zero(u.tau.size());
+  Eigen::VectorXd& applied = applied_;
+  applied.setZero(u.tau.size());
   const double dt = scenario_.plant.dt;
   for (int k = 0; k < substeps_; ++k) {
     plant_->step(cmd, dt);
@@ -143,7 +147,7 @@ bool Simulation::step() {
   last_.tau_norm = applied.norm();
   last_.failed = failed_;
   // measure
-  x_ = plant_->state();
+  plant_->state_into(x_);
   tau_prev_ = u.tau;
   ++steps_;
   plant_steps_ += substeps_;

@@ -92,6 +92,13 @@ class Simulation {
   JointMask failed_;
   std::vector<int> override_;  // −1: follow the schedule, 0: active, 1: failed
   TraceRow last_;
+  // step()'s storage, kept so that a step allocates nothing once sized (measurement, estimate, control
+  // output, actuator command, applied torque).
+  Measurement y_;
+  State xhat_;
+  ControlOutput u_;
+  ActuatorCommand cmd_;
+  Eigen::VectorXd applied_;
   std::string divergence_;
   std::mt19937_64 rng_;  // both noise streams, from scenario_.seed
   std::normal_distribution<double> normal_;

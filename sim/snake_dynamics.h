@@ -31,13 +31,20 @@ using VecX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 template <typename T>
 using MatX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
 
+// θ_i = θ_1 + Σ_{k<i} φ_k, into theta (no allocation once it has n entries).
+template <typename T, typename Q>
+void LinkAnglesInto(const Q& q, VecX<T>& theta) {
+  const Eigen::Index n = q.size() - 2;
+  theta.resize(n);
+  theta(0) = q(2);
+  for (Eigen::Index i = 1; i < n; ++i) theta(i) = theta(i - 1) + q(2 + i);
+}
+
 // θ_i = θ_1 + Σ_{k<i} φ_k.
 template <typename T>
 VecX<T> LinkAngles(const VecX<T>& q) {
-  const Eigen::Index n = q.size() - 2;
-  VecX<T> theta(n);
-  theta(0) = q(2);
-  for (Eigen::Index i = 1; i < n; ++i) theta(i) = theta(i - 1) + q(2 + i);
+  VecX<T> theta;
+  LinkAnglesInto<T>(q, theta);
   return theta;
 }
 
@@ -53,19 +60,26 @@ struct LinkTrig {
   VecX<T> c, s;
 };
 
-template <typename T>
-LinkTrig<T> LinkTrigOf(const VecX<T>& q) {
+// Into tr, without temporaries (no allocation once tr has n entries).
+template <typename T, typename Q>
+void LinkTrigInto(const Q& q, LinkTrig<T>& tr) {
   using std::cos;
   using std::sin;
-  const VecX<T> th = LinkAngles<T>(q);
-  LinkTrig<T> tr;
-  tr.c.resize(th.size());
-  tr.s.resize(th.size());
-  for (Eigen::Index i = 0; i < th.size(); ++i) {
-    const T a = th(i);  // a local, so that the compiler sees one angle and calls sincos once
+  const Eigen::Index n = q.size() - 2;
+  tr.c.resize(n);
+  tr.s.resize(n);
+  T a = q(2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (i > 0) a = a + q(2 + i);  // θ_i = θ_{i−1} + φ_{i−1}, as LinkAngles; one local angle: one sincos
     tr.c(i) = cos(a);
     tr.s(i) = sin(a);
   }
+}
+
+template <typename T>
+LinkTrig<T> LinkTrigOf(const VecX<T>& q) {
+  LinkTrig<T> tr;
+  LinkTrigInto<T>(q, tr);
   return tr;
 }
 
@@ -173,16 +187,25 @@ LinkFrictionT<T> LinkFriction(const RobotParams& rp, const FrictionParams& fp, c
   return LinkFriction<T>(rp, fp, LinkTrigOf<T>(q), qd);
 }
 
+// Storage for BiasForcesInto, kept by the caller between calls: nothing is allocated once it is sized.
+template <typename T>
+struct BiasWorkspace {
+  VecX<T> thd;                            // θ̇
+  Eigen::Matrix<T, 2, Eigen::Dynamic> g;  // g_i = m a_i − F_i
+};
+
 // h(q, q̇) of paper eq. 2 into h: centrifugal terms minus the generalised friction force, with the link
 // velocities, friction and centrifugal accelerations in one forward pass and the sums in one backward pass.
-template <typename T>
-void BiasForcesInto(const RobotParams& rp, const FrictionParams& fp, const LinkTrig<T>& tr, const VecX<T>& qd,
-                    VecX<T>& h) {
+template <typename T, typename Qd>
+void BiasForcesInto(const RobotParams& rp, const FrictionParams& fp, const LinkTrig<T>& tr, const Qd& qd,
+                    VecX<T>& h, BiasWorkspace<T>& w) {
   const int n = static_cast<int>(qd.size()) - 2;
   const double m = rp.m, l = rp.l, mg = m * fp.g;
-  const VecX<T> thd = LinkAngleRates<T>(qd);
+  LinkAnglesInto<T>(qd, w.thd);  // θ̇ = S [θ̇_1; φ̇]
+  const VecX<T>& thd = w.thd;
   // g_i = m a_i − F_i
-  Eigen::Matrix<T, 2, Eigen::Dynamic> g(2, n);
+  w.g.resize(2, n);
+  Eigen::Matrix<T, 2, Eigen::Dynamic>& g = w.g;
   // Zeros are written as 0·c(0) so that AutoDiff scalars get derivatives of the right size.
   const T zero = 0. * tr.c(0);
   T ax = zero, ay = zero;    // 2l Σ_{k<i} e_k θ̇_k²
@@ -212,6 +235,13 @@ void BiasForcesInto(const RobotParams& rp, const FrictionParams& fp, const LinkT
   h(1) = sy;
 }
 
+template <typename T>
+void BiasForcesInto(const RobotParams& rp, const FrictionParams& fp, const LinkTrig<T>& tr, const VecX<T>& qd,
+                    VecX<T>& h) {
+  BiasWorkspace<T> w;
+  BiasForcesInto<T>(rp, fp, tr, qd, h, w);
+}
+
 // h(q, q̇) of paper eq. 2.
 template <typename T>
 VecX<T> BiasForces(const RobotParams& rp, const FrictionParams& fp, const VecX<T>& q, const VecX<T>& qd) {
@@ -225,14 +255,16 @@ VecX<T> BiasForces(const RobotParams& rp, const FrictionParams& fp, const VecX<T
 // the OS and faulted them back in, which cost more than the arithmetic.)
 struct DynamicsWorkspace {
   LinkTrig<double> tr;
+  BiasWorkspace<double> bias;
   Eigen::MatrixXd H;
   SmallCholesky chol;
 };
 
-// q̈ = H⁻¹(E τ − h) (paper eq. 3) into qdd, with the caller's workspace.
-inline void ForwardDynamicsInto(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& q,
-                                const Eigen::VectorXd& qd, const Eigen::VectorXd& tau, DynamicsWorkspace& w,
-                                Eigen::VectorXd& qdd) {
+// q̈ = H⁻¹(E τ − h) (paper eq. 3) into qdd, with the caller's workspace. q, q̇ and τ may be segments of a
+// longer vector (η.head(k)): no copy is made.
+template <typename Q, typename Qd, typename Tau>
+void ForwardDynamicsInto(const RobotParams& rp, const FrictionParams& fp, const Q& q, const Qd& qd,
+                         const Tau& tau, DynamicsWorkspace& w, Eigen::VectorXd& qdd) {
   const int n = static_cast<int>(q.size()) - 2;
   w.tr.c.resize(n);
   w.tr.s.resize(n);
@@ -242,7 +274,7 @@ inline void ForwardDynamicsInto(const RobotParams& rp, const FrictionParams& fp,
     w.tr.c(i) = std::cos(th);
     w.tr.s(i) = std::sin(th);
   }
-  BiasForcesInto<double>(rp, fp, w.tr, qd, qdd);
+  BiasForcesInto<double>(rp, fp, w.tr, qd, qdd, w.bias);
   qdd = -qdd;
   qdd.segment(3, n - 1) += tau;
   InertiaMatrixInto<double>(rp, w.tr, w.H);

@@ -26,11 +26,18 @@ Eigen::MatrixXd SnakeModel::B(const Eigen::VectorXd& eta) const {
 }
 
 Eigen::VectorXd SnakeModel::eta_dot(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau) const {
-  const int k = dof();
-  Eigen::VectorXd out(2 * k);
-  out.head(k) = eta.tail(k);
-  out.tail(k) = qdd(eta.head(k), eta.tail(k), tau);
+  Eigen::VectorXd out;
+  eta_dot_into(eta, tau, out);
   return out;
+}
+
+void SnakeModel::eta_dot_into(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau,
+                              Eigen::VectorXd& out) const {
+  const int k = dof();
+  out.resize(2 * k);
+  out.head(k) = eta.tail(k);
+  ForwardDynamicsInto(robot_, friction_, eta.head(k), eta.tail(k), tau, ws_, qdd_);
+  out.tail(k) = qdd_;
 }
 
 std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {

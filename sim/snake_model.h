@@ -35,11 +35,12 @@ class SnakeModel {
     return BiasForces<double>(robot_, friction_, q, qd);
   }
   // H(q) and h(q, q̇) together (the links' cos and sin computed once), into the caller's storage.
+  // (No allocation once H, h and the model's workspace are sized.)
   void H_and_h(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::MatrixXd& H,
                Eigen::VectorXd& h) const {
-    const LinkTrig<double> tr = LinkTrigOf<double>(q);
-    InertiaMatrixInto<double>(robot_, tr, H);
-    BiasForcesInto<double>(robot_, friction_, tr, qd, h);
+    LinkTrigInto<double>(q, ws_.tr);
+    InertiaMatrixInto<double>(robot_, ws_.tr, H);
+    BiasForcesInto<double>(robot_, friction_, ws_.tr, qd, h, ws_.bias);
   }
   // E = [0_{3×(n−1)}; I_{n−1}]
   Eigen::MatrixXd E() const;
@@ -53,6 +54,8 @@ class SnakeModel {
   Eigen::MatrixXd B(const Eigen::VectorXd& eta) const;
   // η̇ = f + Bτ, without forming B.
   Eigen::VectorXd eta_dot(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau) const;
+  // The same into out (no allocation once out and the model's workspace are sized).
+  void eta_dot_into(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau, Eigen::VectorXd& out) const;
 
   std::vector<LinkPose> links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
   std::vector<LinkPose> links(const State& s) const { return links(s.q, s.qd); }
@@ -60,7 +63,8 @@ class SnakeModel {
  private:
   RobotParams robot_;
   FrictionParams friction_;
-  mutable DynamicsWorkspace ws_;  // qdd()'s storage (a model is used by one thread at a time)
+  mutable DynamicsWorkspace ws_;  // storage of qdd(), H_and_h(), eta_dot() (one thread at a time)
+  mutable Eigen::VectorXd qdd_;   // eta_dot_into()'s q̈
 };
 
 }  // namespace snakesim

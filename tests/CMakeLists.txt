@@ -59,3 +59,11 @@ if(SNAKESIM_PYTHON)
   # `snakesim bench --quick` then measures py_step_us too (tests/cli/test_bench.cpp).
   target_compile_definitions(snakesim_cli_tests PRIVATE SNAKESIM_PYTHON_BUILT=1)
 endif()
+# No heap traffic in the per-step path (tests/alloc/): a binary of its own, because it replaces malloc with
+# a counting wrapper. Not under the sanitizers, which replace malloc themselves.
+if(NOT SNAKESIM_SANITIZE)
+  add_executable(snakesim_alloc_tests ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_no_heap_per_step.cpp)
+  target_link_libraries(snakesim_alloc_tests PRIVATE snakesim_sim GTest::gtest_main)
+  target_compile_options(snakesim_alloc_tests PRIVATE ${SNAKESIM_WARNINGS})
+  gtest_discover_tests(snakesim_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

@@ -92,18 +92,18 @@ inline nlohmann::json Diverging(const std::string& plant = "model", double k = 3
 // A controller that records the gains it computed with; with nan set, its first torque is NaN.
 class RecordingController : public Controller {
  public:
-  ControlOutput compute(double, const State& x, const RefSample&, const JointMask&) override {
+  const ControlOutput& compute(double, const State& x, const RefSample&, const JointMask&) override {
     used = g_;
-    ControlOutput o;
-    o.tau = Eigen::VectorXd::Zero(x.links() - 1);
-    if (nan) o.tau(0) = std::numeric_limits<double>::quiet_NaN();
-    return o;
+    o_.tau = Eigen::VectorXd::Zero(x.links() - 1);
+    if (nan) o_.tau(0) = std::numeric_limits<double>::quiet_NaN();
+    return o_;
   }
   std::string name() const override { return "recording"; }
   void set_gains(const ControllerGains& g) override { g_ = g; }
   std::optional<ControllerGains> gains() const override { return g_; }
   ControllerGains g_, used;
   bool nan = false;
+  ControlOutput o_;
 };
 
 // GLFW's gamepad state as glfwGetGamepadState fills it: 6 axes, 15 buttons.
