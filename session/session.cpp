@@ -70,10 +70,13 @@ void Session::rebuild(const Scenario& s) {
   if (live_period_) sim_->set_control_period(*live_period_);
   // The reference: the scenario's own at t = 0, or what the user chose, restarted at the initial pose.
   make_scripted_ = [sc = scenario_]() { return MakeReference(sc); };
-  if (auto* own = dynamic_cast<OperatorReference*>(&sim_->reference())) {
-    // The scenario's reference is the operator's (reference.type = operator): steer that one.
-    op_ = own;
+  if (scenario_.reference.kind == ReferenceKind::kOperator) {
+    // The scenario's reference is the operator's (reference.type = operator): steer that one, built here
+    // (the same as the Simulation's own) so that the Session knows its type without a dynamic_cast.
+    std::unique_ptr<OperatorReference> own = MakeOperatorReference(scenario_);
+    op_ = own.get();
     op_cmd_ = own->command();
+    sim_->set_reference(std::move(own));
     mode_ = ReferenceMode::kOperator;
   } else if (mode_ == ReferenceMode::kOperator) {
     use_operator(op_cmd_);

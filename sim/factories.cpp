@@ -42,13 +42,19 @@ std::unique_ptr<Reference> MakeReference(const Scenario& s) {
     }
     case ReferenceKind::kCircle:
       return std::make_unique<CircleReference>(p0, th0, r.radius, r.speed, r.direction);
-    case ReferenceKind::kOperator: {
-      auto op = std::make_unique<OperatorReference>(Eigen::Vector3d(p0.x(), p0.y(), th0), 0.);
-      op->set_command(OperatorCommand{r.speed, r.turn_rate});
-      return op;
-    }
+    case ReferenceKind::kOperator:
+      return MakeOperatorReference(s);
   }
   return nullptr;
+}
+
+std::unique_ptr<OperatorReference> MakeOperatorReference(const Scenario& s) {
+  const ReferenceSpec& r = s.reference;
+  const Eigen::Vector2d p0 = r.origin.allFinite() ? r.origin : Eigen::Vector2d(s.initial.x_h, s.initial.y_h);
+  const double th0 = std::isfinite(r.heading) ? r.heading : s.initial.theta_1;
+  auto op = std::make_unique<OperatorReference>(Eigen::Vector3d(p0.x(), p0.y(), th0), 0.);
+  op->set_command(OperatorCommand{r.speed, r.turn_rate});
+  return op;
 }
 
 std::unique_ptr<Estimator> MakeEstimator(const Scenario& s) {

@@ -6,6 +6,7 @@
 
 #include "sim/controller.h"
 #include "sim/estimator.h"
+#include "sim/operator_reference.h"
 #include "sim/plant.h"
 #include "sim/reference.h"
 #include "sim/robot.h"
@@ -21,6 +22,8 @@ std::unique_ptr<Plant> MakePlant(const PlantOptions& options, const RobotParams&
 std::unique_ptr<Controller> MakeController(const Scenario& s);
 // The head reference, starting on the initial head pose unless the scenario gives an origin or heading.
 std::unique_ptr<Reference> MakeReference(const Scenario& s);
+// MakeReference's answer for reference.type = operator, with its type (the Session steers it).
+std::unique_ptr<OperatorReference> MakeOperatorReference(const Scenario& s);
 // The EKF (with the controller's friction), the pseudo-differentiator or the true state.
 std::unique_ptr<Estimator> MakeEstimator(const Scenario& s);
 
