@@ -52,6 +52,10 @@ std::string Apply(Session& s, const Request& r) {
             s.set_gains(q.gains);
             return std::string();
           },
+          [&](const SetControlPeriod& q) {
+            s.set_control_period(q.period);
+            return std::string();
+          },
           [&](const ResetRun&) {
             s.reset();
             if (s.gains_supported() && !SameGains(s.gains(), s.built_gains()))

@@ -9,6 +9,7 @@
 #include "io/metrics_json.h"
 #include "io/trace_csv.h"
 #include "session/anchored_reference.h"
+#include "sim/factories.h"
 
 namespace snakesim {
 
@@ -38,13 +39,13 @@ void Session::rebuild(const Scenario& s) {
   if (sim_ && s.name != scenario_.name) {
     // Another scenario brings its own gains, reference and failures.
     live_gains_.reset();
+    live_period_.reset();
     mode_ = ReferenceMode::kScripted;
     source_ = 0;
     schedule_.clear();
   }
   // A control period edited in the scenario section replaces a live one (the newer choice wins).
-  if (sim_ && live_gains_ && s.control_period != scenario_.control_period)
-    live_gains_->period = s.control_period;
+  if (sim_ && s.control_period != scenario_.control_period) live_period_.reset();
   scenario_ = s;
   sources_.assign(1, {"this scenario's reference", s});
   for (const ScriptedSource& o : offered_)
@@ -58,25 +59,24 @@ void Session::rebuild(const Scenario& s) {
   schedule_.erase(std::remove_if(schedule_.begin(), schedule_.end(),
                                  [joints](const ScheduledFailure& f) { return f.joint >= joints; }),
                   schedule_.end());
-  // Does the controller take gains? Those without (the gait) ignore set_gains and report defaults.
-  Controller& c = sim_->controller();
-  built_gains_ = c.gains();
-  ControllerGains probe = built_gains_;
-  probe.K_w1(0) += 1.;
-  c.set_gains(probe);
-  gains_supported_ = c.gains().K_w1(0) == probe.K_w1(0);
-  c.set_gains(built_gains_);
+  // Does the controller take gains? Those without (the gait) say so.
+  const std::optional<ControllerGains> built = sim_->controller().gains();
+  gains_supported_ = built.has_value();
+  built_gains_ = built.value_or(ControllerGains{});
   if (live_gains_) {
     if (live_gains_->K_phi.size() != joints) live_gains_->K_phi.resize(0);
-    *live_gains_ = SnappedPeriod(*live_gains_, scenario_.plant.dt);
-    sim_->set_gains(*live_gains_);
+    sim_->controller().set_gains(*live_gains_);
   }
+  if (live_period_) sim_->set_control_period(*live_period_);
   // The reference: the scenario's own at t = 0, or what the user chose, restarted at the initial pose.
   make_scripted_ = [sc = scenario_]() { return MakeReference(sc); };
-  if (auto* own = dynamic_cast<OperatorReference*>(&sim_->reference())) {
-    // The scenario's reference is the operator's (reference.type = operator): steer that one.
-    op_ = own;
+  if (scenario_.reference.kind == ReferenceKind::kOperator) {
+    // The scenario's reference is the operator's (reference.type = operator): steer that one, built here
+    // (the same as the Simulation's own) so that the Session knows its type without a dynamic_cast.
+    std::unique_ptr<OperatorReference> own = MakeOperatorReference(scenario_);
+    op_ = own.get();
     op_cmd_ = own->command();
+    sim_->set_reference(std::move(own));
     mode_ = ReferenceMode::kOperator;
   } else if (mode_ == ReferenceMode::kOperator) {
     use_operator(op_cmd_);
@@ -116,7 +116,7 @@ void Session::update_serpenoid_fade() {
 }
 
 ControllerGains Session::gains() const {
-  ControllerGains g = sim_->controller().gains();
+  ControllerGains g = sim_->controller().gains().value_or(ControllerGains{});
   if (applied_fade_ != 1.) g.serpenoid.alpha = (live_gains_ ? *live_gains_ : built_gains_).serpenoid.alpha;
   return g;
 }
@@ -179,24 +179,20 @@ void Session::set_joint_failed(int joint, bool failed) {
   pending_[joint] = failed ? 1 : 0;
 }
 
-ControllerGains SnappedPeriod(ControllerGains g, double plant_dt) {
-  if (!(g.period > 0.)) {
-    g.period = 0.;
-    return g;
-  }
-  g.period = plant_dt * std::max(1., std::round(g.period / plant_dt));
-  return g;
-}
-
 void Session::set_gains(const ControllerGains& g) {
   if (!gains_supported_) return;  // the panel is disabled then; a script's gain is ignored too
-  live_gains_ = SnappedPeriod(g, scenario_.plant.dt);
-  // Through the Simulation, so that a new control period changes the plant steps per control step.
-  sim_->set_gains(*live_gains_);
+  live_gains_ = g;
+  sim_->controller().set_gains(*live_gains_);
   applied_fade_ = 1.;  // full α now; the next step fades it again if the robot is stopped
 }
 
-double Session::control_dt() const { return sim_->substeps() * scenario_.plant.dt; }
+void Session::set_control_period(double period) {
+  if (!gains_supported_) return;  // as set_gains: the period sits in the gains panel
+  sim_->set_control_period(period);
+  live_period_ = sim_->control_period();
+}
+
+double Session::control_dt() const { return sim_->control_period(); }
 
 Eigen::Vector3d Session::head_pose() const {
   const State& x = sim_->true_state();

@@ -29,11 +29,10 @@ void CostDescentController::errors(double t, const State& x, const RefSample& re
   Eigen::Vector3d e_w = ref.w - x.q.head<3>();
   e_w(2) = WrapAngle(e_w(2));
   s = (ref.wd - x.qd.head<3>()) + gains_.K_w1.cwiseProduct(e_w);
-  // δ = φ̇ʳ − φ̇ with φ̇ʳ of paper eq. 14 (as SerpenoidRates, without its allocation).
+  // δ = φ̇ʳ − φ̇ with φ̇ʳ of paper eq. 14.
   const int n = model_.n();
-  const SerpenoidParams& sp = gains_.serpenoid;
-  const double k = 2. * M_PI * sp.T / n;
-  for (int i = 1; i < n; ++i) dphi(i - 1) = k * sp.alpha * sp.v * std::cos(sp.v * t - k * i) - x.qd(2 + i);
+  SerpenoidRatesInto(gains_.serpenoid, n, t, SerpenoidRate::kPaperEq14, dphi);
+  dphi -= x.qd.tail(n - 1);
 }
 
 double CostDescentController::cost(double t, const State& x, const RefSample& ref) const {
@@ -56,14 +55,14 @@ Eigen::VectorXd CostDescentController::cost_gradient(double t, const State& x, c
   return g;
 }
 
-ControlOutput CostDescentController::compute(double t, const State& x, const RefSample& ref,
-                                             const JointMask& failed) {
+const ControlOutput& CostDescentController::compute(double t, const State& x, const RefSample& ref,
+                                                    const JointMask& failed) {
   const int n = model_.n(), k = n + 2, nj = n - 1;
   Eigen::Vector3d s;
   errors(t, x, ref, s, dphi_);
-  ControlOutput out;
+  ControlOutput& out = out_;
   out.V = s.dot(gains_.K_w2.cwiseProduct(s)) + dphi_.dot(K_phi_.cwiseProduct(dphi_));
-  out.tau = Eigen::VectorXd::Zero(nj);
+  out.tau.setZero(nj);
 
   // An empty mask means no joint has failed.
   auto is_failed = [&failed](int j) { return j < static_cast<int>(failed.size()) && failed[j]; };

@@ -42,10 +42,11 @@ class CostDescentController : public Controller {
   CostDescentController(const RobotParams& robot, const FrictionParams& friction,
                         const ControllerGains& gains = ControllerGains::Paper());
 
-  ControlOutput compute(double t, const State& x, const RefSample& ref, const JointMask& failed) override;
+  const ControlOutput& compute(double t, const State& x, const RefSample& ref,
+                               const JointMask& failed) override;
   std::string name() const override { return "cost_descent"; }
   void set_gains(const ControllerGains& g) override;
-  ControllerGains gains() const override { return gains_; }
+  std::optional<ControllerGains> gains() const override { return gains_; }
 
   // V (paper eq. 9) and its gradient (∂V/∂η)ᵀ ∈ R^{2n+4}, at time t (for φ̇ʳ) against ref.
   double cost(double t, const State& x, const RefSample& ref) const;
@@ -64,6 +65,7 @@ class CostDescentController : public Controller {
   // allocate
   // (except in the model's H and h).
   Eigen::VectorXd dphi_, r_, tau_full_;
+  ControlOutput out_;  // compute()'s answer
   Eigen::MatrixXd H_, Q_;
   std::vector<int> unactuated_;
   SmallCholesky chol_;  // H = L Lᵀ

@@ -2,7 +2,8 @@
 // The plant: what the controller acts on. Two implementations share this interface:
 //   ModelPlant  — the analytic model (paper eqs. 1-5) integrated with RK4 at the plant step;
 //   Box2dPlant  — a Box2D 2.4 world with per-link anisotropic ground friction.
-// Both take joint commands for one plant step and report q, q̇ in the model's coordinates (model.md).
+// MakePlant (sim/factories.h) builds one. Both take joint commands for one plant step and report q, q̇ in the
+// model's coordinates (model.md).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -35,16 +36,19 @@ class Plant {
   virtual void reset(const State& s) = 0;
   // Advance one plant step of length dt under the command (torque or servo, per the plant's actuation).
   virtual void step(const ActuatorCommand& cmd, double dt) = 0;
-  virtual State state() const = 0;
+  // The state now, into s (no allocation once s has n links: the Simulation's per-step path).
+  virtual void state_into(State& s) const = 0;
+  State state() const {
+    State s;
+    state_into(s);
+    return s;
+  }
   // Joint torques the plant actually applied during the last step (servo: the motors' torques).
-  virtual Eigen::VectorXd applied_torque() const = 0;
+  virtual const Eigen::VectorXd& applied_torque() const = 0;
   virtual const RobotParams& robot() const = 0;
   virtual const FrictionParams& friction() const = 0;
   virtual std::string name() const = 0;
 };
-
-std::unique_ptr<Plant> MakePlant(const PlantOptions& options, const RobotParams& robot,
-                                 const FrictionParams& friction);
 
 const char* ToString(PlantType t);
 const char* ToString(Actuation a);

@@ -4,57 +4,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/cost_descent_controller.h"
-#include "sim/ekf.h"
-#include "sim/operator_reference.h"
-#include "sim/pseudo_diff_estimator.h"
-#include "sim/references.h"
+#include "sim/factories.h"
 #include "sim/snake_model.h"
 
 namespace snakesim {
-
-std::unique_ptr<Controller> MakeController(const Scenario& s) {
-  if (s.controller == ControllerKind::kGait) return std::make_unique<GaitController>(s.robot.n, s.gait);
-  ControllerGains g = s.gains;
-  g.period = s.control_period;
-  // The controller's model has the controller's friction, which may differ from the plant's (Case 3).
-  return std::make_unique<CostDescentController>(s.robot, s.controller_friction, g);
-}
-
-std::unique_ptr<Reference> MakeReference(const Scenario& s) {
-  const ReferenceSpec& r = s.reference;
-  const Eigen::Vector2d p0 = r.origin.allFinite() ? r.origin : Eigen::Vector2d(s.initial.x_h, s.initial.y_h);
-  const double th0 = std::isfinite(r.heading) ? r.heading : s.initial.theta_1;
-  switch (r.kind) {
-    case ReferenceKind::kStraight:
-      return std::make_unique<StraightReference>(p0, th0, r.speed);
-    case ReferenceKind::kRightTurn:
-      return std::make_unique<RightTurnReference>(p0, r.speed, r.turn_time);
-    case ReferenceKind::kSine:
-      return std::make_unique<SineReference>(p0, r.vx);
-    case ReferenceKind::kSineSec6: {
-      const double L = std::isfinite(r.L) ? r.L : s.robot.total_length();
-      const double b = std::isfinite(r.b) ? r.b : r.vx / 3.;
-      return std::make_unique<SineSec6Reference>(p0, r.vx, L, b);
-    }
-    case ReferenceKind::kCircle:
-      return std::make_unique<CircleReference>(p0, th0, r.radius, r.speed, r.direction);
-    case ReferenceKind::kOperator: {
-      auto op = std::make_unique<OperatorReference>(Eigen::Vector3d(p0.x(), p0.y(), th0), 0.);
-      op->set_command(OperatorCommand{r.speed, r.turn_rate});
-      return op;
-    }
-  }
-  return nullptr;
-}
-
-std::unique_ptr<Estimator> MakeEstimator(const Scenario& s) {
-  // The EKF's model is the controller's: the controller's friction (Table I), not the plant's (Case 3).
-  if (s.estimator == EstimatorKind::kEkf)
-    return std::make_unique<SnakeEkf>(s.robot, s.controller_friction, s.ekf);
-  if (s.estimator == EstimatorKind::kPseudoDiff) return std::make_unique<PseudoDiffEstimator>(s.pseudo_diff);
-  return std::make_unique<TruthEstimator>();
-}
 
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) { reset(); }
 Simulation::~Simulation() = default;
@@ -65,7 +18,7 @@ void Simulation::reset() {
   reference_ = MakeReference(scenario_);
   estimator_ = MakeEstimator(scenario_);
   servo_model_ = std::make_unique<SnakeModel>(scenario_.robot, scenario_.controller_friction);
-  substeps_ = std::max(1, static_cast<int>(std::lround(scenario_.control_dt() / scenario_.plant.dt)));
+  set_control_period(scenario_.control_period);
   t_ = 0.;
   steps_ = 0;
   plant_steps_ = 0;
@@ -83,10 +36,8 @@ void Simulation::reset() {
   update_failures();
 }
 
-void Simulation::set_gains(const ControllerGains& g) {
-  controller_->set_gains(g);
-  const double period = g.period > 0. ? g.period : scenario_.plant.dt;
-  substeps_ = std::max(1, static_cast<int>(std::lround(period / scenario_.plant.dt)));
+void Simulation::set_control_period(double period) {
+  substeps_ = ControlSubsteps(period, scenario_.plant.dt);
 }
 
 void Simulation::set_joint_failed(int joint, bool failed) {
@@ -135,13 +86,15 @@ bool Simulation::step() {
   if (diverged()) return false;
   update_failures();
   // reference → estimate → control
+  // (Every vector below is a member, sized by the first step: a step allocates nothing after it.)
   const RefSample ref = reference_->sample(t_);
-  Measurement y;
+  Measurement& y = y_;
   y.q = x_.q;
   for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += gaussian(scenario_.noise.measurement_sigma);
   y.phi_measured.resize(failed_.size());
   for (size_t i = 0; i < failed_.size(); ++i) y.phi_measured[i] = !failed_[i];
-  const State xhat = estimator_->update(t_, tau_prev_, y, x_);
+  xhat_ = estimator_->update(t_, tau_prev_, y, x_);
+  const State& xhat = xhat_;
   divergence_ = estimator_->failure();
   if (divergence_.empty() && (!xhat.q.allFinite() || !xhat.qd.allFinite()))
     divergence_ = "non-finite estimate from the " + estimator_->name() + " estimator";
@@ -151,13 +104,14 @@ bool Simulation::step() {
     divergence_ = m.str();
     return false;
   }
-  ControlOutput u = controller_->compute(t_, xhat, ref, failed_);
+  u_ = controller_->compute(t_, xhat, ref, failed_);
+  ControlOutput& u = u_;
   for (size_t i = 0; i < failed_.size(); ++i)
     if (failed_[i]) u.tau(i) = 0.;  // a failed joint is passive, whatever the controller says
   divergence_ = check_finite(x_, u.tau);
   if (!divergence_.empty()) return false;
   // plant
-  ActuatorCommand cmd;
+  ActuatorCommand& cmd = cmd_;
   cmd.tau = u.tau;
   // Torque noise, one draw per joint and control step (failed joints draw too, so that failing a joint does
   // not shift the other joints' noise, but stay at exactly 0).
@@ -174,7 +128,8 @@ bool Simulation::step() {
     cmd.servo_speed = xhat.qd.tail(nj) + (substeps_ * scenario_.plant.dt) * qdd.tail(nj);
     cmd.servo_max_torque = cmd.tau.cwiseAbs();
   }
-  Eigen::VectorXd applied = Eigen::VectorXd::Zero(u.tau.size());
+  Eigen::VectorXd& applied = applied_;
+  applied.setZero(u.tau.size());
   const double dt = scenario_.plant.dt;
   for (int k = 0; k < substeps_; ++k) {
     plant_->step(cmd, dt);
@@ -192,7 +147,7 @@ bool Simulation::step() {
   last_.tau_norm = applied.norm();
   last_.failed = failed_;
   // measure
-  x_ = plant_->state();
+  plant_->state_into(x_);
   tau_prev_ = u.tau;
   ++steps_;
   plant_steps_ += substeps_;

@@ -26,23 +26,18 @@ Eigen::MatrixXd SnakeModel::B(const Eigen::VectorXd& eta) const {
 }
 
 Eigen::VectorXd SnakeModel::eta_dot(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau) const {
-  const int k = dof();
-  Eigen::VectorXd out(2 * k);
-  out.head(k) = eta.tail(k);
-  out.tail(k) = qdd(eta.head(k), eta.tail(k), tau);
+  Eigen::VectorXd out;
+  eta_dot_into(eta, tau, out);
   return out;
 }
 
-Eigen::VectorXd SnakeModel::Q_f(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  // h with the friction switched off is the centrifugal part alone; the difference is −Q_f.
-  FrictionParams none;
-  none.c_t = none.c_n = none.c_theta = 0.;
-  none.mu_t = none.mu_n = 0.;
-  return BiasForces<double>(robot_, none, q, qd) - h(q, qd);
-}
-
-double SnakeModel::kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  return 0.5 * qd.dot(H(q) * qd);
+void SnakeModel::eta_dot_into(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau,
+                              Eigen::VectorXd& out) const {
+  const int k = dof();
+  out.resize(2 * k);
+  out.head(k) = eta.tail(k);
+  ForwardDynamicsInto(robot_, friction_, eta.head(k), eta.tail(k), tau, ws_, qdd_);
+  out.tail(k) = qdd_;
 }
 
 std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
@@ -61,20 +56,6 @@ std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::V
     v -= 2. * l * en * thd(i);
   }
   return out;
-}
-
-double SnakeModel::angular_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  double L = 0.;
-  for (const LinkPose& k : links(q, qd)) {
-    L += robot_.m * (k.p.x() * k.v.y() - k.p.y() * k.v.x()) + robot_.J * k.omega;
-  }
-  return L;
-}
-
-Eigen::Vector2d SnakeModel::linear_momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  Eigen::Vector2d P = Eigen::Vector2d::Zero();
-  for (const LinkPose& k : links(q, qd)) P += robot_.m * k.v;
-  return P;
 }
 
 }  // namespace snakesim

@@ -44,7 +44,9 @@ Eigen::VectorXd GradientByHand(const ControllerGains& g, int n, double t, const 
   Eigen::Vector3d e = r.w - x.q.head<3>();
   e(2) = WrapAngle(e(2));
   const Eigen::Vector3d s = (r.wd - x.qd.head<3>()) + g.K_w1.asDiagonal() * e;
-  const Eigen::VectorXd d = SerpenoidRates(g.serpenoid, n, t) - x.qd.tail(n - 1);
+  Eigen::VectorXd d;
+  SerpenoidRatesInto(g.serpenoid, n, t, SerpenoidRate::kPaperEq14, d);
+  d -= x.qd.tail(n - 1);
   Eigen::VectorXd grad = Eigen::VectorXd::Zero(2 * k);
   grad.head<3>() = -2. * (g.K_w1.asDiagonal() * (g.K_w2.asDiagonal() * s));
   grad.segment<3>(k) = -2. * (g.K_w2.asDiagonal() * s);
@@ -79,7 +81,7 @@ TEST(CostDescentController, TorqueIsThePseudoInverseSolution) {
         const double t = 10. * std::uniform_real_distribution<double>(0., 1.)(rng);
         const Eigen::VectorXd eta = x.eta();
         const Eigen::MatrixXd Bt = RemoveColumns(model.B(eta), failed);
-        const Eigen::VectorXd rhs = GradientByHand(ctl.gains(), n, t, x, ref) + model.f(eta);
+        const Eigen::VectorXd rhs = GradientByHand(*ctl.gains(), n, t, x, ref) + model.f(eta);
         // τ̃ = −B̃†((∂V/∂η)ᵀ + f)  (paper eqs. 7, 13)
         const Eigen::VectorXd tau_t = -Bt.completeOrthogonalDecomposition().pseudoInverse() * rhs;
         Eigen::VectorXd expected = Eigen::VectorXd::Zero(n - 1);
@@ -108,7 +110,7 @@ TEST(CostDescentController, GradientMatchesCentralDifferences) {
     const RefSample ref = RandomRef(x, rng);
     const double t = 3.7 * trial;
     const Eigen::VectorXd g = ctl.cost_gradient(t, x, ref);
-    EXPECT_LT((g - GradientByHand(ctl.gains(), n, t, x, ref)).norm(), 1e-12 * g.norm());
+    EXPECT_LT((g - GradientByHand(*ctl.gains(), n, t, x, ref)).norm(), 1e-12 * g.norm());
     const Eigen::VectorXd eta = x.eta();
     const double h = 1e-6;
     for (int i = 0; i < eta.size(); ++i) {
@@ -176,7 +178,7 @@ TEST(CostDescentController, VdotOfEq8PlusReferenceTermMatchesFiniteDifferenceAlo
   const RobotParams rp = Robot(n);
   const FrictionParams fp;
   CostDescentController ctl(rp, fp);
-  const ControllerGains g = ctl.gains();
+  const ControllerGains g = *ctl.gains();
   const double vx = 0.05;
   SineReference sine(Eigen::Vector2d(0.3, -0.2), vx);
   for (int trial = 0; trial < 5; ++trial) {
@@ -198,7 +200,9 @@ TEST(CostDescentController, VdotOfEq8PlusReferenceTermMatchesFiniteDifferenceAlo
     const double k = 2. * M_PI * sp.T / n;
     Eigen::VectorXd phidd(n - 1);
     for (int i = 1; i < n; ++i) phidd(i - 1) = -k * sp.alpha * sp.v * sp.v * std::sin(sp.v * t - k * i);
-    const Eigen::VectorXd delta = SerpenoidRates(sp, n, t) - x.qd.tail(n - 1);
+    Eigen::VectorXd delta;
+    SerpenoidRatesInto(sp, n, t, SerpenoidRate::kPaperEq14, delta);
+    delta -= x.qd.tail(n - 1);
     const double dVdt = 2. * sv.dot(g.K_w2.cwiseProduct(wdd + g.K_w1.cwiseProduct(ref.wd))) +
                         2. * delta.dot(g.K_phi_for(n).cwiseProduct(phidd));
     const double predicted = VdotEq8(ctl.model(), grad, x.eta(), none) + dVdt;
@@ -241,7 +245,7 @@ TEST(CostDescentController, TorqueLimitClampsEachJoint) {
   const Eigen::VectorXd t1 = capped.compute(0.5, x, ref, none).tau;
   ASSERT_GT(t0.cwiseAbs().maxCoeff(), 0.05);
   for (int j = 0; j < n - 1; ++j) EXPECT_EQ(t1(j), std::clamp(t0(j), -0.05, 0.05));
-  EXPECT_EQ(capped.gains().torque_limit, 0.05);
+  EXPECT_EQ(capped.gains()->torque_limit, 0.05);
 }
 
 }  // namespace
