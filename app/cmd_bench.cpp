@@ -13,6 +13,7 @@
 #include "bench/loop_bench.h"
 #include "bench/python_bench.h"
 #include "bench/reproduce_bench.h"
+#include "bench/trace_bench.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 
@@ -41,6 +42,7 @@ int DoBench(const BenchArgs& a) {
     o.batch_seconds = 0.03;
     o.sizes = {5, 10, 20};
     o.rtf_seconds = 2.;
+    o.trace_seconds = 5.;
     o.frames = 3;
     o.reproduce = false;
   }
@@ -64,6 +66,7 @@ int DoBench(const BenchArgs& a) {
   for (const bench::Figure& f : figs)
     if (f.key == "step_us.loop_truth.n10" && f.missing.empty()) loop_truth_n10 = f.value;
   figs.push_back(bench::PythonStepFigure(o, loop_truth_n10));  // still pinned: the same core as the C++ step
+  for (bench::Figure& f : bench::TraceFigures(o)) figs.push_back(std::move(f));  // wall time, one core
   sched_setaffinity(0, sizeof(all), &all);  // llvmpipe's threads and `reproduce --jobs 2` use both cores
   for (bench::Figure& f : bench::FrameFigures(o)) figs.push_back(std::move(f));
   figs.push_back(bench::ReproduceFigure(o));

@@ -1,13 +1,17 @@
 // `snakesim render SCENARIO [--at T] [--size WxH] [--panels LIST] [--open LIST] [--tab TAB] --out PNG`
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "app/gui.h"
+#include "app/progress.h"
+#include "io/atomic_file.h"
 #include "io/json_reader.h"
 #include "io/scenario_file.h"
 #include "session/registry.h"
+#include "session/requests.h"
 #include "ui/headless/render.h"
 
 namespace snakesim::app {
@@ -36,7 +40,22 @@ int DoRender(const RenderArgs& a) {
       throw InputError(fmt::format("--fail {}: joints are 1 … {}", j, s.robot.n - 1));
     o.fail.push_back(j - 1);
   }
+  // The PNG's directory before the simulation (which `--at` can make long).
+  const std::string dir = std::filesystem::path(a.out).parent_path().string();
+  if (a.out.empty()) throw InputError("--out '': empty file name");
+  PrepareOutputDir(dir.empty() ? "." : dir, "--out");
   Session session(s, RegisteredReferences());
+  {
+    // The failures first, then whole control steps up to --at (what ui::RenderSession does, which then has
+    // nothing left to step), with progress on a terminal.
+    RequestQueue q;
+    for (int j : o.fail) q.post(SetJointFailed{j, true});
+    ApplyRequests(session, q);
+    o.fail.clear();
+    Progress progress("render " + s.name, 1.);
+    while (session.sim().time() < o.at - 1e-9 && session.step())
+      if (progress.enabled() && session.sim().steps() % 256 == 0) progress.time(session.sim().time(), o.at);
+  }
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
   std::string err;

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "batch/paper_table.h"
 #include "batch/reproduce_plan.h"
 #include "batch/reproduce_report.h"
@@ -35,6 +36,7 @@ struct ReproduceArgs {
   int jobs = 0;
   bool quick = false;
   std::string command;
+  TraceArgs trace;
 };
 
 // Draws one figure into DIR/fig/<file> and records it under key.
@@ -67,7 +69,11 @@ void DrawFigures(ReproduceData& d, const std::string& out) {
   };
   auto trace_of = [&](const std::string& name) -> std::string {
     const ReproRun* run = run_of(name);
-    return run ? (fs::path(out) / run->dir / "trace.csv").string() : "";
+    if (!run) return "";
+    for (const char* file :
+         {"trace.csv", "trace.h5"})  // the format of --trace-format; none with --trace none
+      if (const fs::path p = fs::path(out) / run->dir / file; fs::exists(p)) return p.string();
+    return "";
   };
   std::vector<std::string> names;
   for (const ReproRun& run : d.cases)
@@ -115,16 +121,21 @@ int DoReproduce(const ReproduceArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const ReportTemplate report = LoadReproduceTemplate();  // a broken template stops before the runs
   const std::string out = a.out;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw InputError(out + ": cannot create output directory (" + ec.message() + ")");
+  const OutputLock lock(out, "--out");  // before any simulation
 
-  const ReproducePlan plan = MakeReproducePlan(out, a.quick);
+  ReproducePlan plan = MakeReproducePlan(out, a.quick);
+  const RunOptions trace = a.trace.options();
+  for (ReproJob& j : plan.jobs) {
+    if (!j.options.write_trace) continue;  // the plan's runs without a trace (seed spreads, the sweep)
+    j.options.write_trace = trace.write_trace;
+    j.options.trace_format = trace.trace_format;
+    if (a.trace.every > 0) j.options.trace_every = a.trace.every;  // else the plan's (about kTracePeriod)
+  }
   std::cerr << fmt::format("snakesim reproduce: {} runs into {}\n", plan.jobs.size(), out);
-  ReproduceData d = RunReproducePlan(plan, a.jobs, [](int done, int total) {
-    std::cerr << fmt::format("\r  {}/{} runs done", done, total) << std::flush;
-  });
-  std::cerr << "\n";
+  Progress progress("reproduce");
+  ReproduceData d =
+      RunReproducePlan(plan, a.jobs, [&progress](int done, int total) { progress.count(done, total); });
+  progress.clear();
   d.command = a.command;
 
   DrawFigures(d, out);
@@ -159,10 +170,14 @@ Action AddReproduceCommand(CLI::App& app) {
   c->add_option("--out", a->out, "Output directory")->capture_default_str();
   c->add_option("--jobs", a->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
   c->add_flag("--quick", a->quick, "Shortened runs and a 3-value sweep (a smoke test, not the report)");
+  AddTraceOptions(c, a->trace);
   return [c, a]() -> int {
     if (!c->parsed()) return -1;
     a->command = "snakesim reproduce --out " + a->out +
-                 (a->jobs > 0 ? fmt::format(" --jobs {}", a->jobs) : "") + (a->quick ? " --quick" : "");
+                 (a->jobs > 0 ? fmt::format(" --jobs {}", a->jobs) : "") + (a->quick ? " --quick" : "") +
+                 (a->trace.trace.empty() ? "" : " --trace " + a->trace.trace) +
+                 (a->trace.format.empty() ? "" : " --trace-format " + a->trace.format) +
+                 (a->trace.every > 0 ? fmt::format(" --trace-every {}", a->trace.every) : "");
     return DoReproduce(*a);
   };
 }

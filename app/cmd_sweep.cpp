@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "batch/sweep.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
@@ -20,6 +21,7 @@ struct SweepArgs {
   double from = 0., to = 0., step = 0., duration = -1.;
   int jobs = 0;
   bool traces = false;
+  TraceArgs trace;
 };
 
 int DoSweep(const SweepArgs& a) {
@@ -29,7 +31,11 @@ int DoSweep(const SweepArgs& a) {
   o.param = a.param;
   o.values = SweepValues(a.from, a.to, a.step);
   o.jobs = a.jobs;
-  if (a.traces) o.runs_dir = (std::filesystem::path(a.out) / "runs").string();
+  o.trace = a.trace.options();
+  // --trace-format and --trace-every ask for the traces (--traces) themselves.
+  const bool traces = a.traces || !a.trace.format.empty() || a.trace.every > 0 ||
+                      (!a.trace.trace.empty() && a.trace.trace != "none");
+  if (traces) o.runs_dir = (std::filesystem::path(a.out) / "runs").string();
   o.adjust = [&a](Scenario& s) {
     if (!a.plant.empty()) s.plant.type = a.plant == "model" ? PlantType::kModel : PlantType::kBox2d;
     if (a.duration >= 0.) s.duration = a.duration;
@@ -38,14 +44,11 @@ int DoSweep(const SweepArgs& a) {
   std::cerr << fmt::format("snakesim sweep: {} runs of {} ({} from {} to {}), {} at a time\n",
                            o.values.size(), path, a.param, o.values.front(), o.values.back(),
                            std::min<int>(jobs, o.values.size()));
-  o.progress = [](int done, int total) {
-    std::cerr << fmt::format("\r  {}/{} done", done, total) << std::flush;
-  };
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) throw InputError(a.out + ": cannot create output directory (" + ec.message() + ")");
+  const OutputLock lock(a.out, "--out");  // before any simulation
+  Progress progress("sweep");
+  o.progress = [&progress](int done, int total) { progress.count(done, total); };
   const std::vector<SweepRow> rows = RunSweep(doc, path, o);
-  std::cerr << "\n";
+  progress.clear();
   const std::string csv = (std::filesystem::path(a.out) / "sweep.csv").string();
   WriteFileAtomically(csv, SweepCsv(a.param, rows));
   int diverged = 0;
@@ -72,6 +75,7 @@ Action AddSweepCommand(CLI::App& app) {
   c->add_option("--jobs", args->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
   c->add_flag("--traces", args->traces,
               "Also write each run's trace.csv and metrics.json under DIR/runs/NNN/");
+  AddTraceOptions(c, args->trace);
   return [c, args]() -> int {
     if (!c->parsed()) return -1;
     return DoSweep(*args);

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "batch/paper_table.h"
 #include "batch/parallel.h"
 #include "batch/sweep.h"
@@ -54,17 +55,15 @@ int DoTable(const TableArgs& a) {
       runs.push_back(std::move(s));
     }
   }
+  const OutputLock lock(a.out, "--out");  // before any simulation
   std::cerr << fmt::format("snakesim table: {} runs\n", runs.size());
-  const std::vector<RunResult> results = RunScenariosInParallel(runs, a.jobs, "", [](int done, int total) {
-    std::cerr << fmt::format("\r  {}/{} done", done, total) << std::flush;
-  });
-  std::cerr << "\n";
+  Progress progress("table");
+  const std::vector<RunResult> results = RunScenariosInParallel(
+      runs, a.jobs, "", [&progress](int done, int total) { progress.count(done, total); });
+  progress.clear();
   std::vector<TableRow> rows;
   for (size_t k = 0; k < runs.size(); ++k)
     rows.push_back(TableRow{runs[k], results[k].metrics, results[k].wall_seconds});
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) throw InputError(a.out + ": cannot create output directory (" + ec.message() + ")");
   const std::string md = TableMarkdown(rows);
   WriteFileAtomically((std::filesystem::path(a.out) / "table.md").string(), md);
   WriteFileAtomically((std::filesystem::path(a.out) / "table.csv").string(), TableCsv(rows));

@@ -5,6 +5,8 @@
 #include <functional>
 #include <string>
 
+#include "batch/run.h"
+
 namespace snakesim::app {
 
 using Action = std::function<int()>;
@@ -26,7 +28,21 @@ inline CLI::Validator FiniteNumber() {
       "FINITE");
 }
 
-// `snakesim run SCENARIO [--plant box2d|model] [--duration S] [--out DIR]`
+// The trace options of every command that writes traces (`run`, `sweep --traces`, `reproduce`):
+// `--trace none|csv|h5` (none: no trace; csv, h5: the same as --trace-format), `--trace-format csv|h5`,
+// `--trace-every K` (every K-th control step; K >= 1).
+struct TraceArgs {
+  std::string trace;   // "" (as --trace-format), "none", "csv" or "h5"
+  std::string format;  // "" (csv, or the command's default) or --trace-format's value
+  int every = 0;       // 0: not given (1, or the command's default)
+  // The RunOptions these make (write_trace, trace_format, trace_every); default_every when not given.
+  // Throws InputError when --trace and --trace-format disagree.
+  RunOptions options(int default_every = 1) const;
+};
+void AddTraceOptions(CLI::App* c, TraceArgs& t);
+
+// `snakesim run SCENARIO|- [--plant box2d|model] [--duration S] [--set KEY=VALUE …] [--out DIR]
+// [--trace none|csv|h5] [--trace-format csv|h5] [--trace-every K]`
 Action AddRunCommand(CLI::App& app);
 // `snakesim sweep SCENARIO --param KEY --from A --to B --step S [--out DIR] [--plant P] [--jobs N]
 // [--traces]`

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/gui.h"
+#include "io/atomic_file.h"
 #include "io/json_reader.h"
 
 namespace {
@@ -28,6 +29,8 @@ void KeepFreedMemory() {
 
 int main(int argc, char** argv) {
   KeepFreedMemory();
+  snakesim::InstallInterruptCleanup();  // SIGINT/SIGTERM: remove the unfinished *.tmp.<pid> files, exit
+                                        // 130/143
   CLI::App app{"snakesim: head-trajectory tracking control of a planar snake robot"};
   app.require_subcommand(0, 1);
   std::vector<snakesim::app::Action> actions;
@@ -44,7 +47,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are CLI11 "errors" with exit code 0. Every other one is a usage error: exit 2
+    // (README) with the prefix of snakesim's other errors; CLI11's message names the option and the value
+    // ("--duration: Value -1 not in range [0 - 1e+07]"). CLI11's own codes (105, 106, 109…) are not used.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << "snakesim: error: " << e.what() << "\n"
+              << "Run 'snakesim --help' (or 'snakesim COMMAND --help') for the options.\n";
+    return 2;
   }
   try {
     for (const auto& a : actions) {

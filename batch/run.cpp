@@ -17,35 +17,53 @@ namespace snakesim {
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   RunResult res;
-  std::unique_ptr<AtomicFile> trace;
+  std::unique_ptr<TraceWriter> trace;
   if (!options.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options.out_dir, ec);
     if (ec) throw InputError(options.out_dir + ": cannot create output directory (" + ec.message() + ")");
     res.metrics_path = (std::filesystem::path(options.out_dir) / "metrics.json").string();
     if (options.write_trace) {
-      res.trace_path = (std::filesystem::path(options.out_dir) / "trace.csv").string();
-      trace = std::make_unique<AtomicFile>(res.trace_path);
-      trace->write(TraceHeader(scenario.robot.n));
+      TraceMeta meta;
+      meta.n = scenario.robot.n;
+      meta.scenario_json = options.scenario_json;
+      meta.scenario_name = scenario.name;
+      meta.scenario_source = scenario.source;
+      meta.trace_every = std::max(1, options.trace_every);
+      meta.control_dt = scenario.control_dt();
+      trace = OpenTraceWriter(options.trace_format, options.out_dir, meta);
+      res.trace_path = trace->path();
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scenario);
   MetricsAccumulator acc;
+  std::vector<double> values(TraceWidth(scenario.robot.n));
   // Simulation time is counted in plant steps (exact); stop at the first control step at or after duration.
   const double t_end = scenario.duration - 0.5 * scenario.plant.dt;
   while (sim.time() < t_end) {
     if (!sim.step()) break;
     acc.add(sim.last_row());
-    if (trace && (sim.steps() - 1) % std::max(1, options.trace_every) == 0)
-      trace->write(TraceLine(sim.last_row()));
+    if (trace && (sim.steps() - 1) % std::max(1, options.trace_every) == 0) {
+      TraceValues(sim.last_row(), values.data());
+      trace->row(values.data());
+    }
     if (options.on_step && !options.on_step(sim)) break;
     if (sim.diverged()) break;
   }
   res.metrics = acc.finish(sim);
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (trace) trace->commit();
-  if (!res.metrics_path.empty()) WriteFileAtomically(res.metrics_path, MetricsJson(res.metrics, scenario));
+  if (!res.metrics_path.empty()) {
+    WriteFileAtomically(res.metrics_path, MetricsJson(res.metrics, scenario));
+    // A trace of an earlier run into this directory (the other format, or any with --trace none) would sit
+    // beside metrics.json as if it were this run's.
+    for (TraceFormat f : {TraceFormat::kCsv, TraceFormat::kH5}) {
+      const std::filesystem::path p = std::filesystem::path(options.out_dir) / TraceFileName(f);
+      std::error_code ec;
+      if (p.string() != res.trace_path) std::filesystem::remove(p, ec);
+    }
+  }
   return res;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "batch/parallel.h"
 #include "io/json_reader.h"
@@ -26,6 +27,7 @@ std::vector<double> SweepValues(double from, double to, double step) {
 
 std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& file, const SweepOptions& o) {
   std::vector<Scenario> scenarios;
+  std::vector<RunOptions> options;
   for (double v : o.values) {
     nlohmann::json d = doc;
     SetNumberAtPath(d, o.param, v, file);
@@ -39,9 +41,16 @@ std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& fil
     if (o.adjust) o.adjust(s);
     const std::string err = ValidateScenario(s);
     if (!err.empty()) throw InputError(file + ": " + err + at);
+    if (!o.runs_dir.empty()) {
+      RunOptions ro = o.trace;
+      ro.on_step = nullptr;
+      ro.out_dir = (std::filesystem::path(o.runs_dir) / fmt::format("{:03d}", scenarios.size())).string();
+      ro.scenario_json = d.dump(2);
+      options.push_back(std::move(ro));
+    }
     scenarios.push_back(std::move(s));
   }
-  const std::vector<RunResult> results = RunScenariosInParallel(scenarios, o.jobs, o.runs_dir, o.progress);
+  const std::vector<RunResult> results = RunScenariosInParallel(scenarios, o.jobs, options, o.progress);
   std::vector<SweepRow> rows;
   for (size_t k = 0; k < results.size(); ++k)
     rows.push_back(SweepRow{o.values[k], results[k].metrics, results[k].wall_seconds});

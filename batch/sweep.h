@@ -25,6 +25,7 @@ struct SweepOptions {
   std::vector<double> values;
   int jobs = 0;          // threads; 0 = std::thread::hardware_concurrency()
   std::string runs_dir;  // if set, each run writes trace.csv and metrics.json under runs_dir/NNN/
+  RunOptions trace;      // with runs_dir: write_trace, trace_format and trace_every of those runs
   std::function<void(Scenario&)> adjust;              // applied after parsing (command-line overrides)
   std::function<void(int done, int total)> progress;  // called from worker threads, serialised
 };

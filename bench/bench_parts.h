@@ -40,9 +40,10 @@ struct BenchOptions {
   int repeats = 5;             // batches per figure; the median is reported
   double batch_seconds = 0.2;  // CPU time of one batch (at least)
   std::vector<int> sizes = {5, 10, 20, 50, 100};
-  double rtf_seconds = 20.;  // simulated time of each real-time-factor run
-  int frames = 30;           // timed frames per repeat of the frame figures
-  bool reproduce = true;     // time `snakesim reproduce` (minutes)
+  double rtf_seconds = 20.;     // simulated time of each real-time-factor run
+  double trace_seconds = 100.;  // simulated time of the trace-size and trace-overhead runs
+  int frames = 30;              // timed frames per repeat of the frame figures
+  bool reproduce = true;        // time `snakesim reproduce` (minutes)
 };
 
 // CPU seconds used by the calling thread so far.

@@ -9,7 +9,12 @@ namespace snakesim {
 // The directory holding assets/ (compiled-in source dir, or next to the executable), and the scenario
 // registry: a name ("default", "paper/case1_right_turn") or a path resolves to a file.
 std::string AssetsDir();
+// A path that exists but is not a regular file (a directory, FIFO, device, socket, a symbolic link loop or
+// a dangling link) throws InputError saying what it is.
 std::string ResolveScenarioPath(const std::string& name_or_path);
+// "is a directory, not a scenario file", … for such a path; "" for a regular file or a path that is not
+// there.
+std::string DescribeNonRegularFile(const std::string& path);
 std::vector<std::string> ListScenarios();  // registry names, sorted
 
 }  // namespace snakesim

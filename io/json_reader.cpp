@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace snakesim {
@@ -191,6 +192,74 @@ void JsonReader::finish() const {
       msg += " (known keys here: " + list + ")";
     }
     throw InputError(msg);
+  }
+}
+
+}  // namespace snakesim
+
+namespace snakesim {
+
+void CheckDuplicateKeys(const std::string& text, const std::string& file) {
+  struct Frame {
+    bool object = false;
+    bool expect_key = false;
+    std::string path;                   // dotted key path of this object or array ("" at the top)
+    std::string last_key;               // the key whose value comes next
+    long index = 0;                     // of an array: the entry being read
+    std::map<std::string, long> lines;  // key → line of its first occurrence
+  };
+  std::vector<Frame> stack;
+  long line = 1;
+  const size_t n = text.size();
+  for (size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '/' && i + 1 < n && text[i + 1] == '/') {  // comments (LoadScenarioJson allows them)
+      while (i < n && text[i] != '\n') ++i;
+      --i;
+    } else if (c == '/' && i + 1 < n && text[i + 1] == '*') {
+      for (i += 2; i + 1 < n && !(text[i] == '*' && text[i + 1] == '/'); ++i)
+        if (text[i] == '\n') ++line;
+      ++i;
+    } else if (c == '"') {
+      const long at = line;
+      std::string s;
+      for (++i; i < n && text[i] != '"'; ++i) {
+        if (text[i] == '\\' && i + 1 < n) s += text[i++];
+        s += text[i];
+      }
+      if (!stack.empty() && stack.back().object && stack.back().expect_key) {
+        Frame& f = stack.back();
+        f.expect_key = false;
+        f.last_key = s;
+        const auto [it, fresh] = f.lines.emplace(s, at);
+        if (!fresh) {
+          const std::string key = f.path.empty() ? s : f.path + "." + s;
+          throw InputError(file + ": duplicate key '" + key + "' at lines " + std::to_string(it->second) +
+                           " and " + std::to_string(at));
+        }
+      }
+    } else if (c == '{' || c == '[') {
+      std::string path;
+      if (!stack.empty()) {
+        const Frame& p = stack.back();
+        const std::string part = p.object ? p.last_key : std::to_string(p.index);
+        path = p.path.empty() ? part : p.path + "." + part;
+      }
+      Frame f;
+      f.object = c == '{';
+      f.expect_key = f.object;
+      f.path = path;
+      stack.push_back(std::move(f));
+    } else if (c == '}' || c == ']') {
+      if (!stack.empty()) stack.pop_back();
+    } else if (c == ',') {
+      if (!stack.empty()) {
+        stack.back().expect_key = stack.back().object;
+        ++stack.back().index;
+      }
+    }
   }
 }
 

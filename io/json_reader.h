@@ -13,6 +13,11 @@
 
 namespace snakesim {
 
+// Throws InputError naming the file, the key path and both line numbers if an object of this JSON text (valid
+// JSON, comments allowed) has the same key twice: nlohmann::json keeps the last silently.
+//   x.json: duplicate key 'robot.n' at lines 3 and 7
+void CheckDuplicateKeys(const std::string& text, const std::string& file);
+
 // Levenshtein distance, for "did you mean".
 int EditDistance(const std::string& a, const std::string& b);
 

@@ -336,14 +336,24 @@ std::string ShortJsonError(std::string what) {
 }
 }  // namespace
 
-nlohmann::json LoadScenarioJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open scenario file");
+nlohmann::json ParseScenarioJsonText(const std::string& text, const std::string& file) {
+  nlohmann::json doc;
   try {
-    return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
+    doc = nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
-    throw InputError(path + ": not valid JSON: " + ShortJsonError(e.what()));
+    throw InputError(file + ": not valid JSON: " + ShortJsonError(e.what()));
   }
+  CheckDuplicateKeys(text, file);
+  return doc;
+}
+
+nlohmann::json LoadScenarioJson(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read scenario file");
+  return ParseScenarioJsonText(text.str(), path);
 }
 
 Scenario LoadScenario(const std::string& path) { return ParseScenario(LoadScenarioJson(path), path); }

@@ -16,5 +16,7 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file);
 Scenario LoadScenario(const std::string& path);
 // The JSON document of a scenario file (comments allowed), unparsed: for tools that edit it (sweeps).
 nlohmann::json LoadScenarioJson(const std::string& path);
+// The same from text (`snakesim run -` reads standard input); `file` names it in messages.
+nlohmann::json ParseScenarioJsonText(const std::string& text, const std::string& file);
 
 }  // namespace snakesim

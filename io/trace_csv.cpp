@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/json_reader.h"
+#include "io/trace_h5.h"
 
 namespace snakesim {
 
@@ -74,6 +75,10 @@ const std::vector<double>* TraceData::column(const std::string& name) const {
 }
 
 TraceData LoadTrace(const std::string& path) {
+  const auto ends_with = [&path](const std::string& e) {
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends_with(".h5") || ends_with(".hdf5")) return LoadTraceH5(path);
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the trace");
   TraceData d;

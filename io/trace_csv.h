@@ -35,7 +35,8 @@ struct TraceData {
   const std::vector<double>* column(const std::string& name) const;
 };
 
-// Throws InputError naming the file for a missing file, a ragged row or a missing t column.
+// Throws InputError naming the file for a missing file, a ragged row or a missing t column. A path ending in
+// .h5 or .hdf5 is read as trace.h5 (io/trace_h5.h).
 TraceData LoadTrace(const std::string& path);
 
 }  // namespace snakesim

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config git
   libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
   xvfb xauth xdotool imagemagick
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest
   python3-matplotlib python3-pandas python3-h5py)

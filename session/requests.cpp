@@ -77,8 +77,9 @@ std::string Apply(Session& s, const Request& r) {
           },
           [&](const ExportSession& q) {
             std::string tp, mp;
-            const std::string err = s.export_to(q.dir, &tp, &mp);
+            const std::string err = s.export_to(q.dir, q.trace, &tp, &mp);
             if (!err.empty()) return "export failed: " + err;
+            if (tp.empty()) return fmt::format("exported {} (no trace)", mp);
             return fmt::format("exported {} and {} ({} rows)", tp, mp, s.rows());
           },
       },

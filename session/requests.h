@@ -6,6 +6,7 @@
 #include <variant>
 #include <vector>
 
+#include "io/trace_writer.h"
 #include "sim/controller_gains.h"
 #include "sim/operator_reference.h"
 #include "sim/scenario.h"
@@ -52,6 +53,7 @@ struct SetTarget {  // steer the operator reference towards a world point
 struct ClearTarget {};
 struct ExportSession {
   std::string dir;
+  TraceExportOptions trace = {};  // trace.csv (default) or trace.h5, every k-th step, or none
 };
 
 using Request = std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains,

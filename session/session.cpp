@@ -229,33 +229,44 @@ std::vector<Eigen::Vector3d> Session::preview(double horizon, int samples) const
 }
 
 std::string Session::export_to(const std::string& dir, std::string* trace_path, std::string* metrics_path) {
+  return export_to(dir, ExportOptions{}, trace_path, metrics_path);
+}
+
+std::string Session::export_to(const std::string& dir, const ExportOptions& o, std::string* trace_path,
+                               std::string* metrics_path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return dir + ": cannot create the directory (" + ec.message() + ")";
-  const std::string tp = (fs::path(dir) / "trace.csv").string();
+  const bool trace = o.write_trace && spool_;
+  const std::string tp = trace ? (fs::path(dir) / TraceFileName(o.format)).string() : "";
   const std::string mp = (fs::path(dir) / "metrics.json").string();
   try {
-    if (spool_) {
-      AtomicFile out(tp);
-      out.write(TraceHeader(scenario_.robot.n));
+    if (trace) {
+      TraceMeta meta;
+      meta.n = scenario_.robot.n;
+      meta.scenario_name = scenario_.name;
+      meta.scenario_source = scenario_.source;
+      meta.trace_every = std::max(1, o.trace_every);
+      meta.control_dt = scenario_.control_dt();
+      const std::unique_ptr<TraceWriter> out = OpenTraceWriter(o.format, dir, meta);
       std::fflush(spool_);
       std::rewind(spool_);
       const int width = static_cast<int>(spool_row_.size());
       std::vector<double> v(width);
       for (long k = 0; k < rows_ && std::fread(v.data(), sizeof(double), width, spool_) == v.size(); ++k)
-        out.write(TraceLine(v.data(), width));
+        if (k % meta.trace_every == 0) out->row(v.data());
       std::fseek(spool_, 0, SEEK_END);
-      out.commit();
+      out->commit();
     }
     WriteFileAtomically(mp, MetricsJson(metrics(), scenario_));
   } catch (const std::exception& e) {
     if (spool_) std::fseek(spool_, 0, SEEK_END);
     return e.what();
   }
-  if (trace_path) *trace_path = spool_ ? tp : "";
+  if (trace_path) *trace_path = tp;
   if (metrics_path) *metrics_path = mp;
-  return spool_ ? "" : "no trace: could not create a temporary file";
+  return spool_ || !o.write_trace ? "" : "no trace: could not create a temporary file";
 }
 
 }  // namespace snakesim

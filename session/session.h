@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "io/trace_writer.h"
 #include "session/history.h"
 #include "sim/metrics.h"
 #include "sim/operator_reference.h"
@@ -113,6 +114,10 @@ class Session {
   // Returns "" or an error message.
   std::string export_to(const std::string& dir, std::string* trace_path = nullptr,
                         std::string* metrics_path = nullptr);
+  // The same with the trace options of `snakesim run` (--trace-format, --trace-every, --trace none).
+  using ExportOptions = TraceExportOptions;
+  std::string export_to(const std::string& dir, const ExportOptions& options,
+                        std::string* trace_path = nullptr, std::string* metrics_path = nullptr);
 
  private:
   void install_scripted(int source, bool anchored);

@@ -39,10 +39,15 @@ TEST(CliBench, QuickRunWritesEveryFigure) {
     }
     EXPECT_TRUE(j.contains("exponent." + std::string(part))) << part;
   }
-  for (const char* key : {"rtf_case1_truth", "rtf_case3_ekf", "frame_ms_headless", "frame_ms_ui"}) {
+  for (const char* key : {"rtf_case1_truth", "rtf_case3_ekf", "frame_ms_headless", "frame_ms_ui",
+                          "trace_mb_100s.csv", "trace_mb_100s.h5", "run_wall_ratio_trace"}) {
     ASSERT_TRUE(j.contains(key)) << key << "\n" << out.str();
     EXPECT_TRUE(j[key].is_number() && j[key].get<double>() > 0.) << key << "\n" << out.str();
   }
+  // The trace figures (bench/trace_bench.h): the h5 trace is smaller than the csv one, which is ~140 MB.
+  EXPECT_LT(j["trace_mb_100s.h5"].get<double>(), j["trace_mb_100s.csv"].get<double>()) << out.str();
+  EXPECT_GT(j["trace_mb_100s.csv"].get<double>(), 50.) << out.str();
+  EXPECT_NE(out.str().find("run_wall_ratio_trace"), std::string::npos);
   // The Python module's step (bench/python_bench.h), with its target beside it; null where it is not built.
   ASSERT_TRUE(j.contains("py_step_us")) << out.str();
 #ifdef SNAKESIM_PYTHON_BUILT

@@ -1,5 +1,5 @@
 // `snakesim run` (the executable, tests/CMakeLists.txt): exit code 3 on divergence, 2 on bad input in the
-// file, 105 on a bad command line.
+// file or on the command line.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -32,9 +32,9 @@ TEST(CliRun, SnakesimRunExitCodes) {
   EXPECT_EQ(rc("run " + file + " --out " + dir + "/out"), 3);
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/metrics.json"));
   EXPECT_EQ(rc("run " + file + " --duration 0.05 --out " + dir + "/out2"), 0);
-  EXPECT_EQ(rc("run " + file + " --duration -1"), 105);  // CLI11's validation failure
-  EXPECT_EQ(rc("run " + file + " --duration nan"), 105);
-  EXPECT_EQ(rc("run " + file + " --plant vortex"), 105);
+  EXPECT_EQ(rc("run " + file + " --duration -1"), 2);  // CLI11's validation failure, mapped to 2
+  EXPECT_EQ(rc("run " + file + " --duration nan"), 2);
+  EXPECT_EQ(rc("run " + file + " --plant vortex"), 2);
   EXPECT_EQ(rc("run no_such_scenario"), 2);
   std::ofstream(dir + "/bad.json") << R"({"robot": {"n": 1}})";
   EXPECT_EQ(rc("run " + dir + "/bad.json"), 2);
