@@ -203,7 +203,7 @@ void CheckDuplicateKeys(const std::string& text, const std::string& file) {
   struct Frame {
     bool object = false;
     bool expect_key = false;
-    std::string path;                   // dotted key path of this object or array ("" at the top)
+    std::string part;                   // its key in the parent object, or index in the parent array
     std::string last_key;               // the key whose value comes next
     long index = 0;                     // of an array: the entry being read
     std::map<std::string, long> lines;  // key → line of its first occurrence
@@ -235,22 +235,20 @@ void CheckDuplicateKeys(const std::string& text, const std::string& file) {
         f.last_key = s;
         const auto [it, fresh] = f.lines.emplace(s, at);
         if (!fresh) {
-          const std::string key = f.path.empty() ? s : f.path + "." + s;
+          // The key path only now (a path kept per level would be quadratic in a million nested arrays).
+          std::string key;
+          for (size_t k = 1; k < stack.size(); ++k) key += stack[k].part + ".";
+          key += s;
           throw InputError(file + ": duplicate key '" + key + "' at lines " + std::to_string(it->second) +
                            " and " + std::to_string(at));
         }
       }
     } else if (c == '{' || c == '[') {
-      std::string path;
-      if (!stack.empty()) {
-        const Frame& p = stack.back();
-        const std::string part = p.object ? p.last_key : std::to_string(p.index);
-        path = p.path.empty() ? part : p.path + "." + part;
-      }
       Frame f;
       f.object = c == '{';
       f.expect_key = f.object;
-      f.path = path;
+      if (!stack.empty())
+        f.part = stack.back().object ? stack.back().last_key : std::to_string(stack.back().index);
       stack.push_back(std::move(f));
     } else if (c == '}' || c == ']') {
       if (!stack.empty()) stack.pop_back();
