@@ -42,7 +42,7 @@ int DoBench(const BenchArgs& a) {
     o.batch_seconds = 0.03;
     o.sizes = {5, 10, 20};
     o.rtf_seconds = 2.;
-    o.trace_seconds = 5.;
+    o.trace_seconds = 20.;  // 5 s: 2 chunks of 4096 rows for 5000, and the fixed costs, overstate both
     o.frames = 3;
     o.reproduce = false;
   }
