@@ -21,7 +21,9 @@ using test::SnakesimExe;
 TEST(CliBench, QuickRunWritesEveryFigure) {
   std::string exe;
   ASSERT_TRUE(SnakesimExe(&exe));
-  const auto dir = std::filesystem::temp_directory_path() / "snakesim_bench_quick";
+  // Per process: other checkouts on the machine run this test at the same time.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("snakesim_bench_quick_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string json = (dir / "bench.json").string(), log = (dir / "bench.log").string();
