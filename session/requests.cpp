@@ -100,11 +100,13 @@ std::string Apply(Session& s, const Request& r) {
             if (q.timestamped && q.dir.empty()) return std::string("export failed: no output folder set");
             const std::string dir =
                 q.timestamped ? UniqueOutputPath(q.dir, q.prefix, "", std::time(nullptr)) : q.dir;
-            const std::string err = s.export_to(dir, &tp, &mp);
+            const std::string err = s.export_to(dir, q.trace, &tp, &mp);
             if (!err.empty()) return "export failed: " + err;
             if (q.timestamped)
-              return fmt::format("exported {}/ (trace.csv, metrics.json, {} rows, t = {:.2f} s)", dir,
+              return fmt::format("exported {}/ ({}{} rows, t = {:.2f} s)", dir,
+                                 tp.empty() ? "metrics.json, no trace, " : "trace and metrics.json, ",
                                  s.rows(), s.sim().time());
+            if (tp.empty()) return fmt::format("exported {} (no trace)", mp);
             return fmt::format("exported {} and {} ({} rows)", tp, mp, s.rows());
           },
       },

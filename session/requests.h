@@ -6,6 +6,7 @@
 #include <variant>
 #include <vector>
 
+#include "io/trace_writer.h"
 #include "sim/controller_gains.h"
 #include "sim/operator_reference.h"
 #include "sim/scenario.h"
@@ -61,6 +62,7 @@ struct ExportSession {
   // in it, dir/PREFIX-20261217-214012[-2]/, never over an earlier one
   bool timestamped = false;
   std::string prefix = "session";
+  TraceExportOptions trace = {};  // trace.csv (default) or trace.h5, every k-th step, or none
 };
 
 using Request = std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains,

@@ -25,15 +25,15 @@ TEST(CliWindowOptions, TopLevelWidthAndHeightAreAccepted) {
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   };
   std::string out;
-  EXPECT_EQ(run("--width 99999", &out), 105);
+  EXPECT_EQ(run("--width 99999", &out), 2);  // a usage error (README)
   EXPECT_NE(out.find("--width: Value 99999 not in range"), std::string::npos) << out;
-  EXPECT_EQ(run("--height -5", &out), 105);
+  EXPECT_EQ(run("--height -5", &out), 2);  // a usage error (README)
   EXPECT_NE(out.find("--height"), std::string::npos) << out;
   EXPECT_EQ(out.find("not expected"), std::string::npos) << out;
   EXPECT_EQ(run("--width 800 --height 500 --help", &out), 0);
   EXPECT_NE(out.find("--width"), std::string::npos) << out;
   // gui --width still works, and is separate from the top-level option.
-  EXPECT_EQ(run("gui --width 99999", &out), 105);
+  EXPECT_EQ(run("gui --width 99999", &out), 2);  // a usage error (README)
   EXPECT_NE(out.find("--width: Value 99999 not in range"), std::string::npos) << out;
 }
 
