@@ -8,6 +8,7 @@
 // it, whatever else is runnable, while wall time would charge it for the time it waited. Figures that use
 // other threads or processes (llvmpipe's rasteriser, `snakesim reproduce --jobs 2`) are wall time, and
 // the bench prints the load average beside them.
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <utility>
@@ -50,6 +51,12 @@ struct BenchOptions {
 double ThreadSeconds();
 // Wall seconds on a monotonic clock.
 double WallSeconds();
+// The median of v (the upper one of an even count).
+inline double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 // Median of `repeats` batches of `step` calls; each batch lasts at least batch_seconds of thread CPU
 // time. Returns µs/call.
 double MedianMicroseconds(const std::function<void()>& step, const BenchOptions& o);

@@ -8,15 +8,6 @@
 
 namespace snakesim::bench {
 
-namespace {
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
 std::vector<Figure> FrameFigures(const BenchOptions& o) {
   const int width = 1280, height = 800;
   const Scenario s = LoadScenario(ResolveScenarioPath("default"));

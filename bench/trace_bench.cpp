@@ -10,15 +10,6 @@
 
 namespace snakesim::bench {
 
-namespace {
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
 std::vector<Figure> TraceFigures(const BenchOptions& o) {
   namespace fs = std::filesystem;
   const char* const name = "case1_right_turn_truth";

@@ -22,6 +22,7 @@
 
 #include "io/assets.h"
 #include "io/trace_csv.h"
+#include "tests/cli/cli_runner.h"
 #include "tests/test_support.h"
 
 extern char** environ;
@@ -34,22 +35,8 @@ using test::Slurp;
 using test::SnakesimExe;
 using test::TempDir;
 
-struct Cli {
-  std::string exe, dir;
-  int operator()(const std::string& args) const {
-    const int st = std::system((exe + " " + args + " > " + dir + "/log 2>&1").c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  }
-  std::string log() const { return Slurp(dir + "/log"); }
-};
-
-Cli MakeCli(const std::string& name) {
-  Cli c;
-  EXPECT_TRUE(SnakesimExe(&c.exe));
-  c.dir = TempDir(name);
-  fs::create_directories(c.dir);
-  return c;
-}
+using test::Cli;
+using test::MakeCli;
 
 // Starts `exe args…` with stdout and stderr into log; returns its pid.
 pid_t Spawn(const std::string& exe, std::vector<std::string> args, const std::string& log) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/trace_csv.h"
+#include "tests/cli/cli_runner.h"
 #include "tests/test_support.h"
 
 namespace snakesim {
@@ -17,22 +18,8 @@ using test::Slurp;
 using test::SnakesimExe;
 using test::TempDir;
 
-struct Cli {
-  std::string exe, dir;
-  int operator()(const std::string& args) const {
-    const int st = std::system((exe + " " + args + " > " + dir + "/log 2>&1").c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  }
-  std::string log() const { return Slurp(dir + "/log"); }
-};
-
-Cli MakeCli(const std::string& name) {
-  Cli c;
-  EXPECT_TRUE(SnakesimExe(&c.exe));
-  c.dir = TempDir(name);
-  std::filesystem::create_directories(c.dir);
-  return c;
-}
+using test::Cli;
+using test::MakeCli;
 
 TEST(CliTraces, RunWritesH5EveryKthStepOrNone) {
   const Cli cli = MakeCli("cli_traces");
