@@ -134,7 +134,7 @@ TEST(TraceH5, SessionExportsH5EveryKthStepOrNoTrace) {
   TraceExportOptions o;
   o.format = TraceFormat::kH5;
   o.trace_every = 5;
-  q.post(ExportSession{h5, o});
+  q.post(ExportSession{h5, /*timestamped=*/false, "session", o});
   const std::vector<std::string> msg = ApplyRequests(s, q);
   ASSERT_EQ(msg.size(), 1u);
   EXPECT_NE(msg[0].find(h5 + "/trace.h5"), std::string::npos) << msg[0];
@@ -146,7 +146,7 @@ TEST(TraceH5, SessionExportsH5EveryKthStepOrNoTrace) {
     for (size_t k = 0; k < b.rows; ++k)
       if (!std::isnan((*a.column(c))[5 * k])) ASSERT_EQ((*b.column(c))[k], (*a.column(c))[5 * k]) << c << k;
   o.write_trace = false;
-  q.post(ExportSession{none, o});
+  q.post(ExportSession{none, /*timestamped=*/false, "session", o});
   EXPECT_NE(ApplyRequests(s, q)[0].find("no trace"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(none + "/metrics.json"));
   EXPECT_FALSE(std::filesystem::exists(none + "/trace.h5"));
