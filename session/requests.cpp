@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 
 #include "session/output_dir.h"
 #include "session/session.h"
@@ -103,9 +104,10 @@ std::string Apply(Session& s, const Request& r) {
             const std::string err = s.export_to(dir, q.trace, &tp, &mp);
             if (!err.empty()) return "export failed: " + err;
             if (q.timestamped)
-              return fmt::format("exported {}/ ({}{} rows, t = {:.2f} s)", dir,
-                                 tp.empty() ? "metrics.json, no trace, " : "trace and metrics.json, ",
-                                 s.rows(), s.sim().time());
+              return fmt::format(
+                  "exported {}/ ({}, metrics.json, {} rows, t = {:.2f} s)", dir,
+                  tp.empty() ? std::string("no trace") : std::filesystem::path(tp).filename().string(),
+                  s.rows(), s.sim().time());
             if (tp.empty()) return fmt::format("exported {} (no trace)", mp);
             return fmt::format("exported {} and {} ({} rows)", tp, mp, s.rows());
           },
