@@ -7,7 +7,8 @@ packages=(build-essential cmake pkg-config git
   libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
   xvfb xauth xdotool imagemagick
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest
-  python3-matplotlib python3-pandas python3-h5py)
+  python3-matplotlib python3-pandas python3-h5py
+  ffmpeg libcairo2-dev slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
