@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/progress.h"
+#include "batch/shard.h"
 #include "batch/sweep.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
@@ -22,6 +23,7 @@ struct SweepArgs {
   int jobs = 0;
   bool traces = false;
   TraceArgs trace;
+  std::string shard;
 };
 
 int DoSweep(const SweepArgs& a) {
@@ -40,10 +42,12 @@ int DoSweep(const SweepArgs& a) {
     if (!a.plant.empty()) s.plant.type = a.plant == "model" ? PlantType::kModel : PlantType::kBox2d;
     if (a.duration >= 0.) s.duration = a.duration;
   };
+  const ShardSpec shard = a.shard.empty() ? ShardSpec{} : ParseShard(a.shard);
+  if (shard.sharded) o.runs = ShardRuns(static_cast<int>(o.values.size()), shard);
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::cerr << fmt::format("snakesim sweep: {} runs of {} ({} from {} to {}), {} at a time\n",
-                           o.values.size(), path, a.param, o.values.front(), o.values.back(),
-                           std::min<int>(jobs, o.values.size()));
+                           o.runs ? o.runs->size() : o.values.size(), path, a.param, o.values.front(),
+                           o.values.back(), std::min<int>(jobs, o.values.size()));
   const OutputLock lock(a.out, "--out");  // before any simulation
   Progress progress("sweep");
   o.progress = [&progress](int done, int total) { progress.count(done, total); };
@@ -51,6 +55,18 @@ int DoSweep(const SweepArgs& a) {
   progress.clear();
   const std::string csv = (std::filesystem::path(a.out) / "sweep.csv").string();
   WriteFileAtomically(csv, SweepCsv(a.param, rows));
+  if (shard.sharded) {
+    ShardManifest m;
+    m.command = "sweep";
+    m.index = shard.index, m.count = shard.count, m.total = static_cast<int>(o.values.size());
+    m.runs = *o.runs;
+    std::vector<std::string> keys = {doc.dump(), a.param, a.plant, fmt::format("{}", a.duration),
+                                     fmt::format("{}", traces)};
+    for (double v : o.values) keys.push_back(fmt::format("{}", v));
+    m.fingerprint = ShardFingerprint(keys);
+    m.files = {{"sweep.csv", 1}};
+    WriteShardManifest(a.out, m);
+  }
   int diverged = 0;
   for (const SweepRow& r : rows) diverged += r.metrics.diverged ? 1 : 0;
   std::cout << fmt::format("wrote {} ({} rows, {} diverged)\n", csv, rows.size(), diverged);
@@ -76,6 +92,7 @@ Action AddSweepCommand(CLI::App& app) {
   c->add_flag("--traces", args->traces,
               "Also write each run's trace.csv and metrics.json under DIR/runs/NNN/");
   AddTraceOptions(c, args->trace);
+  AddShardOption(c, args->shard);
   return [c, args]() -> int {
     if (!c->parsed()) return -1;
     return DoSweep(*args);

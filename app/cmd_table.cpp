@@ -11,6 +11,7 @@
 #include "app/progress.h"
 #include "batch/paper_table.h"
 #include "batch/parallel.h"
+#include "batch/shard.h"
 #include "batch/sweep.h"
 #include "io/atomic_file.h"
 #include "io/scenario_edit.h"
@@ -22,7 +23,7 @@ namespace {
 struct TableArgs {
   std::vector<std::string> scenarios, sets;
   std::vector<std::string> plants = {"box2d", "model"};
-  std::string out = "out/table";
+  std::string out = "out/table", shard;
   int jobs = 0;
 };
 
@@ -55,18 +56,40 @@ int DoTable(const TableArgs& a) {
       runs.push_back(std::move(s));
     }
   }
+  const ShardSpec shard = a.shard.empty() ? ShardSpec{} : ParseShard(a.shard);
+  const std::vector<int> mine = ShardRuns(static_cast<int>(runs.size()), shard);
+  std::vector<Scenario> chosen;
+  for (int k : mine) chosen.push_back(runs[k]);
   const OutputLock lock(a.out, "--out");  // before any simulation
-  std::cerr << fmt::format("snakesim table: {} runs\n", runs.size());
+  std::cerr << fmt::format(
+      "snakesim table: {} runs{}\n", chosen.size(),
+      shard.sharded ? fmt::format(" (shard {}/{} of {} runs)", shard.index, shard.count, runs.size()) : "");
   Progress progress("table");
-  const std::vector<RunResult> results = RunScenariosInParallel(
-      runs, a.jobs, "", [&progress](int done, int total) { progress.count(done, total); });
+  const std::vector<RunResult> results =
+      chosen.empty() ? std::vector<RunResult>{}
+                     : RunScenariosInParallel(chosen, a.jobs, "", [&progress](int done, int total) {
+                         progress.count(done, total);
+                       });
   progress.clear();
   std::vector<TableRow> rows;
-  for (size_t k = 0; k < runs.size(); ++k)
-    rows.push_back(TableRow{runs[k], results[k].metrics, results[k].wall_seconds});
+  for (size_t k = 0; k < chosen.size(); ++k)
+    rows.push_back(TableRow{chosen[k], results[k].metrics, results[k].wall_seconds});
   const std::string md = TableMarkdown(rows);
   WriteFileAtomically((std::filesystem::path(a.out) / "table.md").string(), md);
   WriteFileAtomically((std::filesystem::path(a.out) / "table.csv").string(), TableCsv(rows));
+  if (shard.sharded) {
+    ShardManifest m;
+    m.command = "table";
+    m.index = shard.index, m.count = shard.count, m.total = static_cast<int>(runs.size());
+    m.runs = mine;
+    std::vector<std::string> keys = names;
+    for (const std::string& set : a.sets) keys.push_back("set " + set);
+    for (const std::string& p : a.plants) keys.push_back("plant " + p);
+    for (const Scenario& s : runs) keys.push_back(s.name + "|" + ToString(s.plant.type) + "|" + s.source);
+    m.fingerprint = ShardFingerprint(keys);
+    m.files = {{"table.md", 2}, {"table.csv", 1}};
+    WriteShardManifest(a.out, m);
+  }
   std::cout << md << fmt::format("wrote {}/table.md and {}/table.csv\n", a.out, a.out);
   return 0;
 }
@@ -86,6 +109,7 @@ Action AddTableCommand(CLI::App& app) {
                 "Override a scenario key, KEY=VALUE (e.g. initial.shape=straight); repeatable");
   c->add_option("--out", args->out, "Output directory")->capture_default_str();
   c->add_option("--jobs", args->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
+  AddShardOption(c, args->shard);
   return [c, args]() -> int {
     if (!c->parsed()) return -1;
     return DoTable(*args);

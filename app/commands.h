@@ -49,6 +49,17 @@ Action AddRunCommand(CLI::App& app);
 Action AddSweepCommand(CLI::App& app);
 // `snakesim table [SCENARIO…] [--plants box2d,model] [--set KEY=VALUE …] [--out DIR] [--jobs N]`
 Action AddTableCommand(CLI::App& app);
+// `--shard I/N` of the batch commands (batch/shard.h): the value as given, checked by ParseShard.
+inline void AddShardOption(CLI::App* c, std::string& shard) {
+  c->add_option("--shard", shard,
+                "Run only shard I of N (1 <= I <= N): runs k with k mod N = I - 1; writes DIR/shard.json for "
+                "snakesim merge");
+}
+// `snakesim atlas SCENARIO [--joints all|LIST] [--times LIST] [--pairs] [--seeds LIST] [--controllers LIST]
+// [--tracked-below M] [--duration S] [--set KEY=VALUE …] [--out DIR] [--jobs N] [--shard I/N]`
+Action AddAtlasCommand(CLI::App& app);
+// `snakesim merge SHARD_DIR… --out DIR`
+Action AddMergeCommand(CLI::App& app);
 // `snakesim bench [--json FILE] [--quick]`
 Action AddBenchCommand(CLI::App& app);
 // `snakesim soak [--sim-hours H] [--seed S] [--scenario NAME] [--estimator ekf|truth] [--event-period S]`

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   actions.push_back(snakesim::app::AddScriptCommand(app));
   actions.push_back(snakesim::app::AddPlotCommand(app));
   actions.push_back(snakesim::app::AddReproduceCommand(app));
+  actions.push_back(snakesim::app::AddAtlasCommand(app));
+  actions.push_back(snakesim::app::AddMergeCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

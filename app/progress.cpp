@@ -59,7 +59,8 @@ void Progress::count(int done, int total) {
   if (done < total && last_ >= 0. && now - last_ < 0.25) return;
   last_ = now;
   const double e = now - start_, f = total > 0 ? static_cast<double>(done) / total : 0.;
-  show(fmt::format("{}: {}/{} runs done, {:.0f} s{}", what_, done, total, e, Left(e, f)));
+  show(fmt::format("{}: {}/{} runs done, {:.0f} s, {:.2g} runs/s{}", what_, done, total, e,
+                   e > 0. ? done / e : 0., Left(e, f)));
 }
 
 }  // namespace snakesim::app

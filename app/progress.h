@@ -18,7 +18,8 @@ class Progress {
   bool enabled() const { return enabled_; }
   // Simulated time done of total [s] (`run`, `render`): "run x: t = 12.0 / 100 s (12%), 3 s, ~22 s left".
   void time(double t, double total);
-  // Runs done of total (`sweep`, `table`, `reproduce`): "sweep: 3/20 runs done, 5 s, ~28 s left".
+  // Runs done of total (`sweep`, `table`, `atlas`, `reproduce`): "sweep: 3/20 runs done, 5 s, 0.6 runs/s,
+  // ~28 s left".
   void count(int done, int total);
   void clear();  // removes the line (before printing something else)
 

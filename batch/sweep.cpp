@@ -50,10 +50,21 @@ std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& fil
     }
     scenarios.push_back(std::move(s));
   }
-  const std::vector<RunResult> results = RunScenariosInParallel(scenarios, o.jobs, options, o.progress);
+  std::vector<int> runs;
+  if (o.runs)
+    runs = *o.runs;
+  else
+    for (size_t k = 0; k < scenarios.size(); ++k) runs.push_back(static_cast<int>(k));
+  std::vector<Scenario> chosen;
+  std::vector<RunOptions> chosen_options;
+  for (int k : runs) {
+    chosen.push_back(scenarios.at(k));
+    if (!options.empty()) chosen_options.push_back(options.at(k));
+  }
+  const std::vector<RunResult> results = RunScenariosInParallel(chosen, o.jobs, chosen_options, o.progress);
   std::vector<SweepRow> rows;
-  for (size_t k = 0; k < results.size(); ++k)
-    rows.push_back(SweepRow{o.values[k], results[k].metrics, results[k].wall_seconds});
+  for (size_t i = 0; i < results.size(); ++i)
+    rows.push_back(SweepRow{o.values[runs[i]], results[i].metrics, results[i].wall_seconds});
   return rows;
 }
 

@@ -7,6 +7,7 @@
 // same validation. DIR/sweep.csv has one row per value with every metric; diverged runs are kept and marked.
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ struct SweepOptions {
   int jobs = 0;          // threads; 0 = std::thread::hardware_concurrency()
   std::string runs_dir;  // if set, each run writes trace.csv and metrics.json under runs_dir/NNN/
   RunOptions trace;      // with runs_dir: write_trace, trace_format and trace_every of those runs
-  std::function<void(Scenario&)> adjust;              // applied after parsing (command-line overrides)
+  std::function<void(Scenario&)> adjust;  // applied after parsing (command-line overrides)
+  std::optional<std::vector<int>> runs;   // if set: only these indices of values (a shard, batch/shard.h)
   std::function<void(int done, int total)> progress;  // called from worker threads, serialised
 };
 
@@ -36,7 +38,8 @@ struct SweepRow {
   double wall_seconds = 0.;
 };
 
-// Parses every scenario first (a bad value stops the sweep before anything runs), then runs them.
+// Parses every scenario first (a bad value stops the sweep before anything runs), then runs them (only
+// options.runs when given: rows in that order, runs_dir/NNN/ numbered by the index in values).
 std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& file,
                                const SweepOptions& options);
 

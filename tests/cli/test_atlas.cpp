@@ -1,0 +1,139 @@
+// `snakesim atlas`: a small atlas checked row by row against single `snakesim run`s of the same failures,
+// its files and figures, and bad input (exit 2 with the offending value).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/metrics.h"
+#include "tests/cli/atlas_support.h"
+#include "tests/cli/cli_runner.h"
+#include "tests/test_support.h"
+
+namespace snakesim {
+namespace {
+
+using test::Cli;
+using test::CsvRows;
+using test::MakeCli;
+using test::Slurp;
+
+TEST(CliAtlas, RowsEqualSingleRunsOfTheSameFailures) {
+  const Cli cli = MakeCli("cli_atlas_rows");
+  if (cli.exe.empty()) return;
+  const std::string d = cli.dir;
+  // case2_right_turn_truth has joint 5 failed from t = 0 in its file: the atlas replaces the failures.
+  ASSERT_EQ(cli("atlas paper/case2_right_turn_truth --joints 3,7 --times 0,5 --duration 10 --jobs 2 --out " +
+                d + "/atlas"),
+            0)
+      << cli.log();
+  const auto rows = CsvRows(Slurp(d + "/atlas/atlas.csv"));
+  ASSERT_EQ(rows.size(), 6u);  // header, the baseline, 2 joints x 2 times
+  const std::vector<std::string>& head = rows[0];
+  auto col = [&](const std::string& name) {
+    for (size_t i = 0; i < head.size(); ++i)
+      if (head[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  };
+  for (const char* c : {"joints", "times", "seed", "controller", "tracked", "diverged", "wall_seconds"})
+    col(c);
+  for (const std::string& m : MetricNames()) col(m);
+  const std::vector<std::pair<std::string, std::string>> expect = {
+      {"", ""}, {"3", "0"}, {"3", "5"}, {"7", "0"}, {"7", "5"}};
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    ASSERT_EQ(row.size(), head.size());
+    EXPECT_EQ(row[col("joints")], expect[r - 1].first);
+    EXPECT_EQ(row[col("times")], expect[r - 1].second);
+    EXPECT_EQ(row[col("seed")], "1");
+    EXPECT_EQ(row[col("controller")], "cost_descent");
+    const std::string failures = row[col("joints")].empty() ? "[]"
+                                                            : "[{\"joint\":" + row[col("joints")] +
+                                                                  ",\"at\":" + row[col("times")] + "}]";
+    const std::string out = d + "/run" + std::to_string(r);
+    ASSERT_EQ(cli("run paper/case2_right_turn_truth --duration 10 --trace none --set 'failures=" + failures +
+                  "' --out " + out),
+              0)
+        << cli.log();
+    const nlohmann::json m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+    for (const std::string& k : MetricNames()) {
+      const std::string cell = row[col(k)];
+      if (m[k].is_null()) {
+        EXPECT_TRUE(cell == "nan" || cell == "inf" || cell == "-inf") << k << " " << cell;
+        continue;
+      }
+      EXPECT_EQ(std::stod(cell), m[k].get<double>()) << "row " << r << " " << k;
+    }
+    const bool tracked = !m["diverged"].get<bool>() && m["mean_err_pos"].get<double>() <= 0.15;
+    EXPECT_EQ(row[col("tracked")], tracked ? "1" : "0") << r;
+    if (!row[col("joints")].empty()) {
+      EXPECT_EQ(m["failed_joints"], nlohmann::json::array({std::stoi(row[col("joints")])})) << r;
+    }
+  }
+  // The report and its heatmaps.
+  const std::string md = Slurp(d + "/atlas/atlas.md");
+  for (const char* s :
+       {"# Failure atlas: case2_right_turn_truth", "## Baseline (no failure)",
+        "fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png", "Most critical: joint"})
+    EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
+  for (const char* f : {"fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png"})
+    EXPECT_GT(std::filesystem::file_size(d + "/atlas/" + f), 5000u) << f;
+}
+
+TEST(CliAtlas, PairsAddAJointByJointHeatmap) {
+  const Cli cli = MakeCli("cli_atlas_pairs");
+  if (cli.exe.empty()) return;
+  const std::string d = cli.dir;
+  ASSERT_EQ(
+      cli("atlas case1_right_turn_truth --joints 2,4,6 --times 1 --pairs --seeds 1,2 --duration 2 --out " +
+          d),
+      0)
+      << cli.log();
+  const auto rows = CsvRows(Slurp(d + "/atlas.csv"));
+  ASSERT_EQ(rows.size(), 1u + 2u * (1u + 3u + 3u));  // per seed: baseline, 3 singles, 3 pairs
+  EXPECT_EQ(rows[5][0], "2;4");
+  EXPECT_EQ(rows[5][1], "1;1");
+  EXPECT_EQ(rows[8][2], "2");  // the second seed's baseline
+  const std::string md = Slurp(d + "/atlas.md");
+  EXPECT_NE(md.find("fig/pairs_cost_descent_t1.png"), std::string::npos) << md;
+  EXPECT_TRUE(std::filesystem::exists(d + "/fig/pairs_cost_descent_t1.png"));
+}
+
+TEST(CliAtlas, BadInputExitsTwoNamingTheValue) {
+  const Cli cli = MakeCli("cli_atlas_bad");
+  if (cli.exe.empty()) return;
+  const std::string out = " --duration 1 --out " + cli.dir + "/o";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"case1_right_turn_truth --joints 12" + out, "joint 12 does not exist"},
+      {"case1_right_turn_truth --joints 0" + out, "joint 0 does not exist"},
+      {"case1_right_turn_truth --joints 2,x" + out, "--joints 2,x"},
+      {"case1_right_turn_truth --times 1" + out, "--times: 1 s is outside the run"},
+      {"case1_right_turn_truth --times 0,-2" + out, "--times: -2 s"},
+      {"case1_right_turn_truth --joints 3 --pairs" + out, "--pairs needs at least two joints"},
+      {"case1_right_turn_truth --controllers nonsense" + out, "nonsense"},
+      {"case1_right_turn_truth --shard 3/2" + out, "--shard 3/2"},
+      {"case1_right_turn_truth --shard 0/2" + out, "--shard 0/2"},
+      {"case1_right_turn_truth --shard 2" + out, "--shard 2"},
+      {"no_such_scenario" + out, "no_such_scenario"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(cli("atlas " + c.args), 2) << c.args << "\n" << cli.log();
+    EXPECT_NE(cli.log().find("snakesim: error: "), std::string::npos) << cli.log();
+    EXPECT_NE(cli.log().find(c.message), std::string::npos) << c.args << "\n" << cli.log();
+  }
+  EXPECT_FALSE(std::filesystem::exists(cli.dir + "/o/atlas.csv"));
+  for (const char* cmd : {"sweep case1_sine_truth --param reference.vx --from 0.05 --to 0.06 --step 0.01",
+                          "table case1_sine_truth"}) {
+    EXPECT_EQ(cli(std::string(cmd) + " --shard 5/4 --out " + cli.dir + "/s"), 2) << cmd << cli.log();
+    EXPECT_NE(cli.log().find("--shard 5/4"), std::string::npos) << cli.log();
+  }
+}
+
+}  // namespace
+}  // namespace snakesim
