@@ -44,6 +44,12 @@ set_tests_properties(e2e_window_ux PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME e2e_reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.sh $<TARGET_FILE:snakesim>
                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_reproduce)
 set_tests_properties(e2e_reproduce PROPERTIES TIMEOUT 400)
+# Slurm (issue 15): munged, slurmctld and slurmd on localhost, an atlas as a 4-task job array and its merge
+# through examples/slurm/, compared with the unsharded atlas (tests/slurm/test_slurm.sh; skipped without the
+# binaries or root).
+add_test(NAME slurm_atlas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.sh $<TARGET_FILE:snakesim>
+                                  ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_atlas PROPERTIES TIMEOUT 400 LABELS slurm SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # The Python module (tests/python, pytest; python/CMakeLists.txt): one ctest test per file, run by the
 # module's interpreter on the build tree's package, with the `snakesim` executable to compare against.
 if(SNAKESIM_PYTHON)
