@@ -2,6 +2,7 @@
 // rest). Scenario documents, the Simulation (a Session driven through its requests, py_simulation.h), and
 // the batch functions of batch/run.h and batch/sweep.h. Arrays are numpy copies made when asked for; a step
 // copies nothing out.
+#include <fmt/format.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -15,6 +16,7 @@
 #include <thread>
 #include <utility>
 
+#include "batch/atlas.h"
 #include "batch/run.h"
 #include "batch/sweep.h"
 #include "io/assets.h"
@@ -203,6 +205,38 @@ py::dict SweepColumns(const std::string& param, const std::vector<SweepRow>& row
   return out;
 }
 
+// The columns of atlas.csv (batch/atlas.h) as numpy arrays (joints, times, controller, divergence: lists).
+py::dict AtlasColumns(const std::vector<AtlasRow>& rows) {
+  const auto k = static_cast<py::ssize_t>(rows.size());
+  py::dict out;
+  py::list joints, times, controller, divergence;
+  py::array_t<long> seed(k);
+  py::array_t<bool> diverged(k), tracked(k);
+  py::array_t<double> wall(k);
+  for (py::ssize_t i = 0; i < k; ++i) {
+    const AtlasRow& r = rows[i];
+    std::string j, t;
+    for (size_t a = 0; a < r.c.joints.size(); ++a) {
+      j += (a ? ";" : "") + std::to_string(r.c.joints[a]);
+      t += (a ? ";" : "") + fmt::format("{}", r.c.time);
+    }
+    joints.append(j), times.append(t), controller.append(r.c.controller),
+        divergence.append(r.metrics.divergence);
+    seed.mutable_data()[i] = r.c.seed;
+    diverged.mutable_data()[i] = r.metrics.diverged, tracked.mutable_data()[i] = r.tracked;
+    wall.mutable_data()[i] = r.wall_seconds;
+  }
+  out["joints"] = joints, out["times"] = times, out["seed"] = seed, out["controller"] = controller;
+  for (const std::string& name : MetricNames()) {
+    py::array_t<double> col(k);
+    for (py::ssize_t i = 0; i < k; ++i) col.mutable_data()[i] = rows[i].metrics.get(name);
+    out[py::str(name)] = col;
+  }
+  out["diverged"] = diverged, out["tracked"] = tracked, out["wall_seconds"] = wall;
+  out["divergence"] = divergence;
+  return out;
+}
+
 }  // namespace snakesim::py_module
 
 PYBIND11_MODULE(_snakesim, m) {
@@ -312,6 +346,40 @@ PYBIND11_MODULE(_snakesim, m) {
       },
       "scenario"_a, "param"_a, "values"_a, "out"_a, "jobs"_a, "duration"_a, "plant"_a, "traces"_a,
       "source"_a);
+
+  m.def(
+      "_atlas",
+      [](const py::object& scenario, const std::vector<int>& joints, const std::vector<double>& times,
+         bool pairs, const std::vector<unsigned>& seeds, const std::vector<std::string>& controllers,
+         double tracked_below, const std::optional<double>& duration, const std::optional<std::string>& out,
+         int jobs, const std::optional<std::string>& source) {
+        ScenarioInput in = ScenarioDocument(scenario, source);
+        if (jobs < 0)
+          throw InputError("atlas: jobs = " + std::to_string(jobs) + ": must be >= 0 (0: every core)");
+        if (duration) {
+          if (!std::isfinite(*duration) || *duration < 0. || *duration > 1e7)
+            throw InputError("duration = " + std::to_string(*duration) + ": must be a number from 0 to 1e7");
+          in.doc["duration"] = *duration;
+        }
+        AtlasOptions o;
+        o.joints = joints, o.times = times, o.pairs = pairs, o.seeds = seeds, o.controllers = controllers;
+        o.tracked_below = tracked_below;
+        const AtlasPlan plan = MakeAtlasPlan(in.doc, in.source, o);
+        std::vector<AtlasRow> rows;
+        {
+          py::gil_scoped_release unlocked;
+          rows = RunAtlas(plan, jobs);
+          if (out) {
+            std::error_code ec;
+            std::filesystem::create_directories(*out, ec);
+            if (ec) throw InputError(*out + ": cannot create output directory (" + ec.message() + ")");
+            WriteFileAtomically((std::filesystem::path(*out) / "atlas.csv").string(), AtlasCsv(rows));
+          }
+        }
+        return AtlasColumns(rows);
+      },
+      "scenario"_a, "joints"_a, "times"_a, "pairs"_a, "seeds"_a, "controllers"_a, "tracked_below"_a,
+      "duration"_a, "out"_a, "jobs"_a, "source"_a);
 
   py::class_<PySimulation>(m, "Simulation", R"doc(
 One simulation run, driven step by step: the engine of every snakesim front end (a Session).

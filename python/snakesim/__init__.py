@@ -9,7 +9,7 @@ The engine is the C++ Session every snakesim front end drives; numbers equal `sn
     sim.run(5.0)
     sim.state(), sim.reference(), sim.torque(), sim.metrics()
 
-Functions: load_scenario, list_scenarios, scenario_path, check_scenario, run, sweep, sweep_values,
+Functions: load_scenario, list_scenarios, scenario_path, check_scenario, run, sweep, sweep_values, atlas,
 read_trace, trace_columns, metric_names. Classes: Simulation, Env (Gymnasium-shaped), InputError (ValueError).
 """
 import os as _os
@@ -49,12 +49,13 @@ except ImportError as _e:
         f"this is {_sys.executable} (Python {_sys.version_info[0]}.{_sys.version_info[1]}): {_e}"
     ) from _e
 
-from .batch import run, sweep  # noqa: E402,F401
+from .batch import atlas, run, sweep  # noqa: E402,F401
 from .env import Env  # noqa: E402,F401
 from .trace import read_trace  # noqa: E402,F401
 
 __all__ = [
     "Env",
+    "atlas",
     "InputError",
     "Simulation",
     "assets_dir",

@@ -1,4 +1,5 @@
-"""snakesim.run and snakesim.sweep: the batch commands (batch/run.h, batch/sweep.h) as functions."""
+"""snakesim.run, snakesim.sweep and snakesim.atlas: the batch commands (batch/run.h, batch/sweep.h,
+batch/atlas.h) as functions."""
 from . import _snakesim
 
 
@@ -33,6 +34,30 @@ def sweep(scenario, param, values=None, *, start=None, stop=None, step=None, out
         raise TypeError("sweep: give values, or start, stop and step, not both")
     columns = _snakesim._sweep(scenario, param, [float(v) for v in values], None if out is None else str(out),
                                int(jobs), duration, plant, bool(traces), source)
+    if as_dataframe:
+        from .trace import _dataframe
+
+        return _dataframe(columns)
+    return columns
+
+
+def atlas(scenario, *, joints="all", times=(0.0,), pairs=False, seeds=None, controllers=None, tracked_below=0.15,
+          duration=None, out=None, jobs=0, source=None, as_dataframe=False):
+    """The failure atlas, as `snakesim atlas` runs it (batch/atlas.h): the no-failure baseline and every joint
+    of `joints` ("all" or a list, 1-based) failing from each time of `times` (with pairs=True every pair too),
+    for each seed (None: the scenario's) and controller.type of `controllers` (None: the scenario's).
+    tracked = not diverged and mean_err_pos <= tracked_below [m]. out: a directory for atlas.csv (the report
+    with its figures is the command's). Returns the columns of atlas.csv: a dict of numpy arrays (joints,
+    times, controller and divergence as lists of str), or a pandas DataFrame with as_dataframe=True.
+    """
+    if isinstance(joints, str):
+        if joints != "all":
+            raise TypeError('atlas: joints must be "all" or a list of joint numbers')
+        joints = []
+    columns = _snakesim._atlas(scenario, [int(j) for j in joints], [float(t) for t in times], bool(pairs),
+                               [int(s) for s in (seeds or [])], [str(c) for c in (controllers or [])],
+                               float(tracked_below), duration, None if out is None else str(out), int(jobs),
+                               source)
     if as_dataframe:
         from .trace import _dataframe
 

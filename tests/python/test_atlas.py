@@ -1,0 +1,30 @@
+"""snakesim.atlas as a function: the same runs and numbers as `snakesim atlas`'s atlas.csv."""
+import csv
+
+import numpy
+import pytest
+
+import snakesim
+
+
+def test_atlas_equals_the_cli_atlas(cli, tmp_path):
+    cli("atlas", "case1_right_turn_truth", "--joints", "2,6", "--times", "0,1", "--seeds", "1,2", "--duration", 2,
+        "--out", tmp_path / "cli")
+    with open(tmp_path / "cli" / "atlas.csv") as f:
+        rows = list(csv.DictReader(f))
+    got = snakesim.atlas("case1_right_turn_truth", joints=[2, 6], times=[0, 1], seeds=[1, 2], duration=2,
+                         out=tmp_path / "module")
+    assert len(rows) == 10 and len(got["seed"]) == 10  # per seed: the baseline, 2 joints x 2 times
+    assert got["joints"] == [r["joints"] for r in rows]
+    assert got["times"] == [r["times"] for r in rows]
+    assert got["controller"] == [r["controller"] for r in rows]
+    numpy.testing.assert_array_equal(got["seed"], [int(r["seed"]) for r in rows])
+    numpy.testing.assert_array_equal(got["tracked"], [r["tracked"] == "1" for r in rows])
+    for name in snakesim.metric_names():
+        numpy.testing.assert_array_equal(got[name], [float(r[name]) for r in rows], err_msg=name)
+    assert (tmp_path / "module" / "atlas.csv").is_file()
+    with pytest.raises(snakesim.InputError, match="joint 12 does not exist"):
+        snakesim.atlas("case1_right_turn_truth", joints=[12], duration=1)
+    pandas = pytest.importorskip("pandas")
+    df = snakesim.atlas("case1_right_turn_truth", joints=[3], times=[0], duration=0.5, as_dataframe=True)
+    assert isinstance(df, pandas.DataFrame) and list(df["joints"]) == ["", "3"]
