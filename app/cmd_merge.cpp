@@ -4,12 +4,15 @@
 // directories DIR/runs/NNN/ copied).
 #include <fmt/format.h>
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "app/atlas_output.h"
 #include "app/commands.h"
+#include "app/reproduce_output.h"
+#include "batch/reproduce_template.h"
 #include "batch/shard.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -25,25 +28,60 @@ struct MergeArgs {
   std::string out;
 };
 
+// The report of reproduce shards: the plan rebuilt for DIR (it only reads the scenario files), the results
+// from the shards' reproduce_runs.csv, the figures from the copied traces.
+int MergeReproduce(const MergedShards& m, const std::string& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ReportTemplate report = LoadReproduceTemplate();
+  bool quick = false;
+  int jobs = 1;
+  std::string rest;
+  try {
+    quick = m.manifest.meta.at("quick").get<bool>();
+    jobs = m.manifest.meta.at("jobs").get<int>();
+    rest = m.manifest.meta.at("command_rest").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(m.dirs[0] + "/shard.json: bad reproduce meta (" + e.what() + ")");
+  }
+  const ReproducePlan plan = MakeReproducePlan(out, quick);
+  if (static_cast<int>(plan.jobs.size()) != m.manifest.total)
+    throw InputError(fmt::format("merge: the shards have {} runs, this snakesim's reproduce plan {}",
+                                 m.manifest.total, plan.jobs.size()));
+  std::vector<int> runs;
+  std::vector<RunResult> parsed;
+  ParseShardResultsCsv(m.files.at("reproduce_runs.csv"), "reproduce_runs.csv (merged)", &runs, &parsed);
+  std::vector<RunResult> results(plan.jobs.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i] != static_cast<int>(i)) throw InputError("merge: reproduce_runs.csv: runs out of order");
+    results[i] = parsed[i];
+  }
+  if (runs.size() != plan.jobs.size()) throw InputError("merge: reproduce_runs.csv: runs missing");
+  ReproduceData d = AssembleReproduceData(plan, results);
+  d.jobs = jobs;
+  d.command = "snakesim reproduce --out " + out + rest;
+  return WriteReproduceOutputs(d, plan, out, report, t0);
+}
+
 int DoMerge(const MergeArgs& a) {
   for (const std::string& d : a.shards)
     if (fs::weakly_canonical(d) == fs::weakly_canonical(a.out))
       throw InputError("--out " + a.out + ": is one of the shard directories; merge into another directory");
   const MergedShards m = MergeShards(a.shards);
   const OutputLock lock(a.out, "--out");
-  for (const auto& [name, text] : m.files) WriteFileAtomically((fs::path(a.out) / name).string(), text);
-  if (m.manifest.command == "sweep") {
-    // sweep --traces: each shard holds runs/NNN/ of its own runs (NNN: the run's index in the whole sweep).
+  // reproduce_runs.csv is the shards' own (the results the report is rebuilt from), not an output.
+  if (m.manifest.command != "reproduce")
+    for (const auto& [name, text] : m.files) WriteFileAtomically((fs::path(a.out) / name).string(), text);
+  if (m.manifest.command == "sweep" || m.manifest.command == "reproduce") {
+    // sweep --traces, reproduce: each shard holds the run directories of its own runs under runs/.
     for (const std::string& d : m.dirs) {
       const fs::path runs = fs::path(d) / "runs";
       if (!fs::is_directory(runs)) continue;
-      for (const fs::directory_entry& e : fs::directory_iterator(runs)) {
-        const fs::path to = fs::path(a.out) / "runs" / e.path().filename();
-        fs::create_directories(to.parent_path());
-        fs::copy(e.path(), to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-      }
+      fs::create_directories(fs::path(a.out) / "runs");
+      fs::copy(runs, fs::path(a.out) / "runs",
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     }
   }
+  if (m.manifest.command == "reproduce") return MergeReproduce(m, a.out);
   std::string summary;
   int rc = 0;
   if (m.manifest.command == "atlas") {

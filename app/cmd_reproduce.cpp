@@ -10,12 +10,16 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "app/commands.h"
 #include "app/progress.h"
+#include "app/reproduce_output.h"
 #include "batch/paper_table.h"
+#include "batch/parallel.h"
 #include "batch/reproduce_plan.h"
 #include "batch/reproduce_report.h"
+#include "batch/shard.h"
 #include "batch/sweep.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -35,8 +39,9 @@ struct ReproduceArgs {
   std::string out = "out/reproduce";
   int jobs = 0;
   bool quick = false;
-  std::string command;
+  std::string command, command_rest;  // the command line; its options after --out DIR
   TraceArgs trace;
+  std::string shard;
 };
 
 // Draws one figure into DIR/fig/<file> and records it under key.
@@ -117,6 +122,35 @@ void DrawFigures(ReproduceData& d, const std::string& out) {
   }
 }
 
+// --shard I/N: only the shard's runs (each writes DIR/<its dir>/ as in the whole plan), their results as
+// DIR/reproduce_runs.csv and DIR/shard.json; snakesim merge draws the figures and writes the report.
+int ReproduceShard(const ReproduceArgs& a, const ReproducePlan& plan, const ShardSpec& shard) {
+  const std::vector<int> runs = ShardRuns(static_cast<int>(plan.jobs.size()), shard);
+  std::vector<Scenario> scenarios;
+  std::vector<RunOptions> options;
+  for (int k : runs) scenarios.push_back(plan.jobs[k].scenario), options.push_back(plan.jobs[k].options);
+  std::cerr << fmt::format("snakesim reproduce: shard {}/{}: {} of {} runs into {}\n", shard.index,
+                           shard.count, runs.size(), plan.jobs.size(), a.out);
+  Progress progress("reproduce");
+  const std::vector<RunResult> results = RunScenariosInParallel(
+      scenarios, a.jobs, options, [&progress](int done, int total) { progress.count(done, total); });
+  progress.clear();
+  WriteFileAtomically((fs::path(a.out) / "reproduce_runs.csv").string(), ShardResultsCsv(runs, results));
+  ShardManifest m;
+  m.command = "reproduce";
+  m.index = shard.index, m.count = shard.count, m.total = static_cast<int>(plan.jobs.size());
+  m.runs = runs;
+  m.fingerprint = ShardFingerprint(ReproduceRunKeys(plan));
+  m.files = {{"reproduce_runs.csv", 1}};
+  m.meta = ReproduceShardMeta(plan, a.quick, a.jobs, a.command_rest);
+  WriteShardManifest(a.out, m);
+  std::cout << fmt::format(
+      "wrote {}/runs/…, reproduce_runs.csv and shard.json (shard {}/{}: {} of {} runs); "
+      "combine the shards with snakesim merge\n",
+      a.out, shard.index, shard.count, runs.size(), plan.jobs.size());
+  return 0;
+}
+
 int DoReproduce(const ReproduceArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const ReportTemplate report = LoadReproduceTemplate();  // a broken template stops before the runs
@@ -131,13 +165,36 @@ int DoReproduce(const ReproduceArgs& a) {
     j.options.trace_format = trace.trace_format;
     if (a.trace.every > 0) j.options.trace_every = a.trace.every;  // else the plan's (about kTracePeriod)
   }
+  if (!a.shard.empty()) return ReproduceShard(a, plan, ParseShard(a.shard));
   std::cerr << fmt::format("snakesim reproduce: {} runs into {}\n", plan.jobs.size(), out);
   Progress progress("reproduce");
   ReproduceData d =
       RunReproducePlan(plan, a.jobs, [&progress](int done, int total) { progress.count(done, total); });
   progress.clear();
   d.command = a.command;
+  return WriteReproduceOutputs(d, plan, out, report, t0);
+}
 
+}  // namespace
+
+nlohmann::json ReproduceShardMeta(const ReproducePlan& plan, bool quick, int jobs, const std::string& rest) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  return {{"quick", quick},
+          {"jobs", std::min<int>(static_cast<int>(plan.jobs.size()), jobs > 0 ? jobs : static_cast<int>(hw))},
+          {"command_rest", rest}};
+}
+
+std::vector<std::string> ReproduceRunKeys(const ReproducePlan& plan) {
+  std::vector<std::string> keys;
+  for (const ReproJob& j : plan.jobs)
+    keys.push_back(fmt::format("{}|{}|{}|{}|{}|{}", j.dir, j.scenario.name, j.options.write_trace,
+                               static_cast<int>(j.options.trace_format), j.options.trace_every,
+                               j.scenario.duration));
+  return keys;
+}
+
+int WriteReproduceOutputs(ReproduceData& d, const ReproducePlan& plan, const std::string& out,
+                          const ReportTemplate& report, std::chrono::steady_clock::time_point t0) {
   DrawFigures(d, out);
   d.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -159,8 +216,6 @@ int DoReproduce(const ReproduceArgs& a) {
   return 0;
 }
 
-}  // namespace
-
 Action AddReproduceCommand(CLI::App& app) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* c = app.add_subcommand(
@@ -171,13 +226,14 @@ Action AddReproduceCommand(CLI::App& app) {
   c->add_option("--jobs", a->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
   c->add_flag("--quick", a->quick, "Shortened runs and a 3-value sweep (a smoke test, not the report)");
   AddTraceOptions(c, a->trace);
+  AddShardOption(c, a->shard);
   return [c, a]() -> int {
     if (!c->parsed()) return -1;
-    a->command = "snakesim reproduce --out " + a->out +
-                 (a->jobs > 0 ? fmt::format(" --jobs {}", a->jobs) : "") + (a->quick ? " --quick" : "") +
-                 (a->trace.trace.empty() ? "" : " --trace " + a->trace.trace) +
-                 (a->trace.format.empty() ? "" : " --trace-format " + a->trace.format) +
-                 (a->trace.every > 0 ? fmt::format(" --trace-every {}", a->trace.every) : "");
+    a->command_rest = (a->jobs > 0 ? fmt::format(" --jobs {}", a->jobs) : "") + (a->quick ? " --quick" : "") +
+                      (a->trace.trace.empty() ? "" : " --trace " + a->trace.trace) +
+                      (a->trace.format.empty() ? "" : " --trace-format " + a->trace.format) +
+                      (a->trace.every > 0 ? fmt::format(" --trace-every {}", a->trace.every) : "");
+    a->command = "snakesim reproduce --out " + a->out + a->command_rest;
     return DoReproduce(*a);
   };
 }

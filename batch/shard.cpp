@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,70 @@ ShardManifest ReadShardManifest(const std::string& dir) {
         header < 0)
       throw InputError(p.string() + ": bad file entry '" + name + "'");
   return m;
+}
+
+std::string ShardResultsCsv(const std::vector<int>& runs, const std::vector<RunResult>& results) {
+  std::string out = "run,wall_seconds,diverged,failed_joints";
+  for (const std::string& k : MetricNames()) out += "," + k;
+  out += ",divergence\n";
+  for (size_t i = 0; i < runs.size() && i < results.size(); ++i) {
+    const Metrics& m = results[i].metrics;
+    std::string failed;
+    for (int j : m.failed_joints) failed += (failed.empty() ? "" : ";") + std::to_string(j);
+    out += fmt::format("{},{},{},{}", runs[i], results[i].wall_seconds, m.diverged ? 1 : 0, failed);
+    for (const std::string& k : MetricNames()) out += fmt::format(",{}", m.get(k));
+    std::string msg = m.divergence;
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    std::replace(msg.begin(), msg.end(), '\r', ' ');
+    for (size_t p = 0; (p = msg.find('"', p)) != std::string::npos; p += 2) msg.insert(p, "\"");
+    out += ",\"" + msg + "\"\n";
+  }
+  return out;
+}
+
+void ParseShardResultsCsv(const std::string& text, const std::string& file, std::vector<int>* runs,
+                          std::vector<RunResult>* results) {
+  const std::vector<std::string> lines = ShardLines(text);
+  const std::string header = ShardResultsCsv({}, {});
+  if (lines.empty() || lines[0] != header)
+    throw InputError(file + ": not a shard's results file (its header differs)");
+  const std::vector<std::string>& names = MetricNames();
+  for (size_t l = 1; l < lines.size(); ++l) {
+    std::string line = lines[l];
+    if (!line.empty() && line.back() == '\n') line.pop_back();
+    const std::string where = fmt::format("{}:{}", file, l + 1);
+    const size_t quote = line.find(",\"");
+    if (quote == std::string::npos || line.size() < quote + 3 || line.back() != '"')
+      throw InputError(where + ": no quoted divergence field");
+    std::string msg = line.substr(quote + 2, line.size() - quote - 3);
+    for (size_t p = 0; (p = msg.find("\"\"", p)) != std::string::npos; ++p) msg.erase(p, 1);
+    std::vector<std::string> f;
+    std::stringstream ss(line.substr(0, quote));
+    for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
+    if (f.size() != 4 + names.size())
+      throw InputError(
+          fmt::format("{}: {} fields before divergence, expected {}", where, f.size(), 4 + names.size()));
+    auto num = [&](const std::string& v) {
+      if (v == "nan" || v == "-nan") return std::nan("");
+      try {
+        size_t used = 0;
+        const double x = std::stod(v, &used);
+        if (used == v.size()) return x;
+      } catch (const std::exception&) {
+      }
+      throw InputError(where + ": '" + v + "' is not a number");
+    };
+    RunResult r;
+    runs->push_back(static_cast<int>(num(f[0])));
+    r.wall_seconds = num(f[1]);
+    r.metrics.diverged = f[2] == "1";
+    std::stringstream js(f[3]);
+    for (std::string j; std::getline(js, j, ';');)
+      r.metrics.failed_joints.push_back(static_cast<int>(num(j)));
+    for (size_t k = 0; k < names.size(); ++k) r.metrics.set(names[k], num(f[4 + k]));
+    r.metrics.divergence = msg;
+    results->push_back(std::move(r));
+  }
 }
 
 MergedShards MergeShards(const std::vector<std::string>& dirs) {

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "batch/run.h"
+
 namespace snakesim {
 
 struct ShardSpec {
@@ -48,6 +50,14 @@ struct MergedShards {
   std::map<std::string, std::string> files;  // file name → merged content
   std::vector<std::string> dirs;             // the shard directories, in shard order
 };
+
+// The results of a shard's runs as a line file (`reproduce`, whose report needs them all): run (the global
+// index), wall_seconds, diverged, failed_joints ("2;5"), every metric of MetricNames() (the shortest text
+// that reads back the same double) and divergence (quoted, one line). ParseShardResultsCsv reads it back:
+// results[i] of runs[i], in the file's order.
+std::string ShardResultsCsv(const std::vector<int>& runs, const std::vector<RunResult>& results);
+void ParseShardResultsCsv(const std::string& text, const std::string& file, std::vector<int>* runs,
+                          std::vector<RunResult>* results);
 
 // Reads DIR/shard.json and the line files of every directory and merges them. InputError (naming the
 // directory) when one is not a shard, when they come from different commands or run lists, when a shard is

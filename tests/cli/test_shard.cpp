@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include "tests/cli/atlas_support.h"
@@ -86,6 +87,33 @@ TEST(CliShard, AtlasShardsMergeToTheUnshardedAtlas) {
   EXPECT_EQ(test::CsvRows(Slurp(cli.dir + "/merged/atlas.csv")).size(), 15u);  // 2 seeds x (1 + 3 x 2)
   // A shard writes no report of its own.
   EXPECT_FALSE(std::filesystem::exists(cli.dir + "/s1/atlas.md"));
+}
+
+// report.md with its wall times ("12.3 s wall") and the output directory of its command line masked.
+std::string ShardMaskReport(std::string md, const std::string& out) {
+  md = std::regex_replace(md, std::regex("[0-9.]+ s wall"), "* s wall");
+  for (size_t p = 0; (p = md.find(out, p)) != std::string::npos;) md.replace(p, out.size(), "OUT");
+  return md;
+}
+
+TEST(CliShard, ReproduceShardsMergeToTheUnshardedReport) {
+  const Cli cli = MakeCli("cli_shard_reproduce");
+  if (cli.exe.empty()) return;
+  ASSERT_EQ(ShardRunAll(cli, "reproduce --quick --jobs 2", 2), 0) << cli.log();
+  ShardExpectSame(cli, "table.csv", true);
+  ShardExpectSame(cli, "sweep.csv", true);
+  ShardExpectSame(cli, "summary.md", false);
+  EXPECT_EQ(ShardMaskReport(Slurp(cli.dir + "/whole/report.md"), cli.dir + "/whole"),
+            ShardMaskReport(Slurp(cli.dir + "/merged/report.md"), cli.dir + "/merged"));
+  int figures = 0;
+  for (const auto& e : std::filesystem::directory_iterator(cli.dir + "/whole/fig")) {
+    ShardExpectSame(cli, "fig/" + e.path().filename().string(), false);
+    ++figures;
+  }
+  EXPECT_GE(figures, 10);
+  ShardExpectSame(cli, "runs/case1_sine.box2d/trace.csv", false);
+  EXPECT_FALSE(std::filesystem::exists(cli.dir + "/s1/report.md"));  // a shard writes no report
+  EXPECT_FALSE(std::filesystem::exists(cli.dir + "/merged/reproduce_runs.csv"));
 }
 
 TEST(CliShard, MergeRefusesMissingDuplicateAndMixedShards) {
