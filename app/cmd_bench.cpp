@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "bench/atlas_bench.h"
 #include "bench/frame_bench.h"
 #include "bench/loop_bench.h"
 #include "bench/python_bench.h"
@@ -24,6 +25,7 @@ struct BenchArgs {
   std::string json;
   bool quick = false;
   bool no_reproduce = false;
+  bool no_atlas = false;
   int cpu = -1;  // pin the one-core figures to this CPU (−1: wherever the scheduler puts them)
 };
 
@@ -45,8 +47,10 @@ int DoBench(const BenchArgs& a) {
     o.trace_seconds = 20.;  // 5 s: 2 chunks of 4096 rows for 5000, and the fixed costs, overstate both
     o.frames = 3;
     o.reproduce = false;
+    o.atlas = false;
   }
   if (a.no_reproduce) o.reproduce = false;
+  if (a.no_atlas) o.atlas = false;
   cpu_set_t all;
   CPU_ZERO(&all);
   sched_getaffinity(0, sizeof(all), &all);
@@ -70,6 +74,7 @@ int DoBench(const BenchArgs& a) {
   sched_setaffinity(0, sizeof(all), &all);  // llvmpipe's threads and `reproduce --jobs 2` use both cores
   for (bench::Figure& f : bench::FrameFigures(o)) figs.push_back(std::move(f));
   figs.push_back(bench::ReproduceFigure(o));
+  figs.push_back(bench::AtlasBenchFigure(o));
 
   nlohmann::ordered_json j;
   int missed = 0, missing = 0;
@@ -110,6 +115,8 @@ Action AddBenchCommand(CLI::App& app) {
   c->add_flag("--quick", args->quick, "Fewer sizes, shorter batches, no `reproduce` run (a smoke run)");
   c->add_flag("--no-reproduce", args->no_reproduce,
               "Do not time `snakesim reproduce` (minutes on both cores)");
+  c->add_flag("--no-atlas", args->no_atlas,
+              "Do not time `snakesim atlas` of case2_right_turn (atlas_s, minutes on both cores)");
   c->add_option("--cpu", args->cpu, "Run the one-core figures on this CPU (sched_setaffinity)")
       ->check(CLI::Range(0, 1023));
   return [c, args]() -> int { return c->parsed() ? DoBench(*args) : -1; };

@@ -45,6 +45,7 @@ struct BenchOptions {
   double trace_seconds = 100.;  // simulated time of the trace-size and trace-overhead runs
   int frames = 30;              // timed frames per repeat of the frame figures
   bool reproduce = true;        // time `snakesim reproduce` (minutes)
+  bool atlas = true;            // time `snakesim atlas` of case2_right_turn (atlas_s, minutes)
 };
 
 // CPU seconds used by the calling thread so far.
