@@ -44,6 +44,7 @@ int DoBench(const BenchArgs& a) {
     o.rtf_seconds = 2.;
     o.trace_seconds = 20.;  // 5 s: 2 chunks of 4096 rows for 5000, and the fixed costs, overstate both
     o.frames = 3;
+    o.long_session_seconds = 600.;
     o.reproduce = false;
   }
   if (a.no_reproduce) o.reproduce = false;

@@ -44,6 +44,7 @@ struct BenchOptions {
   double rtf_seconds = 20.;     // simulated time of each real-time-factor run
   double trace_seconds = 100.;  // simulated time of the trace-size and trace-overhead runs
   int frames = 30;              // timed frames per repeat of the frame figures
+  double long_session_seconds = 3600.;  // simulated time of the Session of the *_long frame figures [s]
   bool reproduce = true;        // time `snakesim reproduce` (minutes)
 };
 

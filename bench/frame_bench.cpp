@@ -4,6 +4,7 @@
 
 #include "io/scenario_file.h"
 #include "session/registry.h"
+#include "session/soak.h"
 #include "ui/headless/renderer.h"
 
 namespace snakesim::bench {
@@ -60,8 +61,38 @@ std::vector<Figure> FrameFigures(const BenchOptions& o) {
     for (int k = 0; k < frames; ++k) frame(false);
     ui_only.push_back(1e3 * (ThreadSeconds() - c0) / frames);
   }
-  return {MakeFigure("frame_ms_headless", Median(full), "ms", 25.),
-          MakeFigure("frame_ms_ui", Median(ui_only), "ms")};
+  auto timed = [&](std::vector<double>* full_ms, std::vector<double>* ui_ms) {
+    for (int rep = 0; rep < o.repeats; ++rep) {
+      const double w0 = WallSeconds();
+      for (int k = 0; k < frames; ++k) {
+        frame(true);
+        r.pixels();
+      }
+      full_ms->push_back(1e3 * (WallSeconds() - w0) / frames);
+      const double c0 = ThreadSeconds();
+      for (int k = 0; k < frames; ++k) frame(false);
+      ui_ms->push_back(1e3 * (ThreadSeconds() - c0) / frames);
+    }
+  };
+  std::vector<Figure> out = {MakeFigure("frame_ms_headless", Median(full), "ms", 25.),
+                             MakeFigure("frame_ms_ui", Median(ui_only), "ms")};
+  // One simulated hour later (10 minutes with --quick), at full speed, then the same frames.
+  const double fill_to = o.long_session_seconds;
+  const double f0 = WallSeconds();
+  while (session.sim().time() < fill_to && session.step()) {
+  }
+  const double fill_s = WallSeconds() - f0;
+  for (int k = 0; k < 3; ++k) frame(true);
+  r.pixels();
+  std::vector<double> full_long, ui_long;
+  timed(&full_long, &ui_long);
+  const double base = out[0].value;
+  out.push_back(MakeFigure("frame_ms_headless_long", Median(full_long), "ms", 1.15 * base));
+  out.push_back(MakeFigure("frame_ms_ui_long", Median(ui_long), "ms"));
+  out.push_back(
+      MakeFigure("session_rss_mb_1h", 1e-3 * static_cast<double>(ReadMemory().rss_kb) * 1.024, "MB", 300.));
+  out.push_back(MakeFigure("session_fill_s_1h", fill_s, "s"));
+  return out;
 }
 
 }  // namespace snakesim::bench

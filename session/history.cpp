@@ -9,6 +9,8 @@ void History::clear(int joints) {
   for (auto* v : {&t, &x_h, &y_h, &theta_h, &xr, &yr, &thetar, &e_pos, &e_theta, &V, &tau_norm}) v->clear();
   tau.assign(std::max(0, joints), {});
   next_t_ = -1e300;
+  dropped = 0;
+  ++generation;
 }
 
 void History::add(const TraceRow& row) {
@@ -40,6 +42,7 @@ void History::drop_oldest(std::size_t count) {
   auto drop = [count](std::vector<double>& v) { v.erase(v.begin(), v.begin() + static_cast<long>(count)); };
   for (auto* v : {&t, &x_h, &y_h, &theta_h, &xr, &yr, &thetar, &e_pos, &e_theta, &V, &tau_norm}) drop(*v);
   for (auto& v : tau) drop(v);
+  dropped += count;
 }
 
 }  // namespace snakesim

@@ -23,6 +23,10 @@ struct History {
   bool empty() const { return t.empty(); }
   // Index of the first sample with t ≥ t0 (size() if none).
   std::size_t first_at_or_after(double t0) const;
+  // Samples dropped from the front since clear(), and clear()s so far: sample i of the arrays is sample
+  // dropped + i of this generation (session/history_path.h follows the history incrementally with these).
+  std::size_t dropped = 0;
+  unsigned generation = 0;
 
  private:
   void drop_oldest(std::size_t count);

@@ -15,13 +15,14 @@ namespace {
 
 constexpr ImU32 kRefColor = IM_COL32(255, 170, 60, 255);
 
-PlotSeries Series(const History& h, const std::vector<double>& y, const char* label, ImU32 color,
-                  bool dashed = false) {
+// end: samples [0, end) (those up to the instant shown; a scrubbed timeline or a replay has later ones).
+PlotSeries Series(const History& h, std::size_t end, const std::vector<double>& y, const char* label,
+                  ImU32 color, bool dashed = false) {
   PlotSeries s;
   s.label = label;
   s.x = h.t.data();
   s.y = y.data();
-  s.count = static_cast<int>(std::min(h.t.size(), y.size()));
+  s.count = static_cast<int>(std::min({h.t.size(), y.size(), end}));
   s.color = color;
   s.dashed = dashed;
   return s;
@@ -32,14 +33,14 @@ PlotOptions TimeAxes(const UiState& ui, const Session& s, const char* title, con
   o.title = title;
   o.y_label = unit;
   o.x_label = "t [s]";
-  const double t = s.sim().time();
+  const double t = ShownTime(ui.timeline, s);  // a past instant while the timeline is scrubbed
   o.x_max = std::max(t, ui.plot_window);
   o.x_min = o.x_max - ui.plot_window;
   return o;
 }
 
 // k plots side by side in a row of the given height, then the path plot on the right.
-void Row(const UiState& ui, const Session& s, float height,
+void Row(UiState& ui, const Session& s, float height,
          const std::vector<std::pair<PlotOptions, std::vector<PlotSeries>>>& plots) {
   const History& h = s.history();
   const float gap = ImGui::GetStyle().ItemSpacing.x;
@@ -60,15 +61,26 @@ void Row(const UiState& ui, const Session& s, float height,
   o.x_sorted = false;
   o.equal_aspect = true;
   o.legend = false;
-  // The path of the plots' window only (the last ui.plot_window seconds): after half an hour the whole
-  // history would be a thin line, and drawing it all would cost more every minute.
-  const auto first = std::lower_bound(h.t.begin(), h.t.end(), s.sim().time() - ui.plot_window);
-  const std::size_t i0 = std::min<std::size_t>(static_cast<std::size_t>(first - h.t.begin()), h.size());
+  // The path of the plots' window only (the last ui.plot_window seconds), from polylines decimated to about
+  // half a pixel and kept between frames (session/history_path.h): a frame draws a few hundred points
+  // whatever the session's length, instead of every stored sample.
+  const double t_to = ShownTime(ui.timeline, s), t_from = t_to - ui.plot_window;
+  const DecimatedPath& hp = ui.head_path;
+  double tol = 0.;
+  if (hp.xs().size() >= 2) {
+    const auto [x0, x1] = std::minmax_element(hp.xs().begin(), hp.xs().end());
+    const auto [y0, y1] = std::minmax_element(hp.ys().begin(), hp.ys().end());
+    tol = 0.5 * std::max((*x1 - *x0) / std::max(1.f, path_w), (*y1 - *y0) / std::max(1.f, height));
+  }
+  ui.head_path.update(h, &History::x_h, &History::y_h, t_from, t_to, tol);
+  ui.reference_path.update(h, &History::xr, &History::yr, t_from, t_to, tol);
   PlotSeries head;
-  head.x = h.x_h.data() + i0, head.y = h.y_h.data() + i0, head.count = static_cast<int>(h.size() - i0);
+  head.x = hp.xs().data(), head.y = hp.ys().data(), head.count = static_cast<int>(hp.xs().size());
   head.color = SeriesColor(0);
   PlotSeries ref = head;
-  ref.x = h.xr.data() + i0, ref.y = h.yr.data() + i0, ref.color = kRefColor, ref.dashed = true;
+  const DecimatedPath& rp = ui.reference_path;
+  ref.x = rp.xs().data(), ref.y = rp.ys().data(), ref.count = static_cast<int>(rp.xs().size());
+  ref.color = kRefColor, ref.dashed = true;
   Plot("##path", ImVec2(path_w, height), o, {ref, head});
 }
 
@@ -86,6 +98,7 @@ void DrawPlots(UiState& ui, const Session& s) {
   ui.plots_rect = BeginPanel("Plots", &ui.show_plots, Panel::kPlots, &ui.layout.plots, ui,
                              ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   const History& h = s.history();
+  const std::size_t end = ui.timeline.live() ? h.size() : h.first_at_or_after(ui.timeline.shown->t + 1e-9);
   if (ImGui::BeginTabBar("plots")) {
     const float fs = ImGui::GetFontSize();
     auto height = [&]() { return std::max(60.f, ImGui::GetContentRegionAvail().y - 2.f); };
@@ -99,19 +112,21 @@ void DrawPlots(UiState& ui, const Session& s) {
       window_slider();
       Row(ui, s, height(),
           {{TimeAxes(ui, s, "x_h", "[m]"),
-            {Series(h, h.xr, "x_h^r", kRefColor, true), Series(h, h.x_h, "x_h", SeriesColor(0))}},
+            {Series(h, end, h.xr, "x_h^r", kRefColor, true), Series(h, end, h.x_h, "x_h", SeriesColor(0))}},
            {TimeAxes(ui, s, "y_h", "[m]"),
-            {Series(h, h.yr, "y_h^r", kRefColor, true), Series(h, h.y_h, "y_h", SeriesColor(0))}},
+            {Series(h, end, h.yr, "y_h^r", kRefColor, true), Series(h, end, h.y_h, "y_h", SeriesColor(0))}},
            {TimeAxes(ui, s, "θ_h", "[rad]"),
-            {Series(h, h.thetar, "θ_h^r", kRefColor, true), Series(h, h.theta_h, "θ_h", SeriesColor(0))}}});
+            {Series(h, end, h.thetar, "θ_h^r", kRefColor, true),
+             Series(h, end, h.theta_h, "θ_h", SeriesColor(0))}}});
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("errors", nullptr, Selected(ui, "errors"))) {
       window_slider();
       Row(ui, s, height(),
-          {{TimeAxes(ui, s, "position error", "‖p^r − p_h‖ [m]"), {Series(h, h.e_pos, "", SeriesColor(2))}},
+          {{TimeAxes(ui, s, "position error", "‖p^r − p_h‖ [m]"),
+            {Series(h, end, h.e_pos, "", SeriesColor(2))}},
            {TimeAxes(ui, s, "heading error", "θ^r − θ_h [rad]"),
-            {Series(h, h.e_theta, "", SeriesColor(4))}}});
+            {Series(h, end, h.e_theta, "", SeriesColor(4))}}});
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("cost, torque", nullptr, Selected(ui, "cost"))) {
@@ -132,7 +147,7 @@ void DrawPlots(UiState& ui, const Session& s) {
       for (int j = 0; j < joints; ++j) {
         if (ui.plot_joint >= 0 && j != ui.plot_joint) continue;
         labels[j] = "τ_" + std::to_string(j + 1);
-        tau.push_back(Series(h, h.tau[j], labels[j].c_str(), SeriesColor(j), false));
+        tau.push_back(Series(h, end, h.tau[j], labels[j].c_str(), SeriesColor(j), false));
         tau.back().thickness = 1.2f;
         if (s.joint_failed(j)) tau.back().dashed = true;
       }
@@ -140,8 +155,8 @@ void DrawPlots(UiState& ui, const Session& s) {
       to.legend = tau.size() <= 5;
       PlotOptions vo = TimeAxes(ui, s, "cost V (eq. 9)", "");
       Row(ui, s, height(),
-          {{vo, {Series(h, h.V, "", SeriesColor(3))}},
-           {TimeAxes(ui, s, "‖τ‖", "[N m]"), {Series(h, h.tau_norm, "", SeriesColor(5))}},
+          {{vo, {Series(h, end, h.V, "", SeriesColor(3))}},
+           {TimeAxes(ui, s, "‖τ‖", "[N m]"), {Series(h, end, h.tau_norm, "", SeriesColor(5))}},
            {to, tau}});
       ImGui::EndTabItem();
     }

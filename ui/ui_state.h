@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "session/front_end.h"
+#include "session/history_path.h"
 #include "session/panel_layout.h"
 #include "session/steering.h"
 #include "session/view_transform.h"
@@ -52,6 +53,8 @@ struct UiState : FrontEnd {
   double plot_window = 30.;                   // [s] of the scrolling plots
   int plot_joint = -1;                        // per-joint torque plot: −1 all joints
   double step_seconds = 0.01;  // [s] N and the Step button step this much (whole control steps)
+  // The head-path plot's polylines, decimated to its pixels and kept between frames (history_path.h).
+  DecimatedPath head_path, reference_path;
 
   // Edits in progress (applied by the panels' buttons through requests)
   std::vector<std::string> scenario_names;  // the registry, for the scenario picker
