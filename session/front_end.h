@@ -7,6 +7,7 @@
 #include <deque>
 #include <string>
 
+#include "session/timeline.h"
 #include "session/view_transform.h"
 
 namespace snakesim {
@@ -35,6 +36,7 @@ struct FrontEnd {
   double content_scale = 1.;
   int hovered_joint = -1;                              // 0-based, −1 none
   ScreenRect controls_rect, plots_rect, toolbar_rect;  // last frame's, to keep the view clear of panels
+  TimelineCursor timeline;  // the instant shown: live, or a row of the record (session/timeline.h)
 
   // Messages shown in the status line and the log
   struct Message {

@@ -8,8 +8,8 @@ namespace snakesim::key {
 
 constexpr int kSpace = 32, kPeriod = 46;
 constexpr int k0 = 48, k1 = 49, k9 = 57;
-constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kL = 76, kN = 78, kO = 79, kP = 80, kQ = 81,
-              kR = 82, kS = 83, kT = 84, kW = 87, kX = 88;
+constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kG = 71, kL = 76, kN = 78, kO = 79, kP = 80,
+              kQ = 81, kR = 82, kS = 83, kT = 84, kW = 87, kX = 88;
 constexpr int kLeftBracket = 91, kRightBracket = 93;
 constexpr int kEscape = 256, kEnter = 257, kTab = 258, kRight = 262, kLeft = 263, kDown = 264, kUp = 265,
               kHome = 268;
@@ -26,6 +26,10 @@ inline constexpr Binding kBindings[] = {
     {"N  or  .", "step (paused; repeats while held; the step size is in View)"},
     {"Shift+N", "step 100 ms (paused)"},
     {"R", "reset the run to t = 0"},
+    {"<-  /  -> (paused)",
+     "timeline: show the record 0.1 s back / forward (Shift: 1 s; also the toolbar's slider)"},
+    {"G (timeline)",
+     "resume the run from the instant shown (resimulated from t = 0; what came after is dropped)"},
     {"[  /  ]", "speed ×½ / ×2 (0.05× … 20×)"},
     {"W A S D  or  arrows", "steer: hold W/S to speed up/slow down, A/D to turn (takes over as operator)"},
     {"X", "stop the operator reference (u = ω = 0)"},

@@ -60,6 +60,12 @@ void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double re
     r.fps += a * (1. / real_dt - r.fps);
     r.frame_ms += a * (1e3 * real_dt - r.frame_ms);
   }
+  if (ui.timeline.replay) {  // a recorded trace: playing moves the instant shown, nothing is simulated
+    if (r.playing) ScrubBy(ui.timeline, session, real_dt * r.speed);
+    if (r.playing && ui.timeline.row >= session.rows() - 1) r.playing = false;
+    ui.sim_time = ShownTime(ui.timeline, session);
+    return;
+  }
   if (session.sim().diverged()) {
     if (!r.diverged_noted) {
       const std::string msg = "simulation diverged: " + session.sim().divergence_message() + "; paused";

@@ -9,6 +9,7 @@
 
 #include "session/output_dir.h"
 #include "session/session.h"
+#include "session/timeline.h"
 
 namespace snakesim {
 
@@ -96,6 +97,7 @@ std::string Apply(Session& s, const Request& r) {
             if (s.operator_reference()) s.set_operator_command(s.operator_command());
             return std::string();
           },
+          [&](const ResumeFrom& q) { return ResumeSession(s, q.row); },
           [&](const ExportSession& q) {
             std::string tp, mp;
             if (q.timestamped && q.dir.empty()) return std::string("export failed: no output folder set");
@@ -126,6 +128,7 @@ bool IsErrorMessage(const std::string& m) {
 std::vector<std::string> ApplyRequests(Session& session, RequestQueue& queue) {
   std::vector<std::string> messages;
   for (const Request& r : queue.items) {
+    session.record_input(r);  // the timeline's input log (session/input_log.h), before it acts
     std::string m = Apply(session, r);
     if (!m.empty()) messages.push_back(std::move(m));
   }

@@ -65,9 +65,15 @@ struct ExportSession {
   TraceExportOptions trace = {};  // trace.csv (default) or trace.h5, every k-th step, or none
 };
 
+// The timeline (session/timeline.h): rebuild the run at row `row` of its record (the state after that many
+// control steps) by resimulating its inputs from t = 0, and continue from there.
+struct ResumeFrom {
+  long row;
+};
+
 using Request = std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains,
                              SetControlPeriod, ResetRun, RebuildRun, StepOnce, UseOperator, UseScripted,
-                             SetOperatorCommand, SetTarget, ClearTarget, ExportSession>;
+                             SetOperatorCommand, SetTarget, ClearTarget, ExportSession, ResumeFrom>;
 
 struct RequestQueue {
   std::vector<Request> items;

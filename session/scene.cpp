@@ -31,11 +31,12 @@ namespace {
 
 // Positions [from, end) of a history, every k-th so that about max_points remain.
 std::vector<Eigen::Vector2d> Path(const std::vector<double>& x, const std::vector<double>& y,
-                                  std::size_t from, std::size_t max_points) {
+                                  std::size_t from, std::size_t end, std::size_t max_points) {
   std::vector<Eigen::Vector2d> pts;
-  const std::size_t n = x.size() - std::min(from, x.size());
+  end = std::min(end, x.size());
+  const std::size_t n = end - std::min(from, end);
   const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, max_points));
-  for (std::size_t i = from; i < x.size(); i += stride) pts.emplace_back(x[i], y[i]);
+  for (std::size_t i = from; i < end; i += stride) pts.emplace_back(x[i], y[i]);
   return pts;
 }
 
@@ -44,21 +45,31 @@ std::vector<Eigen::Vector2d> Path(const std::vector<double>& x, const std::vecto
 Scene DescribeScene(const Session& s, const SceneOptions& o) {
   Scene sc;
   const History& h = s.history();
-  const double t = s.sim().time();
+  const TraceRow* at = o.at;
+  const double t = at ? at->t : s.sim().time();
   const std::size_t from = h.first_at_or_after(t - o.trail_seconds);
-  if (o.trail && !h.empty()) sc.trail = Path(h.x_h, h.y_h, from, o.max_path_points);
+  const std::size_t end = at ? h.first_at_or_after(t + 1e-9) : h.size();
+  if (o.trail && !h.empty()) sc.trail = Path(h.x_h, h.y_h, from, end, o.max_path_points);
   if (o.reference) {
-    if (!h.empty()) sc.reference_behind = Path(h.xr, h.yr, from, o.max_path_points);
-    for (const Eigen::Vector3d& w : s.preview(o.ahead_seconds, o.ahead_samples))
-      sc.reference_ahead.push_back(w.head<2>());
+    if (!h.empty()) sc.reference_behind = Path(h.xr, h.yr, from, end, o.max_path_points);
+    if (at) {
+      const std::size_t ahead = h.first_at_or_after(t + o.ahead_seconds);
+      for (std::size_t i = end; i < ahead;
+           i += std::max<std::size_t>(1, (ahead - end) / std::max(1, o.ahead_samples)))
+        sc.reference_ahead.emplace_back(h.xr[i], h.yr[i]);
+    } else {
+      for (const Eigen::Vector3d& w : s.preview(o.ahead_seconds, o.ahead_samples))
+        sc.reference_ahead.push_back(w.head<2>());
+    }
   }
   const OperatorReference* op = s.operator_reference();
-  if (op && op->target_mode()) sc.target = op->target();
+  if (!at && op && op->target_mode()) sc.target = op->target();
   const RobotParams& robot = s.scenario().robot;
-  const State& x = s.sim().true_state();
-  const TraceRow& row = s.sim().last_row();
+  const State& x = at ? at->x : s.sim().true_state();
+  const TraceRow& row = at ? *at : s.sim().last_row();
   sc.body = SnakeGeometryOf(robot, x);
-  for (int j = 0; j < robot.n - 1; ++j) sc.failed.push_back(s.joint_failed(j));
+  for (int j = 0; j < robot.n - 1; ++j)
+    sc.failed.push_back(at ? j < static_cast<int>(at->failed.size()) && at->failed[j] : s.joint_failed(j));
   if (o.ghost && row.estimate.q.size() == x.q.size() && s.scenario().estimator != EstimatorKind::kTruth)
     sc.ghost = SnakeGeometryOf(robot, row.estimate);
   if (o.friction) {
@@ -69,7 +80,7 @@ Scene DescribeScene(const Session& s, const SceneOptions& o) {
       sc.friction.emplace_back(c, c + o.friction_scale * f);
     }
   }
-  if (o.reference && row.ref.w.allFinite() && s.rows() > 0) sc.reference_pose = row.ref.w;
+  if (o.reference && row.ref.w.allFinite() && (at || s.rows() > 0)) sc.reference_pose = row.ref.w;
   return sc;
 }
 

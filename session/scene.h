@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/robot.h"
+#include "sim/simulation.h"
 #include "sim/state.h"
 
 namespace snakesim {
@@ -45,6 +46,9 @@ struct SceneOptions {
   double friction_scale = 0.2;  // arrow length per newton [m/N]
   int ahead_samples = 120;      // points of the reference ahead
   std::size_t max_path_points = 3000;  // the trail and the reference behind are thinned to about this many
+  // A past instant from the record (session/timeline.h) instead of now: the body, failures, estimate and
+  // reference of that row; the trail up to it, and the reference ahead as it was recorded after it.
+  const TraceRow* at = nullptr;
 };
 
 struct Scene {

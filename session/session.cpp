@@ -9,6 +9,7 @@
 #include "io/metrics_json.h"
 #include "io/trace_csv.h"
 #include "session/anchored_reference.h"
+#include "session/timeline.h"
 #include "sim/factories.h"
 
 namespace snakesim {
@@ -91,6 +92,47 @@ void Session::rebuild(const Scenario& s) {
   if (spool_) std::fclose(spool_);
   spool_ = std::tmpfile();
   spool_row_.assign(TraceWidth(scenario_.robot.n), 0.);
+  // The timeline's log restarts with what was carried over, as the requests that give it to a fresh
+  // Session in the order rebuild applied it (gains, period, reference, schedule).
+  std::vector<Request> carried;
+  if (live_gains_) carried.push_back(SetGains{*live_gains_});
+  if (live_period_) carried.push_back(SetControlPeriod{*live_period_});
+  if (scenario_.reference.kind != ReferenceKind::kOperator) {
+    if (mode_ == ReferenceMode::kOperator)
+      carried.push_back(UseOperator{op_cmd_});
+    else if (source_ != 0)
+      carried.push_back(UseScripted{source_});
+  }
+  for (const ScheduledFailure& f : schedule_) carried.push_back(ScheduleFailure{f.joint, f.at, f.fail});
+  log_.restart(scenario_, std::move(carried));
+}
+
+void Session::restart_fresh(const Scenario& s) {
+  sim_.reset();  // rebuild then acts as the constructor's: nothing of the old run carried over
+  mode_ = ReferenceMode::kScripted;
+  source_ = 0;
+  op_ = nullptr;
+  op_cmd_ = OperatorCommand{};
+  schedule_.clear();
+  live_gains_.reset();
+  live_period_.reset();
+  rebuild(s);
+}
+
+void Session::append_record(const double* values) {
+  history_.add(TraceRowFromValues(values, scenario_.robot.n));
+  ++rows_;
+  if (spool_) std::fwrite(values, sizeof(double), spool_row_.size(), spool_);
+}
+
+bool Session::read_record(long k, double* values) const {
+  if (!spool_ || k < 0 || k >= rows_) return false;
+  const long width = static_cast<long>(spool_row_.size());
+  std::fflush(spool_);
+  const bool ok = std::fseek(spool_, k * width * static_cast<long>(sizeof(double)), SEEK_SET) == 0 &&
+                  std::fread(values, sizeof(double), spool_row_.size(), spool_) == spool_row_.size();
+  std::fseek(spool_, 0, SEEK_END);  // step() appends
+  return ok;
 }
 
 void Session::fire_schedule() {

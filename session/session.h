@@ -16,6 +16,7 @@
 
 #include "io/trace_writer.h"
 #include "session/history.h"
+#include "session/input_log.h"
 #include "sim/metrics.h"
 #include "sim/operator_reference.h"
 #include "sim/simulation.h"
@@ -64,6 +65,18 @@ class Session {
   // while the scenario keeps its name (an edit of this one); another scenario brings its own.
   void rebuild(const Scenario& s);
   void reset() { rebuild(scenario_); }
+  // As if this Session had just been constructed with s and the same sources (nothing carried over): the
+  // start of a resimulation (session/timeline.h).
+  void restart_fresh(const Scenario& s);
+
+  // The timeline (session/timeline.h, session/input_log.h): the inputs of the run since its last reset, and
+  // its record, row k (0 … rows() − 1) as TraceWidth(n) numbers; false if k is out of range or unreadable.
+  const InputLog& input_log() const { return log_; }
+  void record_input(const Request& r) { log_.record(sim_->steps(), r); }
+  bool read_record(long k, double* values) const;
+  // A row recorded elsewhere (a trace being replayed: session/timeline.h LoadRecord) appended to the record
+  // and the history, without stepping.
+  void append_record(const double* values);
 
   // One control step (scheduled failures fire first). False if the run has diverged.
   bool step();
@@ -160,6 +173,7 @@ class Session {
   std::FILE* spool_ =
       nullptr;  // the trace rows so far, as numbers (a temporary file: a long session is large)
   std::vector<double> spool_row_;  // one row's numbers (TraceValues)
+  InputLog log_;
 };
 
 }  // namespace snakesim

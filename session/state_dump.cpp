@@ -52,6 +52,11 @@ std::string StateJson(const FrontEnd& ui, const Session& s) {
   j["plots_rect"] = {ui.plots_rect.x, ui.plots_rect.y, ui.plots_rect.w, ui.plots_rect.h};
   j["toolbar_rect"] = {ui.toolbar_rect.x, ui.toolbar_rect.y, ui.toolbar_rect.w, ui.toolbar_rect.h};
   j["control_period"] = s.control_dt();
+  j["timeline_row"] = ui.timeline.live() ? -1 : ui.timeline.row;  // −1: live
+  j["shown_t"] = ShownTime(ui.timeline, s);
+  const State& shown = ShownState(ui.timeline, s);
+  j["shown_head"] = {shown.q(0), shown.q(1), shown.q(2)};
+  j["timeline_replay"] = ui.timeline.replay;
   nlohmann::json msgs = nlohmann::json::array();
   for (const auto& m : ui.messages) msgs.push_back(m.text);  // errors are also in "errors"
   nlohmann::json errors = nlohmann::json::array();
@@ -91,6 +96,11 @@ std::string StateText(const FrontEnd& ui, const Session& s) {
       fmt::format("content_scale {:.3f}\ndisplay {:.0f} {:.0f}\ncontrols_rect {:.0f} {:.0f} {:.0f} {:.0f}\n",
                   ui.content_scale, ui.view.size.x(), ui.view.size.y(), cr.x, cr.y, cr.w, cr.h);
   out += fmt::format("control_period {:.6f}\n", s.control_dt());
+  const State& shown = ShownState(ui.timeline, s);
+  out += fmt::format(
+      "timeline_row {}\nshown_t {:.6f}\nshown_head {:.9f} {:.9f} {:.9f}\nhead_exact {:.9f} {:.9f} {:.9f}\n",
+      ui.timeline.live() ? -1 : ui.timeline.row, ShownTime(ui.timeline, s), shown.q(0), shown.q(1),
+      shown.q(2), w(0), w(1), w(2));
   for (const ScreenRect* r : {&ui.plots_rect, &ui.toolbar_rect}) {
     out += r == &ui.plots_rect ? "plots_rect" : "toolbar_rect";
     out += fmt::format(" {:.0f} {:.0f} {:.0f} {:.0f}\n", r->x, r->y, r->w, r->h);

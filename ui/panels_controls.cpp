@@ -109,8 +109,8 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
 
 void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
   const int joints = s.scenario().robot.n - 1;
-  const State& x = s.sim().true_state();
-  const Eigen::VectorXd& tau = s.sim().last_row().tau;
+  const State& x = ShownState(ui.timeline, s);  // a past instant while the timeline is scrubbed
+  const Eigen::VectorXd& tau = ShownRow(ui.timeline, s).tau;
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY;
   const float rows_h =
@@ -126,7 +126,7 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
     for (int j = 0; j < joints; ++j) {
       ImGui::TableNextRow();
       ImGui::PushID(j);
-      const bool failed = s.joint_failed(j);
+      const bool failed = ShownJointFailed(ui.timeline, s, j);
       if (j == ui.hovered_joint) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(90, 90, 40, 160));
       ImGui::TableNextColumn();
       ImGui::Text("%d", j + 1);

@@ -9,6 +9,7 @@
 #include "session/commands.h"
 #include "session/keys.h"
 #include "session/status.h"
+#include "session/timeline.h"
 #include "ui/panels.h"
 #include "ui/view_update.h"
 
@@ -42,11 +43,33 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
     if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir, true});
     return;  // Ctrl+letter is never a plain shortcut
   }
-  if (Pressed(key::kSpace) && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
-  // N steps, and repeats while held (ImGui's key repeat); Shift+N steps 100 ms.
-  if ((Repeated(key::kN) || Repeated(key::kPeriod)) && !ui.run.playing)
-    q.post(StepOnce{io.KeyShift ? 0.1 : ui.step_seconds});
-  if (Pressed(key::kR) || pad.reset) q.post(ResetRun{});
+  const bool scrubbed = !ui.timeline.live();
+  if (Pressed(key::kSpace) && !s.sim().diverged()) {
+    ui.run.playing = !ui.run.playing;
+    if (!ui.timeline.replay) ui.timeline.row = -1;  // playing goes back to the live run
+  }
+  // N steps, and repeats while held (ImGui's key repeat); Shift+N steps 100 ms. On a scrubbed timeline it
+  // moves the instant shown forward instead.
+  if ((Repeated(key::kN) || Repeated(key::kPeriod)) && !ui.run.playing) {
+    if (scrubbed)
+      ScrubBy(ui.timeline, s, io.KeyShift ? 0.1 : std::max(ui.step_seconds, s.control_dt()));
+    else
+      q.post(StepOnce{io.KeyShift ? 0.1 : ui.step_seconds});
+  }
+  // The timeline while paused: ← / → go back / forward 0.1 s (Shift: 1 s) through the record, G resumes the
+  // run from the instant shown (resimulated from t = 0: session/timeline.h).
+  if (!ui.run.playing) {
+    const double by = io.KeyShift ? 1. : 0.1;
+    if (Repeated(key::kLeft)) ScrubBy(ui.timeline, s, -by);
+    if (Repeated(key::kRight)) ScrubBy(ui.timeline, s, by);
+    if (Pressed(key::kG) && !ui.timeline.live() && !ui.timeline.replay) q.post(ResumeFrom{ui.timeline.row});
+  }
+  if (Pressed(key::kR) || pad.reset) {
+    if (ui.timeline.replay)
+      ui.timeline.row = 0;  // a replay has no run to reset: back to its start
+    else
+      q.post(ResetRun{});
+  }
   if (Pressed(key::kLeftBracket)) ui.run.speed = std::max(0.05, ui.run.speed * 0.5);
   if (Pressed(key::kRightBracket)) ui.run.speed = std::min(20., ui.run.speed * 2.);
   if (Pressed(key::kF)) ui.view_options.follow_head = !ui.view_options.follow_head;
@@ -68,10 +91,12 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   SteerKeys keys;
   keys.forward = Down(key::kW) || Down(key::kUp);
   keys.back = Down(key::kS) || Down(key::kDown);
-  keys.left = Down(key::kA) || Down(key::kLeft);
-  keys.right = Down(key::kD) || Down(key::kRight);
+  keys.left = Down(key::kA) || (ui.run.playing && Down(key::kLeft));  // paused, ← / → scrub
+  keys.right = Down(key::kD) || (ui.run.playing && Down(key::kRight));
   keys.stop = Pressed(key::kX) || pad.stop;
   SteerFrame(keys, pad, dt, ui.steering, ui.steering_state, s, q);
+  if (ui.run.playing && !ui.timeline.replay) ui.timeline.row = -1;
+  SyncTimeline(ui.timeline, s);
 }
 
 void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
@@ -100,7 +125,12 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
   RememberWidget(ui, "toolbar.step");
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (ImGui::Button("Reset")) q.post(ResetRun{});
+  if (ImGui::Button("Reset")) {
+    if (ui.timeline.replay)
+      ui.timeline.row = 0;
+    else
+      q.post(ResetRun{});
+  }
   RememberWidget(ui, "toolbar.reset");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.f);
@@ -116,8 +146,43 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
   auto next = [&](const char* text) {
     if (ImGui::GetItemRectMax().x + gap + ImGui::CalcTextSize(text).x <= right_edge) ImGui::SameLine(0, gap);
   };
+  // The timeline: the instant shown, from 0 to now; dragging it pauses and shows the record at that time.
+  // (Next to the speed, or on the next line in a narrow window.)
+  const float slider_w = ImGui::GetFontSize() * 10.f;
+  if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + slider_w <=
+      ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+    ImGui::SameLine();
+  ImGui::SetNextItemWidth(slider_w);
+  double shown = ShownTime(ui.timeline, s);
+  const double end = ui.timeline.replay ? RecordEndTime(s) : s.sim().time();
+  const double t0 = 0., t1 = std::max(end, 1e-9);
+  if (ImGui::SliderScalar("##timeline", ImGuiDataType_Double, &shown, &t0, &t1, "t %.2f s",
+                          ImGuiSliderFlags_AlwaysClamp) &&
+      s.rows() > 0) {
+    ui.run.playing = false;
+    ui.timeline.row = shown >= end && !ui.timeline.replay ? -1 : RecordRowAtTime(s, shown);
+    SyncTimeline(ui.timeline, s);
+  }
+  RememberWidget(ui, "toolbar.timeline");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the timeline: drag to show a past instant (paused: <- / -> step 0.1 s, Shift 1 s)");
+  if (!ui.timeline.live() && !ui.timeline.replay) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("resume from here")) q.post(ResumeFrom{ui.timeline.row});
+    RememberWidget(ui, "toolbar.resume");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "G: continue the run from this instant (resimulated from t = 0; the rest is dropped)");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("live")) ui.timeline.row = -1;
+    RememberWidget(ui, "toolbar.live");
+  }
   char buf[96];
-  std::snprintf(buf, sizeof buf, "t = %8.3f s", s.sim().time());
+  if (ui.timeline.live())
+    std::snprintf(buf, sizeof buf, "t = %8.3f s", s.sim().time());
+  else
+    std::snprintf(buf, sizeof buf, "t = %8.3f s of %.3f s%s", ui.timeline.shown->t, end,
+                  ui.timeline.replay ? " (replay)" : "");
   next(buf);
   ImGui::TextUnformatted(buf);
   const bool lagging = Lagging(ui);

@@ -148,6 +148,7 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   so.trail_seconds = o.trail_seconds;
   so.ahead_seconds = o.ahead_seconds;
   so.friction_scale = o.friction_scale;
+  if (!ui.timeline.live()) so.at = &*ui.timeline.shown;  // a past instant (the toolbar's timeline)
   const Scene scene = DescribeScene(s, so);
   if (!scene.trail.empty()) {
     const auto pts = ToScreen(v, scene.trail);

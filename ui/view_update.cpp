@@ -21,7 +21,7 @@ void ViewArea(const UiState& ui, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
 void UpdateView(UiState& ui, const Session& s) {
   Eigen::Vector2d lo, hi;
   ViewArea(ui, &lo, &hi);
-  const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
+  const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, ShownState(ui.timeline, s));
   if (ui.fit_requested) {
     Eigen::Vector2d blo = g.lo, bhi = g.hi;
     for (const Eigen::Vector3d& w : s.preview(std::min(ui.view_options.ahead_seconds, 5.), 20)) {

@@ -19,12 +19,12 @@ bool NearTarget(const UiState& ui, const Session& s, ImVec2 mouse) {
   return (ui.view.to_screen(r->target()) - FromIm(mouse)).norm() < 12. * ui.content_scale;
 }
 
-void JointTooltip(const Session& s, int j) {
-  const State& x = s.sim().true_state();
-  const TraceRow& row = s.sim().last_row();
+void JointTooltip(const UiState& ui, const Session& s, int j) {
+  const State& x = ShownState(ui.timeline, s);
+  const TraceRow& row = ShownRow(ui.timeline, s);
   const double phi = x.q(3 + j);
   const double tau = row.tau.size() > j ? row.tau(j) : 0.;
-  const bool failed = s.joint_failed(j);
+  const bool failed = ShownJointFailed(ui.timeline, s, j);
   ImGui::BeginTooltip();
   ImGui::Text("Joint %d  (%s)", j + 1, failed ? "FAILED" : "active");
   ImGui::Separator();
@@ -38,7 +38,7 @@ void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
   ImGuiIO& io = ImGui::GetIO();
   const ImVec2 mouse = io.MousePos;
   const Eigen::Vector2d m = FromIm(mouse);
-  const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
+  const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, ShownState(ui.timeline, s));
   const bool mouse_valid = ImGui::IsMousePosValid(&mouse);
   ui.hovered_joint = hovered && mouse_valid && ui.drag == DragKind::kNone
                          ? JointUnderPoint(ui.view, g.joints, m, JointPickRadius(ui.view, ui.content_scale))
@@ -105,7 +105,7 @@ void DrawViewport(UiState& ui, const Session& s, RequestQueue& q) {
   HandleInput(ui, s, q, hovered);
   DrawScene(ImGui::GetWindowDrawList(), ui, s, false);
   if (ui.hovered_joint >= 0 && ui.drag != DragKind::kPan)
-    JointTooltip(s, ui.hovered_joint);
+    JointTooltip(ui, s, ui.hovered_joint);
   else if (hovered && ui.drag == DragKind::kNone && NearTarget(ui, s, io.MousePos))
     ImGui::SetTooltip("target: drag to move");
   ImGui::End();

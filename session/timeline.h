@@ -1,0 +1,57 @@
+#pragma once
+// The timeline of a session: its record (the trace spool, one row per control step since the last reset,
+// full precision: Session::read_record) shown at any past instant, and "resume from here", which rebuilds
+// the run at that instant by resimulating its recorded inputs (session/input_log.h) from t = 0:
+//   row k of the record = the TraceRow of control step k, whose x is the state after k steps, at t_k;
+//   ResumeSession(s, k): s becomes what a fresh Session(scenario) given the log's prologue at step 0 and its
+//   inputs with k_i < k at their steps is after k steps — bit for bit, since it runs that very code. The
+//   inputs from step k on and the record after row k are dropped (the future is the user's again).
+// Plain C++ (no ImGui): the toolbar's slider, ←/→ and G post requests and set the cursor; tests call these.
+#include <optional>
+
+#include "sim/simulation.h"
+
+namespace snakesim {
+
+class Session;
+
+// What a front end shows: the live run (row < 0), or row `row` of the record.
+struct TimelineCursor {
+  long row = -1;
+  bool replay = false;  // a recorded trace (LoadRecord): no live run, the cursor stays on the record
+  std::optional<TraceRow> shown;  // the row read from the record (when row ≥ 0)
+  long shown_row = -1;            // which row `shown` is, of which run (History::generation)
+  unsigned shown_generation = 0;
+  bool live() const { return row < 0 || !shown; }
+};
+
+// What the front end shows: the cursor's row when scrubbed, else the live run.
+const State& ShownState(const TimelineCursor& c, const Session& s);   // the true state
+const TraceRow& ShownRow(const TimelineCursor& c, const Session& s);  // the estimate, τ, w^r (last step's)
+double ShownTime(const TimelineCursor& c, const Session& s);
+bool ShownJointFailed(const TimelineCursor& c, const Session& s, int joint);
+
+// Row k of s's record as a TraceRow (ref.wd is not recorded: zero). Empty if k is outside [0, rows()).
+std::optional<TraceRow> RecordedRow(const Session& s, long k);
+// The last row with t ≤ t (bisection over the record's t column); 0 if t is before the first.
+long RecordRowAtTime(const Session& s, double t);
+// Reads the cursor's row if it changed (or the session was reset under it); a row at or past the end of
+// the record goes back to live.
+void SyncTimeline(TimelineCursor& c, const Session& s);
+// Moves the cursor by dt [s] of sim time (negative: back), from live or from the row shown.
+void ScrubBy(TimelineCursor& c, const Session& s, double dt);
+
+// Row values in the order of TraceColumns(n) (io/trace_csv.h) as a TraceRow (ref.wd is not recorded: zero).
+TraceRow TraceRowFromValues(const double* values, int n);
+// Replay (`snakesim replay`, `render --trace`): a recorded trace's rows become s's record (and its
+// history), with s's scenario giving the robot; the run itself stays at t = 0. Throws InputError naming the
+// trace when its columns are not those of s's n.
+struct TraceData;
+void LoadRecord(Session& s, const TraceData& trace);
+// The time of the record's last row (0 if empty).
+double RecordEndTime(const Session& s);
+
+// Rebuilds s at row k (clamped to [0, steps]) by resimulation; returns a message for the log.
+std::string ResumeSession(Session& s, long k);
+
+}  // namespace snakesim
