@@ -13,6 +13,8 @@ Action AddGuiCommand(CLI::App& app);
 Action AddRenderCommand(CLI::App& app);
 // `snakesim script FILE`: a scripted session, in the window or headless (app/cmd_script.cpp).
 Action AddScriptCommand(CLI::App& app);
+// `snakesim replay TRACE`: a recorded trace on the timeline, in the window or as a video (app/cmd_replay.cpp).
+Action AddReplayCommand(CLI::App& app);
 // `snakesim plot TRACE.csv --out fig.png`: the paper's panels, headless (app/cmd_plot.cpp).
 Action AddPlotCommand(CLI::App& app);
 // No subcommand: the window with the default scenario, or the headless default run without a display.

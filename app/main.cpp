@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   actions.push_back(snakesim::app::AddRenderCommand(app));
   actions.push_back(snakesim::app::AddScriptCommand(app));
   actions.push_back(snakesim::app::AddPlotCommand(app));
+  actions.push_back(snakesim::app::AddReplayCommand(app));  // issue 13: replay a trace
   actions.push_back(snakesim::app::AddReproduceCommand(app));
   try {
     app.parse(argc, argv);

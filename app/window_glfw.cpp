@@ -1,6 +1,7 @@
 #include "app/window_glfw.h"
 
 #include <GLFW/glfw3.h>
+#include <fmt/format.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <limits>
 #include <memory>
 
+#include "app/replay_source.h"
 #include "app/user_config.h"
 #include "app/window_input.h"
 #include "imgui_impl_glfw.h"
@@ -100,7 +102,8 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   // Load first: a bad scenario is an input error whether or not there is a display.
   std::unique_ptr<ui::ScriptPlayer> player;
   if (!opt.script.empty()) player = std::make_unique<ui::ScriptPlayer>(LoadScript(opt.script));
-  const Scenario scenario = LoadScenario(ResolveScenarioPath(opt.scenario));
+  const Scenario scenario =
+      opt.replay_scenario ? *opt.replay_scenario : LoadScenario(ResolveScenarioPath(opt.scenario));
   GlfwError err;
   g_error_sink = &err;
   glfwSetErrorCallback([](int, const char* d) {
@@ -151,6 +154,12 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
 
   Session session(scenario, RegisteredReferences());
   ui::UiState ui;
+  if (!opt.replay.empty()) {  // `snakesim replay`: the trace is the record, shown on the timeline
+    const long rows = LoadReplay({opt.replay, scenario, ""}, session);
+    ui.timeline.replay = true;
+    ui.timeline.row = 0;
+    ui.log(fmt::format("replay of {} ({} rows)", opt.replay, rows));
+  }
   ui.content_scale = scale;
   ui.config_dir = cfg.dir;
   ui.scenario_names = ListScenarios();

@@ -1,7 +1,12 @@
 #pragma once
 // The interactive window: GLFW + OpenGL 3.3 core, Dear ImGui, and the loop
 //   poll → ui::DrawFrame → render → (screenshot) → swap → AdvanceFrame (requests, then sim steps).
+#include <memory>
 #include <string>
+
+namespace snakesim {
+struct Scenario;
+}
 
 namespace snakesim::app {
 
@@ -13,6 +18,8 @@ struct GuiOptions {
   bool paused = false;        // start paused
   std::string script;         // replay this script (ui/script.h) at a fixed 1/60 s per frame, then quit
   std::string out_dir;        // the script's screenshots are relative to it; trace + metrics at the end
+  std::string replay;         // `snakesim replay`: this trace is the session's record (nothing simulated)
+  std::shared_ptr<const Scenario> replay_scenario;  // and the scenario that drew it (instead of `scenario`)
 };
 
 constexpr int kNoDisplay = -100;  // RunWindow could not open a window: no display, or no OpenGL 3.3

@@ -17,7 +17,8 @@
 #   Cases/PaperRightTurn.*, Estimation.Case1RightTurnWithEkf…, Estimation.Case2Unmeasured…: 100-s paper runs,
 #     about a minute each under ASan; the same code runs in the short runs, the EKF tests, the soak smoke
 #     test and the fuzz and extremes tests.
-# Run without LeakSanitizer (ASan and UBSan on): e2e_script_window, e2e_config and e2e_window_ux, which
+# Run without LeakSanitizer (ASan and UBSan on): e2e_script_window, e2e_config, e2e_window_ux and
+# e2e_window_timeline, which
 #   open a real GLX window under Xvfb. Mesa's GLX driver keeps a few small blocks (2 × 56 bytes) that LSan
 #   reports with a stack it cannot unwind (no frame pointers), so they cannot be suppressed by library; with
 #   the slow unwinder the window runs past the tests' time limits.
@@ -41,8 +42,8 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_stri
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 ulimit -s 65536 2>/dev/null || echo "test_sanitize: cannot raise the stack limit to 64 MB (hard limit $(ulimit -Hs)); the fuzz test may overflow"
-window='^(e2e_script_window|e2e_config|e2e_window_ux)$'
-exclude='^(e2e_gui|e2e_script_window|e2e_config|e2e_window_ux|Cases/PaperRightTurn\..*|Estimation\.Case1RightTurnWithEkf.*|Estimation\.Case2Unmeasured.*)$'
+window='^(e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline)$'
+exclude='^(e2e_gui|e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline|Cases/PaperRightTurn\..*|Estimation\.Case1RightTurnWithEkf.*|Estimation\.Case2Unmeasured.*)$'
 cd build-asan
 status=0
 ctest --output-on-failure -j"$jobs" --timeout 1500 -E "$exclude" || status=1

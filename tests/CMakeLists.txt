@@ -40,6 +40,11 @@ set_tests_properties(e2e_config PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME e2e_window_ux COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_window_ux.sh $<TARGET_FILE:snakesim>
                                     ${CMAKE_CURRENT_BINARY_DIR}/e2e_window_ux)
 set_tests_properties(e2e_window_ux PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+# The timeline: scrub back and resume equals the headless run; `replay` opens an exported trace
+# (tests/e2e_window_timeline.sh).
+add_test(NAME e2e_window_timeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_window_timeline.sh $<TARGET_FILE:snakesim>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/e2e_window_timeline)
+set_tests_properties(e2e_window_timeline PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 # `snakesim reproduce --quick`: the report's sections, figures and CSVs (tests/e2e_reproduce.sh).
 add_test(NAME e2e_reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.sh $<TARGET_FILE:snakesim>
                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_reproduce)
