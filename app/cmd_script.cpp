@@ -1,11 +1,13 @@
 // `snakesim script FILE [--headless] [--scenario NAME] [--out DIR] [--size WxH]`: replay a scripted
 // session (ui/script.h) in the window, or headless (OSMesa) with --headless or without a display.
+// `--video OUT.mp4`: headless, every second frame (30 fps of script time) piped to ffmpeg (app/video.h).
 #include <fmt/format.h>
 
 #include <iostream>
 #include <memory>
 
 #include "app/gui.h"
+#include "app/video.h"
 #include "app/window_glfw.h"
 #include "io/json_reader.h"
 #include "io/scenario_file.h"
@@ -16,7 +18,7 @@ namespace snakesim::app {
 
 namespace {
 struct ScriptArgs {
-  std::string file, scenario, out, size = "1280x800";
+  std::string file, scenario, out, size = "1280x800", video;
   bool headless = false;
 };
 
@@ -29,7 +31,16 @@ int Headless(const ScriptArgs& a, const Script& script) {
   Session session(s, RegisteredReferences());
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
+  std::unique_ptr<VideoWriter> video;
+  if (!a.video.empty()) {
+    video = std::make_unique<VideoWriter>(VideoOptions{a.video, o.width, o.height, 30.});
+    o.video_frame = [&video](const std::vector<unsigned char>& px) { video->frame(px); };
+  }
   const ui::ScriptRunResult r = ui::RunScriptHeadless(script, session, ui, o);
+  if (video) {
+    video->close();
+    std::cout << fmt::format("wrote {} ({} frames at 30 fps)\n", a.video, video->frames());
+  }
   for (const std::string& p : r.screenshots) std::cout << "wrote " << p << "\n";
   if (!r.error.empty()) {
     std::cerr << "snakesim: script: " << r.error << "\n";
@@ -50,10 +61,16 @@ Action AddScriptCommand(CLI::App& app) {
   c->add_option("--scenario", a->scenario, "Scenario (default: the script's 'scenario' line, else default)");
   c->add_option("--out", a->out, "Directory for screenshots and the final trace.csv + metrics.json");
   c->add_option("--size", a->size, "Frame size WxH")->capture_default_str();
+  c->add_option("--video", a->video, "Also write the frames as a video (headless, 30 fps; needs ffmpeg)");
   return [c, a]() -> int {
     if (!c->parsed()) return -1;
     const Script script = LoadScript(a->file);
-    if (a->headless) return Headless(*a, script);
+    if (!a->video.empty() && FindFfmpeg().empty())
+      throw InputError(
+          "--video " + a->video +
+          ": the ffmpeg program is not on PATH (install the Debian package 'ffmpeg'; scripts/setup.sh "
+          "does)");
+    if (a->headless || !a->video.empty()) return Headless(*a, script);
     GuiOptions g;
     g.scenario = a->scenario.empty() ? script.scenario : a->scenario;
     g.script = a->file;

@@ -1,5 +1,6 @@
 #include "ui/headless/script_run.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 
@@ -27,7 +28,9 @@ ScriptRunResult RunScriptHeadless(const Script& script, Session& s, UiState& ui,
   for (double t = 0.; !player.done(t); t = ++res.frames * ScriptPlayer::kFrame) {
     player.before_frame(t, r.io(), ui, s, q);
     const std::vector<std::string> shots = player.take_screenshots();
-    r.frame(ui, s, q, FrameInput{ScriptPlayer::kFrame, {}}, !shots.empty());
+    const bool video = o.video_frame && res.frames % std::max(1, o.video_every) == 0;
+    r.frame(ui, s, q, FrameInput{ScriptPlayer::kFrame, {}}, !shots.empty() || video);
+    if (video) o.video_frame(r.pixels());
     for (const std::string& shot : shots) {
       const std::string path = ResolveOutput(o.out_dir, shot);
       const std::string e = WritePng(path, r.pixels(), r.width(), r.height());
