@@ -15,6 +15,7 @@
 
 #include "app/replay_source.h"
 #include "app/user_config.h"
+#include "app/video.h"
 #include "app/window_input.h"
 #include "imgui_impl_glfw.h"
 #include "imgui_impl_opengl3.h"
@@ -96,6 +97,18 @@ void WriteDump(const std::string& path, const ui::UiState& ui, const Session& s)
   }
 }
 
+void WindowStopRecording(ui::UiState& ui, std::unique_ptr<VideoWriter>& recorder, const std::string& path,
+                         const std::string& why) {
+  try {
+    const long frames = recorder->frames();
+    recorder->close();
+    ui.log(fmt::format("video: {} ({} frames){}", path, frames, why));
+  } catch (const std::exception& e) {
+    ui.log(std::string("video failed: ") + e.what(), true);
+  }
+  recorder.reset();
+}
+
 }  // namespace
 
 int RunWindow(const GuiOptions& opt, std::string* why) {
@@ -174,6 +187,9 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
   ui.log(std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + ", " +
          reinterpret_cast<const char*>(glGetString(0x1F01 /* GL_RENDERER */)));
   RequestQueue queue;
+  std::unique_ptr<VideoWriter> recorder;  // V: the window as a video
+  std::string record_path;
+  int record_w = 0, record_h = 0;
   GamepadReader pad;
   const auto start = Clock::now();
   auto last = start, last_dump = start;
@@ -220,6 +236,36 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
       const std::string e = ui::WritePng(path, ui::ReadFramebuffer(fw, fh), fw, fh);
       std::cout << (e.empty() ? "wrote " + path : "snakesim: screenshot failed: " + e) << "\n";
     }
+    // V / the toolbar's rec: the frames as drawn, piped to ffmpeg (app/video.h) at a nominal 60 fps.
+    if (ui.record_toggle_requested) {
+      ui.record_toggle_requested = false;
+      if (recorder) {
+        WindowStopRecording(ui, recorder, record_path, "");
+      } else {
+        try {
+          record_path = UniqueOutputPath(ui.export_dir, "snakesim", ".mp4", std::time(nullptr));
+          std::filesystem::create_directories(ui.export_dir);
+          recorder = std::make_unique<VideoWriter>(VideoOptions{record_path, fw, fh, 60.});
+          record_w = fw, record_h = fh;
+          ui.log("recording " + record_path + " (V stops)");
+        } catch (const std::exception& e) {
+          ui.log(std::string("video failed: ") + e.what(), true);
+        }
+      }
+    }
+    if (recorder) {
+      if (fw != record_w || fh != record_h) {
+        WindowStopRecording(ui, recorder, record_path, " (the window was resized)");
+      } else {
+        try {
+          recorder->frame(ui::ReadFramebuffer(fw, fh));
+        } catch (const std::exception& e) {
+          ui.log(std::string("video failed: ") + e.what(), true);
+          recorder.reset();
+        }
+      }
+    }
+    ui.recording = recorder != nullptr;
     if (ui.screenshot_requested) {
       ui.screenshot_requested = false;
       const std::string path = ui::ScreenshotPath(ui.export_dir);
@@ -240,6 +286,10 @@ int RunWindow(const GuiOptions& opt, std::string* why) {
     }
     if (opt.quit_after > 0. && std::chrono::duration<double>(Clock::now() - start).count() > opt.quit_after)
       break;
+  }
+  if (recorder) {
+    WindowStopRecording(ui, recorder, record_path, " (the window closed)");
+    std::cout << ui.messages.back().text << "\n";
   }
   if (!opt.dump_state.empty()) WriteDump(opt.dump_state, ui, session);
   if (player && !opt.out_dir.empty()) {

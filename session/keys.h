@@ -9,7 +9,7 @@ namespace snakesim::key {
 constexpr int kSpace = 32, kPeriod = 46;
 constexpr int k0 = 48, k1 = 49, k9 = 57;
 constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kG = 71, kL = 76, kN = 78, kO = 79, kP = 80,
-              kQ = 81, kR = 82, kS = 83, kT = 84, kW = 87, kX = 88;
+              kQ = 81, kR = 82, kS = 83, kT = 84, kV = 86, kW = 87, kX = 88;
 constexpr int kLeftBracket = 91, kRightBracket = 93;
 constexpr int kEscape = 256, kEnter = 257, kTab = 258, kRight = 262, kLeft = 263, kDown = 264, kUp = 265,
               kHome = 268;
@@ -48,6 +48,7 @@ inline constexpr Binding kBindings[] = {
     {"Enter  or  Esc", "leave a text field (keys act as shortcuts again)"},
     {"Ctrl+E", "export trace.csv + metrics.json of the session so far (a new timestamped folder)"},
     {"F12", "save a screenshot (a new timestamped PNG)"},
+    {"V", "record a video on / off (a new timestamped MP4 in the export folder; needs ffmpeg)"},
     {"F1", "show / hide this list"},
     {"Esc", "close this list"},
     {"Ctrl+Q", "quit"},

@@ -5,7 +5,9 @@
 #      `snakesim run` of the same scenario has at that step (trace.csv row k) to 1e-9 m: the resimulation of
 #      the recorded inputs is the headless run;
 #   2. `snakesim replay DIR` opens an exported trace: the record has its rows, Right moves the instant shown,
-#      and the head shown is the trace's at that row.
+#      and the head shown is the trace's at that row;
+#   3. V records the window: a second V writes a timestamped MP4 into $XDG_DATA_HOME/snakesim whose frame
+#      count (ffprobe) is the one the log gives.
 # Usage: e2e_window_timeline.sh SNAKESIM [WORKDIR]
 set -euo pipefail
 BIN=$(realpath "$1")
@@ -85,3 +87,27 @@ wait_for 10 'gt "$(get shown_t)" 1.0' "Space to play the replay"
 xdotool key ctrl+q
 wait_for 10 '! kill -0 $PID 2>/dev/null' "Ctrl+Q to quit the replay"
 echo "$E2E_NAME: replay opened $WORK/rec (4000 rows), row $R shows the trace's head; playing moves on"
+
+# 3. V twice: a video of the window in the export folder.
+rm -f "$STATE"
+"$BIN" gui --dump-state "$STATE" --quit-after 60 --width 640 --height 400 > "$WORK/gui3.txt" 2>&1 &
+PID=$!
+wait_for 30 '[ -f "$STATE" ] && gt "$(get t)" 0.3' "the run to start"
+WID=$(xdotool search --sync --limit 1 --name '^snakesim' | head -1)
+xdotool mousemove --window "$WID" 300 200
+sleep 0.2
+xdotool key v
+wait_for 10 'grep -q "^message recording " "$STATE"' "V to start recording"
+sleep 1.5
+xdotool key v
+wait_for 20 'grep -q "^message video: " "$STATE"' "V to stop recording"
+LINE=$(grep "^message video: " "$STATE" | tail -1)
+MP4=$(echo "$LINE" | awk '{ print $3 }')
+N=$(echo "$LINE" | sed -E 's/.*\(([0-9]+) frames\).*/\1/')
+case "$MP4" in "$XDG_DATA_HOME"/snakesim/snakesim-*.mp4) ;; *) fail "video at $MP4, not in $XDG_DATA_HOME/snakesim" ;; esac
+[ -f "$MP4" ] || fail "no $MP4"
+GOT=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$MP4")
+[ "$GOT" = "$N" ] && [ "$N" -gt 0 ] || fail "$MP4 has $GOT frames, the log says $N"
+xdotool key ctrl+q
+wait_for 10 '! kill -0 $PID 2>/dev/null' "Ctrl+Q to quit"
+echo "$E2E_NAME: V, V wrote $MP4 ($N frames)"

@@ -77,6 +77,7 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   if (Pressed(key::kTab)) ui.show_controls = !ui.show_controls;
   if (Pressed(key::kP)) ui.show_plots = !ui.show_plots;
   if (Pressed(key::kL)) ui.layout.reset_requested = true;
+  if (Pressed(key::kV)) ui.record_toggle_requested = true;
   if (Pressed(key::kT)) q.post(ClearTarget{});
   if (Pressed(key::kO)) {
     if (s.reference_mode() == ReferenceMode::kOperator)
@@ -140,6 +141,15 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("sim seconds per wall second ([ and ] halve and double it)");
   ImGui::SameLine();
   if (ImGui::SmallButton("1x")) ui.run.speed = 1.;
+  if (!ui.rendered) {  // the window records; a rendered picture has nothing to record
+    ImGui::SameLine();
+    if (ui.recording) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.75f, 0.15f, 0.15f, 1.f));
+    if (ImGui::SmallButton(ui.recording ? "stop rec" : "rec")) ui.record_toggle_requested = true;
+    if (ui.recording) ImGui::PopStyleColor();
+    RememberWidget(ui, "toolbar.record");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("V: record the window as a video (MP4 in the export folder)");
+  }
   // The rest wraps onto a second line rather than run past the window's edge (an 800 px window).
   const float gap = ImGui::GetFontSize() * 1.2f;
   const float right_edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;

@@ -72,6 +72,8 @@ struct UiState : FrontEnd {
   // panel edits it); each export or screenshot gets a new timestamped name in it.
   std::string export_dir;
   bool screenshot_requested = false;
+  bool record_toggle_requested = false;  // V or the toolbar's Rec: start / stop a video (the window does it)
+  bool recording = false;                // a video is being written (set by the window)
   bool quit_requested = false;
   bool rendered = false;  // a picture drawn by `snakesim render`: no frame rate to show
 };
