@@ -1,8 +1,9 @@
 // `snakesim reproduce [--out DIR] [--jobs N] [--quick]`: runs batch/reproduce_plan.h's plan (every paper
 // scenario on both plants, Section VI's servo scenario on Box2D only, Case 1 with Table I's literal J, a seed
 // spread, other initial shapes and the Fig. 11 sweep of v_x) in one parallel batch, draws the figures
-// headless with the app's plot widget and writes DIR/report.md and DIR/summary.md (batch/reproduce_report.h),
-// DIR/table.csv, DIR/sweep.csv, DIR/runs/… (trace.csv, metrics.json) and DIR/fig/*.png.
+// with cairo (figure/cairo_figure.h, the figures the app's plot widget draws) and writes DIR/report.md and
+// DIR/summary.md (batch/reproduce_report.h), DIR/table.csv, DIR/sweep.csv, DIR/runs/… (trace.csv,
+// metrics.json) and DIR/fig/*.png (or .svg, .pdf: --figure-format).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -17,13 +18,11 @@
 #include "batch/reproduce_plan.h"
 #include "batch/reproduce_report.h"
 #include "batch/sweep.h"
+#include "figure/cairo_figure.h"
+#include "figure/trace_figures.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/trace_csv.h"
-#include "ui/headless/renderer.h"
-#include "ui/report_figures.h"
-#include "ui/screenshot.h"
-#include "ui/trace_figure.h"
 
 namespace snakesim::app {
 
@@ -36,29 +35,19 @@ struct ReproduceArgs {
   int jobs = 0;
   bool quick = false;
   std::string command;
+  std::string figure_format = "png";
   TraceArgs trace;
 };
 
-// Draws one figure into DIR/fig/<file> and records it under key.
-template <typename Fn>
-void DrawFigure(ui::HeadlessRenderer& r, ReproduceData& d, const std::string& out, const std::string& key,
-                const std::string& file, Fn&& fn) {
-  const int w = r.width(), h = r.height();
-  for (int k = 0; k < 2; ++k)  // the first frame builds the font atlas
-    r.draw(
-        [&](ImDrawList* dl) { fn(dl, ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h))); });
-  const std::string rel = "fig/" + file;
-  if (const std::string e = ui::WritePng((fs::path(out) / rel).string(), r.pixels(), w, h); !e.empty())
-    throw InputError(e);
+// Writes one figure to DIR/fig/<stem>.<format> with cairo and records it under key.
+void WriteReportFigure(ReproduceData& d, const std::string& out, const std::string& key,
+                       const std::string& stem, figure::FigureFormat format, const figure::Figure& f) {
+  const std::string rel = "fig/" + stem + "." + figure::ToString(format);
+  figure::WriteFigure(f, (fs::path(out) / rel).string(), figure::FigureSize{1400, 1000, 1.});
   d.figures[key] = rel;
 }
 
-void DrawFigures(ReproduceData& d, const std::string& out) {
-  ui::HeadlessRenderer r(1400, 1000);
-  if (!r.ok()) {
-    d.figure_error = r.error();
-    return;
-  }
+void DrawFigures(ReproduceData& d, const std::string& out, figure::FigureFormat format) {
   fs::create_directories(fs::path(out) / "fig");
   // The run whose trace a scenario's figure shows: Box2D's, else the model plant's.
   auto run_of = [&](const std::string& name) -> const ReproRun* {
@@ -83,43 +72,42 @@ void DrawFigures(ReproduceData& d, const std::string& out) {
     const std::string path = trace_of(name);
     if (path.empty()) continue;
     const TraceData t = LoadTrace(path);
-    DrawFigure(r, d, out, "case:" + name, name + ".png", [&](ImDrawList* dl, ImVec2 a, ImVec2 b) {
-      ui::DrawTraceFigure(dl, a, b, t, name + " (" + path.substr(out.size() + 1) + ")");
-    });
+    WriteReportFigure(d, out, "case:" + name, name, format,
+                      figure::TraceFigure(t, name + " (" + path.substr(out.size() + 1) + ")"));
   }
   if (const std::string p = trace_of("case1_right_turn"); !p.empty()) {
     const TraceData t = LoadTrace(p);
     const SerpenoidParams sp = run_of("case1_right_turn")->scenario.serpenoid();
-    DrawFigure(r, d, out, "fig3", "fig3_serpenoid_difference.png", [&](ImDrawList* dl, ImVec2 a, ImVec2 b) {
-      const std::vector<double> m = ui::DrawSerpenoidDifference(
-          dl, a, b, t, sp, {1, 5}, "Fig. 3: joint angle minus serpenoid reference, case1_right_turn (Box2D)");
-      d.stats.fig3_max_diff_joint1 = m[0], d.stats.fig3_max_diff_joint5 = m[1];
-    });
+    std::vector<double> m;
+    const figure::Figure f = figure::SerpenoidDifferenceFigure(
+        t, sp, {1, 5}, "Fig. 3: joint angle minus serpenoid reference, case1_right_turn (Box2D)", &m);
+    d.stats.fig3_max_diff_joint1 = m[0], d.stats.fig3_max_diff_joint5 = m[1];
+    WriteReportFigure(d, out, "fig3", "fig3_serpenoid_difference", format, f);
   }
   if (!d.sweep.empty()) {
     std::vector<double> vx, ep, eo;
     for (const SweepRow& row : d.sweep)
       vx.push_back(row.value), ep.push_back(row.metrics.get("e_p")), eo.push_back(row.metrics.get("e_o"));
-    const std::vector<bool> outlier = SweepOutliers(d.sweep);
-    DrawFigure(r, d, out, "fig11", "fig11_vx_sweep.png", [&](ImDrawList* dl, ImVec2 a, ImVec2 b) {
-      ui::DrawSweepFigure(dl, a, b, vx, ep, eo, outlier,
-                          "Fig. 11: tracking performance against v_x, " + d.sweep_scenario + " (Box2D)");
-    });
+    WriteReportFigure(
+        d, out, "fig11", "fig11_vx_sweep", format,
+        figure::SweepFigure(vx, ep, eo, SweepOutliers(d.sweep),
+                            "Fig. 11: tracking performance against v_x, " + d.sweep_scenario + " (Box2D)"));
   }
   if (const std::string p = trace_of("section6_physics_engine"); !p.empty()) {
     const TraceData t = LoadTrace(p);
-    DrawFigure(r, d, out, "fig14", "fig14_torques.png", [&](ImDrawList* dl, ImVec2 a, ImVec2 b) {
-      const std::vector<ui::TorqueComparison> c = ui::DrawTorqueComparison(
-          dl, a, b, t, {4, 7}, 60., "Fig. 14: torque of eq. 7 and applied torque, section6_physics_engine");
-      d.stats.fig14_mean_diff_joint4 = c[0].mean_abs_diff, d.stats.fig14_max_cmd_joint4 = c[0].max_abs_cmd;
-      d.stats.fig14_mean_diff_joint7 = c[1].mean_abs_diff, d.stats.fig14_max_cmd_joint7 = c[1].max_abs_cmd;
-    });
+    std::vector<figure::TorqueComparison> c;
+    const figure::Figure f = figure::TorqueComparisonFigure(
+        t, {4, 7}, 60., "Fig. 14: torque of eq. 7 and applied torque, section6_physics_engine", &c);
+    d.stats.fig14_mean_diff_joint4 = c[0].mean_abs_diff, d.stats.fig14_max_cmd_joint4 = c[0].max_abs_cmd;
+    d.stats.fig14_mean_diff_joint7 = c[1].mean_abs_diff, d.stats.fig14_max_cmd_joint7 = c[1].max_abs_cmd;
+    WriteReportFigure(d, out, "fig14", "fig14_torques", format, f);
   }
 }
 
 int DoReproduce(const ReproduceArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const ReportTemplate report = LoadReproduceTemplate();  // a broken template stops before the runs
+  const figure::FigureFormat figure_format = figure::ParseFigureFormat(a.figure_format, "--figure-format");
   const std::string out = a.out;
   const OutputLock lock(out, "--out");  // before any simulation
 
@@ -138,7 +126,7 @@ int DoReproduce(const ReproduceArgs& a) {
   progress.clear();
   d.command = a.command;
 
-  DrawFigures(d, out);
+  DrawFigures(d, out, figure_format);
   d.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::vector<TableRow> rows;
@@ -166,15 +154,19 @@ Action AddReproduceCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "reproduce",
       "Run every paper scenario (both plants), the Fig. 11 sweep, Section VI and Case 1 with J = 0.22; write "
-      "DIR/report.md with the paper's numbers beside these and the figures as PNG");
+      "DIR/report.md with the paper's numbers beside these and the figures (PNG, SVG or PDF)");
   c->add_option("--out", a->out, "Output directory")->capture_default_str();
   c->add_option("--jobs", a->jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
   c->add_flag("--quick", a->quick, "Shortened runs and a 3-value sweep (a smoke test, not the report)");
   AddTraceOptions(c, a->trace);
+  c->add_option("--figure-format", a->figure_format, "Figures as png, svg or pdf (cairo)")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}))
+      ->capture_default_str();
   return [c, a]() -> int {
     if (!c->parsed()) return -1;
     a->command = "snakesim reproduce --out " + a->out +
                  (a->jobs > 0 ? fmt::format(" --jobs {}", a->jobs) : "") + (a->quick ? " --quick" : "") +
+                 (a->figure_format == "png" ? "" : " --figure-format " + a->figure_format) +
                  (a->trace.trace.empty() ? "" : " --trace " + a->trace.trace) +
                  (a->trace.format.empty() ? "" : " --trace-format " + a->trace.format) +
                  (a->trace.every > 0 ? fmt::format(" --trace-every {}", a->trace.every) : "");

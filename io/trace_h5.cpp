@@ -228,6 +228,20 @@ std::unique_ptr<TraceWriter> OpenTraceH5(const std::string& path, const TraceMet
   return std::make_unique<H5TraceWriter>(path, meta);
 }
 
+TraceH5Info ReadTraceH5Info(const std::string& path) {
+  QuietHdf5();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec) || H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(path + ": not an HDF5 file");
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw InputError(path + ": cannot open the HDF5 file");
+  TraceH5Info info;
+  info.scenario_json = ReadStringAttribute(f, "scenario");
+  info.scenario_name = ReadStringAttribute(f, "scenario_name");
+  H5Fclose(f);
+  return info;
+}
+
 TraceData LoadTraceH5(const std::string& path) {
   QuietHdf5();
   std::error_code ec;

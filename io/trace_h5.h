@@ -18,6 +18,14 @@ std::string TraceUnit(const std::string& column);
 
 std::unique_ptr<TraceWriter> OpenTraceH5(const std::string& path, const TraceMeta& meta);
 
+// What a trace.h5 says about its run ("" for an attribute it lacks). Throws InputError naming the file when
+// it is not HDF5.
+struct TraceH5Info {
+  std::string scenario_json;  // "scenario": the scenario document the run used
+  std::string scenario_name;  // "scenario_name"
+};
+TraceH5Info ReadTraceH5Info(const std::string& path);
+
 // Reads a trace.h5 (every dataset of the root group; the order of its "columns" attribute). Throws
 // InputError naming the file when it is not HDF5, has no 't' dataset or datasets of different lengths.
 TraceData LoadTraceH5(const std::string& path);

@@ -1,7 +1,7 @@
 include(GoogleTest)
 file(GLOB SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(snakesim_tests ${SNAKESIM_TEST_SOURCES})
-target_link_libraries(snakesim_tests PRIVATE snakesim_ui snakesim_batch snakesim_session snakesim_io snakesim_sim GTest::gtest_main Threads::Threads)
+target_link_libraries(snakesim_tests PRIVATE snakesim_ui snakesim_figure snakesim_batch snakesim_session snakesim_io snakesim_sim GTest::gtest_main Threads::Threads)
 target_compile_options(snakesim_tests PRIVATE ${SNAKESIM_WARNINGS})
 # The test files are compiled seven to a file (SNAKESIM_UNITY): file-local helpers need names of their own
 # across files, and helpers that several files use belong in tests/test_support.h.

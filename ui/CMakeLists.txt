@@ -34,7 +34,7 @@ set_target_properties(snakesim_imgui_backends PROPERTIES POSITION_INDEPENDENT_CO
 
 file(GLOB SNAKESIM_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(snakesim_ui STATIC ${SNAKESIM_UI_SOURCES})
-target_link_libraries(snakesim_ui PUBLIC snakesim_session snakesim_sim snakesim_io PkgConfig::IMGUI
+target_link_libraries(snakesim_ui PUBLIC snakesim_session snakesim_sim snakesim_io snakesim_figure PkgConfig::IMGUI
                                          snakesim_imgui_backends)
 target_compile_options(snakesim_ui PRIVATE ${SNAKESIM_WARNINGS})
 

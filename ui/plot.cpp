@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "figure/axes_layout.h"
 #include "ui/draw_util.h"
 
 namespace snakesim::ui {
@@ -256,17 +257,12 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
       const float lw = w + sample + 4 * pad, lh = pad + rows * rh;
       const ImVec2 corners[4] = {ImVec2(b.x - pad - lw, a.y + pad), ImVec2(a.x + pad, a.y + pad),
                                  ImVec2(b.x - pad - lw, b.y - pad - lh), ImVec2(a.x + pad, b.y - pad - lh)};
-      int best = 0, best_n = std::numeric_limits<int>::max();
-      for (int c = 0; c < 4; ++c) {
-        const ImVec2 l0 = corners[c], l1(l0.x + lw, l0.y + lh);
-        int n = 0;
-        for (const PlotSeries& s : series)
-          for (int k = 0, step = std::max(1, s.count / 400); k < s.count; k += step) {
-            const ImVec2 q = m(s.x[k], s.y[k]);
-            n += q.x >= l0.x && q.x <= l1.x && q.y >= l0.y && q.y <= l1.y;
-          }
-        if (n < best_n) best = c, best_n = n;
-      }
+      std::vector<figure::Box> boxes;  // figure/axes_layout.h chooses, as for the cairo files
+      for (const ImVec2& c : corners) boxes.push_back(figure::Box{c.x, c.y, c.x + lw, c.y + lh});
+      std::vector<figure::PointSet> points;
+      for (const PlotSeries& s : series) points.push_back(figure::PointSet{s.x, s.y, s.count});
+      const int best =
+          figure::LeastCoveredBox(boxes, points, figure::Mapper{{x0, x1, y0, y1}, {a.x, a.y, b.x, b.y}});
       const ImVec2 l0 = corners[best], l1(l0.x + lw, l0.y + lh);
       dl->AddRectFilled(l0, l1, o.legend_background, 3.f);
       float y = l0.y + pad;

@@ -11,12 +11,15 @@ namespace snakesim::ui {
 namespace {
 // Latin-1 (ImGui's default) and the symbols the panels use, ascending. Constant: the atlas keeps a pointer.
 constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF,  // Basic Latin, Latin-1
+                                    0x02B0, 0x02FF,  // modifier letters (ʰ ʳ ˣ: figure/markup.h)
                                     0x0300, 0x036F,  // combining marks (the dot of q̇)
                                     0x0370, 0x03FF,  // Greek
                                     0x2010, 0x2044,  // dashes, ‖, …
+                                    0x1D2C, 0x1DBF,  // more modifier letters (ᵃ ᵖ ᵗ, ᵢ ᵣ ᵩ)
                                     0x2070, 0x209F,  // super- and subscripts
                                     0x2190, 0x21FF,  // arrows
                                     0x2200, 0x22FF,  // −, ≤, ≥, ≈
+                                    0x2C7C, 0x2C7C,  // ⱼ
                                     0};
 
 std::string FindFont() {

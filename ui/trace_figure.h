@@ -1,7 +1,7 @@
 #pragma once
-// The paper's panels drawn from a trace.csv with the app's plot widget (`snakesim plot`): the head path
-// in the plane, x_h, y_h, θ_h against their references (dashed), the position and heading errors, ‖τ‖
-// and V, on white for reports.
+// The paper's panels of a trace (figure/trace_figures.h's TraceFigure) drawn with the app's plot widget:
+// the head path, x_h, y_h, θ_h against their references (dashed), the errors, ‖τ‖ and V, on white. The
+// files of `snakesim plot` draw the same figure with cairo (figure/cairo_figure.h).
 #include <imgui.h>
 
 #include <string>
