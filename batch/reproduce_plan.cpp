@@ -34,16 +34,23 @@ Scenario Checked(Scenario s, const std::string& what) {
   return s;
 }
 
-// Adds the run of s (checked, shortened in quick mode) under plan.out_dir / dir.
+// Adds the run of s (checked, shortened in quick mode) under plan.out_dir / dir. doc: the scenario document
+// s was parsed from, with the edits that made s, for trace.h5's "scenario" attribute (traced runs only).
 ReproJob& Add(ReproducePlan& plan, ReproGroup group, Scenario s, const std::string& what,
-              const std::string& dir, bool trace) {
+              const std::string& dir, bool trace, nlohmann::json doc = {}) {
   s = Checked(std::move(s), what);
   if (plan.quick) s.duration = std::min(s.duration, kQuickDuration);
+  std::string scenario_json;
+  if (trace && doc.is_object()) {
+    SetNumberAtPath(doc, "duration", s.duration, s.source);
+    scenario_json = doc.dump(2);
+  }
   ReproJob j;
   j.group = group;
   j.dir = dir;
   j.options.out_dir = (fs::path(plan.out_dir) / dir).string();
   j.options.write_trace = trace;
+  j.options.scenario_json = std::move(scenario_json);
   j.options.trace_every = std::max(1, static_cast<int>(std::lround(kTracePeriod / s.control_dt())));
   j.scenario = std::move(s);
   plan.jobs.push_back(std::move(j));
@@ -61,20 +68,29 @@ ReproducePlan MakeReproducePlan(const std::string& out_dir, bool quick) {
   for (const std::string& name : ListScenarios()) {
     if (name.rfind("paper/", 0) != 0) continue;
     const std::string path = ResolveScenarioPath(name);
-    const Scenario base = ParseScenario(LoadScenarioJson(path), path);
+    const nlohmann::json base_doc = LoadScenarioJson(path);
+    const Scenario base = ParseScenario(base_doc, path);
     for (PlantType p : {PlantType::kBox2d, PlantType::kModel}) {
       if (p == PlantType::kModel && base.plant.actuation == Actuation::kServo) continue;
       Scenario s = base;
       s.plant.type = p;
-      Add(plan, ReproGroup::kCase, std::move(s), ToString(p), "runs/" + base.name + "." + ToString(p), true);
+      nlohmann::json doc = base_doc;
+      SetValueAtPath(doc, "plant.type", ToString(p), path);
+      Add(plan, ReproGroup::kCase, std::move(s), ToString(p), "runs/" + base.name + "." + ToString(p), true,
+          std::move(doc));
     }
   }
   // 2. Case 1 with Table I's J = 0.22 kg m².
   for (const std::string name : {"case1_right_turn", "case1_sine"}) {
-    Scenario s = LoadPaperScenario(name);
+    const std::string path = ResolveScenarioPath("paper/" + name);
+    nlohmann::json doc = LoadScenarioJson(path);
+    Scenario s = ParseScenario(doc, path);
     s.robot.J = RobotParams::TableILiteral().J;
     s.name = name + "_J0.22";
-    Add(plan, ReproGroup::kLiteralJ, std::move(s), "J = 0.22", "runs/J0.22/" + name, true).variant_of = name;
+    SetNumberAtPath(doc, "robot.inertia", s.robot.J, path);
+    SetValueAtPath(doc, "name", s.name, path);
+    Add(plan, ReproGroup::kLiteralJ, std::move(s), "J = 0.22", "runs/J0.22/" + name, true, std::move(doc))
+        .variant_of = name;
   }
   // 3. The seed spread (the noise is the only difference).
   for (const std::string name : {"case1_right_turn", "case2_sine"}) {

@@ -22,6 +22,7 @@
 #include "io/input_error.h"
 #include "io/metrics_json.h"
 #include "io/scenario_file.h"
+#include "io/scenario_json.h"
 #include "io/trace_csv.h"
 #include "json_py.h"
 #include "py_simulation.h"
@@ -259,7 +260,8 @@ PYBIND11_MODULE(_snakesim, m) {
       "_run",
       [](const py::object& scenario, const std::optional<std::string>& out,
          const std::optional<double>& duration, const std::optional<std::string>& plant,
-         const std::optional<std::string>& source) {
+         const std::optional<std::string>& source, const std::optional<std::string>& trace,
+         const std::string& trace_format, int trace_every) {
         const ScenarioInput in = ScenarioDocument(scenario, source);
         Scenario s = ParseScenario(in.doc, in.source);
         Override(s, plant, duration);
@@ -267,6 +269,18 @@ PYBIND11_MODULE(_snakesim, m) {
         if (!err.empty()) throw InputError(s.source + " (with overrides): " + err);
         RunOptions o;
         o.out_dir = out.value_or("");
+        // The trace options of `snakesim run`: trace = "none" | "csv" | "h5" (--trace), trace_format
+        // (--trace-format), trace_every (--trace-every).
+        if (trace && *trace != "none" && *trace != "csv" && *trace != "h5")
+          throw InputError("trace = '" + *trace + "': must be 'none', 'csv' or 'h5'");
+        if (trace && *trace != "none" && *trace != trace_format && trace_format != "csv")
+          throw InputError("trace = '" + *trace + "' and trace_format = '" + trace_format + "' disagree");
+        if (trace_every < 1)
+          throw InputError("trace_every = " + std::to_string(trace_every) + ": must be >= 1");
+        o.write_trace = !trace || *trace != "none";
+        o.trace_format = ParseTraceFormat(trace && *trace != "none" ? *trace : trace_format, "trace_format");
+        o.trace_every = trace_every;
+        o.scenario_json = ScenarioToJson(s).dump(2);  // trace.h5's "scenario": as run, overrides included
         RunResult r;
         {
           py::gil_scoped_release unlocked;
@@ -275,7 +289,8 @@ PYBIND11_MODULE(_snakesim, m) {
         py::dict result = JsonText(MetricsJson(r.metrics, s));
         return py::make_tuple(result, r.trace_path, r.metrics_path, r.wall_seconds);
       },
-      "scenario"_a, "out"_a, "duration"_a, "plant"_a, "source"_a);
+      "scenario"_a, "out"_a, "duration"_a, "plant"_a, "source"_a, "trace"_a = py::none(),
+      "trace_format"_a = "csv", "trace_every"_a = 1);
 
   m.def("sweep_values", &SweepValues, "start"_a, "stop"_a, "step"_a,
         "start, start + step, ... up to stop inclusive (batch/sweep.h: values rounded to 12 digits).");

@@ -7,6 +7,7 @@
 
 #include "io/atomic_file.h"
 #include "io/metrics_json.h"
+#include "io/scenario_json.h"
 #include "io/trace_csv.h"
 #include "session/anchored_reference.h"
 #include "sim/factories.h"
@@ -264,6 +265,7 @@ std::string Session::export_to(const std::string& dir, const ExportOptions& o, s
     if (trace) {
       TraceMeta meta;
       meta.n = scenario_.robot.n;
+      meta.scenario_json = ScenarioToJson(scenario_).dump(2);  // as run, the panels' edits included
       meta.scenario_name = scenario_.name;
       meta.scenario_source = scenario_.source;
       meta.trace_every = std::max(1, o.trace_every);

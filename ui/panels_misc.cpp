@@ -2,6 +2,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
+
 #include "session/keys.h"
 #include "ui/panels.h"
 
@@ -49,15 +51,31 @@ void ViewSection(UiState& ui, const Session& s) {
 
 void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::TextWrapped(
-      "The session so far (%ld control steps, %.2f s) as trace.csv and metrics.json, the formats of "
-      "snakesim run, in a new timestamped folder; screenshots as timestamped PNGs. Both go to:",
+      "The session so far (%ld control steps, %.2f s) as a trace (trace.csv or trace.h5) and metrics.json, "
+      "the formats of snakesim run, in a new timestamped folder; screenshots as timestamped PNGs. Both go "
+      "to:",
       s.rows(), s.sim().time());
+  // The trace's format and every-k, as snakesim run's --trace-format and --trace-every.
+  ImGui::TextUnformatted("trace");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("csv", ui.export_trace.format == TraceFormat::kCsv))
+    ui.export_trace.format = TraceFormat::kCsv;
+  RememberWidget(ui, "export.format_csv");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("h5", ui.export_trace.format == TraceFormat::kH5))
+    ui.export_trace.format = TraceFormat::kH5;
+  RememberWidget(ui, "export.format_h5");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.f);
+  if (ImGui::InputInt("every k-th step", &ui.export_trace.trace_every))
+    ui.export_trace.trace_every = std::clamp(ui.export_trace.trace_every, 1, 1000000);
+  RememberWidget(ui, "export.trace_every");
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.f);
   ImGui::InputText("##dir", &ui.export_dir);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the output folder (default $XDG_DATA_HOME/snakesim or ~/.local/share/snakesim)");
   ImGui::SameLine();
-  if (ImGui::Button("export")) q.post(ExportSession{ui.export_dir, true});
+  if (ImGui::Button("export")) q.post(ExportSession{ui.export_dir, true, "session", ui.export_trace});
   RememberWidget(ui, "export.export");
   if (ImGui::Button("screenshot")) ui.screenshot_requested = true;
   ImGui::SameLine();

@@ -39,7 +39,7 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   if (Pressed(key::kF12)) ui.screenshot_requested = true;
   if (io.KeyCtrl) {
     if (Pressed(key::kQ)) ui.quit_requested = true;
-    if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir, true});
+    if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir, true, "session", ui.export_trace});
     return;  // Ctrl+letter is never a plain shortcut
   }
   if (Pressed(key::kSpace) && !s.sim().diverged()) ui.run.playing = !ui.run.playing;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/trace_writer.h"
 #include "session/front_end.h"
 #include "session/panel_layout.h"
 #include "session/steering.h"
@@ -68,6 +69,7 @@ struct UiState : FrontEnd {
   // The output folder of Ctrl+E, F12 and the kept sessions (session/output_dir.h; the app sets it, the Export
   // panel edits it); each export or screenshot gets a new timestamped name in it.
   std::string export_dir;
+  TraceExportOptions export_trace;  // the Export panel's trace format and every-k (Ctrl+E and its button)
   bool screenshot_requested = false;
   bool quit_requested = false;
   bool rendered = false;  // a picture drawn by `snakesim render`: no frame rate to show

@@ -2,15 +2,18 @@
 from . import _snakesim
 
 
-def run(scenario, out=None, *, duration=None, plant=None, source=None):
+def run(scenario, out=None, *, duration=None, plant=None, source=None, trace=None, trace_format="csv",
+        trace_every=1):
     """Runs a scenario headless, as `snakesim run` does, and returns its metrics (the keys of metrics.json).
 
     scenario: a dict (load_scenario) or a scenario name or path. out: a directory to write trace.csv and
     metrics.json into (None: nothing is written). duration [s] and plant ("box2d" or "model") override the
-    scenario's, like the command's --duration and --plant. Raises InputError for bad input.
+    scenario's, like the command's --duration and --plant. The trace, as the command's options:
+    trace_format "csv" (trace.csv) or "h5" (trace.h5), trace_every K (every K-th control step), trace="none"
+    (metrics.json only; "csv" or "h5" are the same as trace_format). Raises InputError for bad input.
     """
     metrics, _trace, _metrics_path, _wall = _snakesim._run(
-        scenario, None if out is None else str(out), duration, plant, source
+        scenario, None if out is None else str(out), duration, plant, source, trace, trace_format, int(trace_every)
     )
     return metrics
 

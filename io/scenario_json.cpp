@@ -1,0 +1,167 @@
+#include "io/scenario_json.h"
+
+#include <cmath>
+
+namespace snakesim {
+
+namespace {
+
+using nlohmann::json;
+
+json FrictionJson(const FrictionParams& f) {
+  return json{{"c_t", f.c_t},   {"c_n", f.c_n}, {"c_theta", f.c_theta}, {"mu_t", f.mu_t},
+              {"mu_n", f.mu_n}, {"g", f.g},     {"v_reg", f.v_reg}};
+}
+
+json SerpenoidJson(const SerpenoidParams& p) { return json{{"alpha", p.alpha}, {"v", p.v}, {"T", p.T}}; }
+
+json VectorJson(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+void SetFinite(json& j, const char* key, double v) {
+  if (std::isfinite(v)) j[key] = v;
+}
+
+const char* ReferenceType(ReferenceKind k) {
+  switch (k) {
+    case ReferenceKind::kStraight:
+      return "straight";
+    case ReferenceKind::kRightTurn:
+      return "right_turn";
+    case ReferenceKind::kSine:
+      return "sine";
+    case ReferenceKind::kSineSec6:
+      return "sine_sec6";
+    case ReferenceKind::kCircle:
+      return "circle";
+    case ReferenceKind::kOperator:
+      return "operator";
+  }
+  return "straight";
+}
+
+json ReferenceJson(const ReferenceSpec& f) {
+  json r{{"type", ReferenceType(f.kind)}};
+  if (std::isfinite(f.origin.x()) && std::isfinite(f.origin.y())) r["origin"] = {f.origin.x(), f.origin.y()};
+  switch (f.kind) {
+    case ReferenceKind::kStraight:
+      SetFinite(r, "heading", f.heading), r["speed"] = f.speed;
+      break;
+    case ReferenceKind::kRightTurn:
+      r["speed"] = f.speed, r["turn_time"] = f.turn_time;
+      break;
+    case ReferenceKind::kSine:
+      r["vx"] = f.vx;
+      break;
+    case ReferenceKind::kSineSec6:
+      r["vx"] = f.vx;
+      SetFinite(r, "L", f.L), SetFinite(r, "b", f.b);
+      break;
+    case ReferenceKind::kCircle:
+      SetFinite(r, "heading", f.heading);
+      r["radius"] = f.radius, r["speed"] = f.speed, r["direction"] = f.direction > 0 ? "left" : "right";
+      break;
+    case ReferenceKind::kOperator:
+      SetFinite(r, "heading", f.heading);
+      r["speed"] = f.speed, r["turn_rate"] = f.turn_rate;
+      break;
+  }
+  return r;
+}
+
+json EstimatorJson(const Scenario& s) {
+  json e{{"type", ToString(s.estimator)}};
+  if (s.estimator == EstimatorKind::kPseudoDiff) e["cutoff_hz"] = s.pseudo_diff.cutoff_hz;
+  if (s.estimator != EstimatorKind::kEkf) return e;
+  const EkfOptions& k = s.ekf;
+  e["sigma_tau"] = k.sigma_tau, e["sigma_meas"] = k.sigma_meas;
+  e["initial_std_pos"] = k.initial_std_pos, e["initial_std_angle"] = k.initial_std_angle;
+  e["initial_std_vel"] = k.initial_std_vel, e["initial_std_rate"] = k.initial_std_rate;
+  e["process_noise_pos"] = k.process_noise_pos, e["process_noise_angle"] = k.process_noise_angle;
+  e["process_noise_vel"] = k.process_noise_vel, e["process_noise_rate"] = k.process_noise_rate;
+  e["max_substep"] = k.max_substep;
+  e["transition"] = k.transition == TransitionJacobian::kRk4 ? "rk4" : "euler";
+  e["jacobian"] = k.jacobian == JacobianMethod::kAutoDiff ? "autodiff" : "analytic";
+  e["covariance_update"] = k.covariance_update == CovarianceUpdate::kJoseph ? "joseph" : "standard";
+  e["wrap_angle_innovation"] = k.wrap_angle_innovation;
+  return e;
+}
+
+const char* ShapeName(InitialShape s) {
+  switch (s) {
+    case InitialShape::kStraight:
+      return "straight";
+    case InitialShape::kSerpenoid:
+      return "serpenoid";
+    case InitialShape::kSerpenoidPlain:
+      return "serpenoid_plain";
+    case InitialShape::kExplicit:
+      return "explicit";
+  }
+  return "straight";
+}
+
+}  // namespace
+
+json ScenarioToJson(const Scenario& s) {
+  json j;
+  j["name"] = s.name;
+  if (!s.description.empty()) j["description"] = s.description;
+  j["duration"] = s.duration;
+  j["seed"] = s.seed;
+  j["robot"] = {{"n", s.robot.n},
+                {"link_length", 2. * s.robot.l},
+                {"mass", s.robot.m},
+                {"inertia", s.robot.J},
+                {"com_offset", s.robot.com_offset}};
+  json plant{{"type", s.plant.type == PlantType::kModel ? "model" : "box2d"},
+             {"actuation", s.plant.actuation == Actuation::kServo ? "servo" : "torque"},
+             {"dt", s.plant.dt},
+             {"friction", FrictionJson(s.plant_friction)}};
+  plant["box2d"] = {{"velocity_iterations", s.plant.box2d.velocity_iterations},
+                    {"position_iterations", s.plant.box2d.position_iterations},
+                    {"joint_limits", s.plant.box2d.joint_limits},
+                    {"joint_limit", s.plant.box2d.joint_limit}};
+  j["plant"] = plant;
+  json c{{"type", s.controller == ControllerKind::kGait ? "gait" : "cost_descent"},
+         {"period", s.control_period},
+         {"friction", FrictionJson(s.controller_friction)},
+         {"serpenoid", SerpenoidJson(s.serpenoid())}};
+  if (s.controller == ControllerKind::kGait) {
+    c["gait"] = {{"kp", s.gait.kp}, {"kd", s.gait.kd}};
+  } else {
+    json g{{"K_w1", VectorJson(s.gains.K_w1)},
+           {"K_w2", VectorJson(s.gains.K_w2)},
+           {"K_phi", VectorJson(s.gains.K_phi)}};
+    SetFinite(g, "torque_limit", s.gains.torque_limit);
+    c["gains"] = g;
+  }
+  j["controller"] = c;
+  json init{{"x_h", s.initial.x_h},
+            {"y_h", s.initial.y_h},
+            {"theta_1", s.initial.theta_1},
+            {"shape", ShapeName(s.initial.shape)}};
+  if (s.initial.shape == InitialShape::kExplicit) init["phi"] = VectorJson(s.initial.phi);
+  j["initial"] = init;
+  j["reference"] = ReferenceJson(s.reference);
+  json failures = json::array();
+  for (const FailureSpec& f : s.failures) {
+    json e{{"joint", f.joint + 1}, {"at", f.at}};
+    SetFinite(e, "until", f.until);
+    failures.push_back(e);
+  }
+  if (!failures.empty()) j["failures"] = failures;
+  j["estimator"] = EstimatorJson(s);
+  j["noise"] = {{"torque_sigma", s.noise.torque_sigma}, {"measurement_sigma", s.noise.measurement_sigma}};
+  if (!s.paper.empty()) {
+    json p = json::object();
+    for (const auto& [k, v] : s.paper) p[k] = v;
+    j["paper"] = p;
+  }
+  return j;
+}
+
+}  // namespace snakesim

@@ -1,0 +1,73 @@
+// The scenario document of what a run used (io/scenario_json.h), and where it goes: trace.h5's "scenario"
+// attribute from the app's export (Session) and from `reproduce`'s plan, which were empty before.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "batch/reproduce_plan.h"
+#include "io/assets.h"
+#include "io/scenario_file.h"
+#include "io/scenario_json.h"
+#include "io/trace_csv.h"
+#include "io/trace_h5.h"
+#include "session/requests.h"
+#include "session/session.h"
+#include "tests/test_support.h"
+
+namespace snakesim {
+namespace {
+
+TEST(ScenarioJson, EveryRegisteredScenarioRoundTrips) {
+  int checked = 0;
+  for (const std::string& name : ListScenarios()) {
+    const Scenario s = LoadScenario(ResolveScenarioPath(name));
+    const nlohmann::json j = ScenarioToJson(s);
+    const Scenario back = ParseScenario(j, s.source);  // throws on an unknown or invalid key
+    EXPECT_EQ(ScenarioToJson(back), j) << name;
+    EXPECT_EQ(back.robot.J, s.robot.J) << name;
+    EXPECT_EQ(back.plant.type, s.plant.type) << name;
+    EXPECT_EQ(back.failures.size(), s.failures.size()) << name;
+    EXPECT_EQ(back.estimator, s.estimator) << name;
+    EXPECT_EQ(back.control_dt(), s.control_dt()) << name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(ScenarioJson, SessionExportPutsTheScenarioIntoTraceH5) {
+  Scenario sc = test::Default();
+  sc.robot.J = 3e-4;  // an edit in the app's robot panel: the document says what ran, not the file
+  Session s(sc);
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(s.step());
+  const std::string dir = test::TempDir("export_scenario_h5");
+  RequestQueue q;
+  TraceExportOptions o;
+  o.format = TraceFormat::kH5;
+  q.post(ExportSession{dir, /*timestamped=*/false, "session", o});
+  ApplyRequests(s, q);
+  const TraceH5Info t = ReadTraceH5Info(dir + "/trace.h5");  // the attributes, with the HDF5 C API
+  ASSERT_FALSE(t.scenario_json.empty());
+  const Scenario back = ParseScenario(nlohmann::json::parse(t.scenario_json), "trace.h5");
+  EXPECT_EQ(back.robot.J, 3e-4);
+  EXPECT_EQ(back.name, sc.name);
+  EXPECT_EQ(t.scenario_name, sc.name);
+}
+
+TEST(ScenarioJson, ReproduceTracesCarryTheirScenario) {
+  const ReproducePlan plan = MakeReproducePlan(test::TempDir("repro_plan_json"), /*quick=*/true);
+  int traced = 0;
+  for (const ReproJob& j : plan.jobs) {
+    if (!j.options.write_trace) continue;
+    ++traced;
+    ASSERT_FALSE(j.options.scenario_json.empty()) << j.dir;
+    const Scenario back = ParseScenario(nlohmann::json::parse(j.options.scenario_json), j.scenario.source);
+    EXPECT_EQ(back.plant.type, j.scenario.plant.type) << j.dir;
+    EXPECT_EQ(back.robot.J, j.scenario.robot.J) << j.dir;
+    EXPECT_EQ(back.duration, j.scenario.duration) << j.dir;
+    EXPECT_EQ(back.name, j.scenario.name) << j.dir;
+  }
+  EXPECT_GT(traced, 10);
+}
+
+}  // namespace
+}  // namespace snakesim
