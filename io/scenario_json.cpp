@@ -133,9 +133,11 @@ json ScenarioToJson(const Scenario& s) {
   if (s.controller == ControllerKind::kGait) {
     c["gait"] = {{"kp", s.gait.kp}, {"kd", s.gait.kd}};
   } else {
-    json g{{"K_w1", VectorJson(s.gains.K_w1)},
-           {"K_w2", VectorJson(s.gains.K_w2)},
-           {"K_phi", VectorJson(s.gains.K_phi)}};
+    json g = json::object();
+    // Empty vectors mean the defaults (sized from n when the controller is built): left out.
+    if (s.gains.K_w1.size() == 3) g["K_w1"] = VectorJson(s.gains.K_w1);
+    if (s.gains.K_w2.size() == 3) g["K_w2"] = VectorJson(s.gains.K_w2);
+    if (s.gains.K_phi.size() == s.robot.n - 1) g["K_phi"] = VectorJson(s.gains.K_phi);
     SetFinite(g, "torque_limit", s.gains.torque_limit);
     c["gains"] = g;
   }
