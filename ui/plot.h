@@ -1,7 +1,8 @@
 #pragma once
 // A small plot widget drawn with ImGui draw lists: axes with "nice" ticks and labels, a title, a legend,
 // several series, solid or dashed, NaN gaps. It draws into any draw list (a window's in the app, the
-// headless frame's for figures), so the live plots and the report's figures are the same code.
+// headless frame's in tests); figure descriptions (figure/figure.h) reach it through ui/figure_draw.h, and
+// cairo draws the same descriptions into files (figure/cairo_figure.h) with the same layout arithmetic.
 // Long time series are reduced to a min/max pair per pixel column, so spikes stay visible.
 #include <imgui.h>
 
