@@ -35,9 +35,10 @@ int MergeReproduce(const MergedShards& m, const std::string& out) {
   const ReportTemplate report = LoadReproduceTemplate();
   bool quick = false;
   int jobs = 1;
-  std::string rest;
+  std::string rest, figure_format = "png";
   try {
     quick = m.manifest.meta.at("quick").get<bool>();
+    figure_format = m.manifest.meta.value("figure_format", std::string("png"));
     jobs = m.manifest.meta.at("jobs").get<int>();
     rest = m.manifest.meta.at("command_rest").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
@@ -59,7 +60,8 @@ int MergeReproduce(const MergedShards& m, const std::string& out) {
   ReproduceData d = AssembleReproduceData(plan, results);
   d.jobs = jobs;
   d.command = "snakesim reproduce --out " + out + rest;
-  return WriteReproduceOutputs(d, plan, out, report, t0);
+  return WriteReproduceOutputs(d, plan, out, report, t0,
+                               figure::ParseFigureFormat(figure_format, "shard.json figure_format"));
 }
 
 int DoMerge(const MergeArgs& a) {

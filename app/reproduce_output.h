@@ -9,15 +9,19 @@
 
 #include "batch/report_template.h"
 #include "batch/reproduce_plan.h"
+#include "figure/cairo_figure.h"
 
 namespace snakesim::app {
 
 // Draws the figures into DIR/fig/ and writes the files; prints the summary. 0, or 1 when the figures could
 // not be drawn.
 int WriteReproduceOutputs(ReproduceData& d, const ReproducePlan& plan, const std::string& out,
-                          const ReportTemplate& report, std::chrono::steady_clock::time_point t0);
-// shard.json's meta of a reproduce shard: quick, the report's parallel-run count, the options after --out.
-nlohmann::json ReproduceShardMeta(const ReproducePlan& plan, bool quick, int jobs, const std::string& rest);
+                          const ReportTemplate& report, std::chrono::steady_clock::time_point t0,
+                          figure::FigureFormat figure_format);
+// shard.json's meta of a reproduce shard: quick, the figure format, the report's parallel-run count, the
+// options after --out.
+nlohmann::json ReproduceShardMeta(const ReproducePlan& plan, bool quick, int jobs, const std::string& rest,
+                                  const std::string& figure_format);
 // The run list's identity for shards (every run's directory, scenario, trace options, duration).
 std::vector<std::string> ReproduceRunKeys(const ReproducePlan& plan);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/trace_writer.h"
 #include "session/front_end.h"
 #include "session/history_path.h"
 #include "session/panel_layout.h"
@@ -71,6 +72,7 @@ struct UiState : FrontEnd {
   // The output folder of Ctrl+E, F12 and the kept sessions (session/output_dir.h; the app sets it, the Export
   // panel edits it); each export or screenshot gets a new timestamped name in it.
   std::string export_dir;
+  TraceExportOptions export_trace;  // the Export panel's trace format and every-k (Ctrl+E and its button)
   bool screenshot_requested = false;
   bool record_toggle_requested = false;  // V or the toolbar's Rec: start / stop a video (the window does it)
   bool recording = false;                // a video is being written (set by the window)
