@@ -103,9 +103,35 @@ void ReadGains(JsonReader& r, Scenario& s) {
   r.finish();
 }
 
+// controller.los: the LOS path follower's own keys (sim/los_path_following.h, LosOptions).
+void ReadLos(JsonReader& r, LosOptions& o) {
+  o.kp = r.number("kp", o.kp, 0., 1e6);
+  o.kd = r.number("kd", o.kd, 0., 1e6);
+  o.k_theta = r.number("k_theta", o.k_theta, 0., 1e3);
+  o.lookahead = r.number("lookahead", o.lookahead, 0., 1e6, true);
+  o.phi0_max = r.number("phi0_max", o.phi0_max, 0., M_PI);
+  o.speed_gain = r.number("speed_gain", o.speed_gain, 0., 1e3);
+  o.omega_max_ratio = r.number("omega_max_ratio", o.omega_max_ratio, 1., 100.);
+  o.point = r.choice("point", "cm", {"cm", "head"}) == "head" ? LosPoint::kHead : LosPoint::kCentreOfMass;
+  r.finish();
+}
+
+// controller.adaptive: the failure-aware variant's own keys (sim/cost_descent_adaptive_controller.h).
+void ReadAdaptive(JsonReader& r, AdaptiveOptions& o) {
+  o.failed_phi_weight = r.number("failed_phi_weight", o.failed_phi_weight, 0., 1e3);
+  o.neighbour_phi_weight = r.number("neighbour_phi_weight", o.neighbour_phi_weight, 0., 1e3);
+  o.amplitude_exponent = r.number("amplitude_exponent", o.amplitude_exponent, 0., 2.);
+  o.max_alpha = r.number("max_alpha", o.max_alpha, 0., M_PI, true);
+  r.finish();
+}
+
 void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
-  const std::string type = r.choice("type", "gait", {"gait", "cost_descent"});
-  s.controller = type == "gait" ? ControllerKind::kGait : ControllerKind::kCostDescent;
+  const std::string type =
+      r.choice("type", "gait", {"gait", "cost_descent", "los_path_following", "cost_descent_adaptive"});
+  s.controller = type == "gait"                    ? ControllerKind::kGait
+                 : type == "los_path_following"    ? ControllerKind::kLosPathFollowing
+                 : type == "cost_descent_adaptive" ? ControllerKind::kCostDescentAdaptive
+                                                   : ControllerKind::kCostDescent;
   s.control_period = r.number("period", s.control_period, 0., 1.);
   if (auto f = r.object("friction")) {
     ReadFriction(*f, s.controller_friction);
@@ -114,9 +140,14 @@ void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
   SerpenoidParams& sp = s.controller == ControllerKind::kGait ? s.gait.serpenoid : s.gains.serpenoid;
   if (auto o = r.object("serpenoid")) ReadSerpenoid(*o, sp);
   if (s.controller == ControllerKind::kGait && r.has("gains"))
-    r.fail("gains", "is only read with type 'cost_descent'");
-  if (s.controller == ControllerKind::kCostDescent && r.has("gait"))
-    r.fail("gait", "is only read with type 'gait'");
+    r.fail("gains", "is only read with type 'cost_descent', 'cost_descent_adaptive' or 'los_path_following'");
+  if (s.controller != ControllerKind::kGait && r.has("gait")) r.fail("gait", "is only read with type 'gait'");
+  if (s.controller != ControllerKind::kLosPathFollowing && r.has("los"))
+    r.fail("los", "is only read with type 'los_path_following' (this one is '" + type + "')");
+  if (s.controller != ControllerKind::kCostDescentAdaptive && r.has("adaptive"))
+    r.fail("adaptive", "is only read with type 'cost_descent_adaptive' (this one is '" + type + "')");
+  if (auto o = r.object("los")) ReadLos(*o, s.los);
+  if (auto o = r.object("adaptive")) ReadAdaptive(*o, s.adaptive);
   if (auto g = r.object("gait")) {
     s.gait.kp = g->number("kp", s.gait.kp, 0., 1e6);
     s.gait.kd = g->number("kd", s.gait.kd, 0., 1e6);

@@ -23,17 +23,22 @@ void ExtendedKalmanFilter::predict_second_order(const Eigen::VectorXd& x_pred, c
   x_ = x_pred;
   Z_.noalias() = A_b * P_;              // k × 2k
   W_.noalias() = Z_ * A_b.transpose();  // k × k
-  const auto P11 = P_.topLeftCorner(k, k), P12 = P_.topRightCorner(k, k);
-  const auto P21 = P_.bottomLeftCorner(k, k), P22 = P_.bottomRightCorner(k, k);
-  const auto Z1 = Z_.leftCols(k), Z2 = Z_.rightCols(k);
+  // The lower triangle of P⁻ (header), entry by entry, then mirrored: one pass instead of a dozen block
+  // expressions over both triangles.
+  const double h2 = h * h;
   tmp_.resize(2 * k, 2 * k);
-  tmp_.topLeftCorner(k, k) = P11 + h * (P21 + P12) + (h * h) * P22 + Q.topLeftCorner(k, k);
-  tmp_.topRightCorner(k, k) =
-      P12 + h * (P22 + Z1.transpose()) + (h * h) * Z2.transpose() + Q.topRightCorner(k, k);
-  tmp_.bottomRightCorner(k, k) = P22 + h * (Z2 + Z2.transpose()) + (h * h) * W_ + Q.bottomRightCorner(k, k);
-  tmp_.bottomLeftCorner(k, k) = tmp_.topRightCorner(k, k).transpose();
+  const Eigen::MatrixXd &P = P_, &Z = Z_, &W = W_;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    for (Eigen::Index i = j; i < k; ++i)  // P⁻_11
+      tmp_(i, j) = P(i, j) + h * (P(k + i, j) + P(i, k + j)) + h2 * P(k + i, k + j) + Q(i, j);
+    for (Eigen::Index i = 0; i < k; ++i)  // P⁻_21 = (P⁻_12)ᵀ, P⁻_12 = P_12 + h (P_22 + Z_1ᵀ) + h² Z_2ᵀ + Q_12
+      tmp_(k + i, j) = P(j, k + i) + h * (P(k + j, k + i) + Z(i, j)) + h2 * Z(i, k + j) + Q(j, k + i);
+  }
+  for (Eigen::Index j = 0; j < k; ++j)
+    for (Eigen::Index i = j; i < k; ++i)  // P⁻_22
+      tmp_(k + i, k + j) = P(k + i, k + j) + h * (Z(i, k + j) + Z(j, k + i)) + h2 * W(i, j) + Q(k + i, k + j);
   P_.swap(tmp_);
-  symmetrise();
+  mirror_lower();
 }
 
 KalmanUpdateInfo ExtendedKalmanFilter::update(const Eigen::VectorXd& y, const Eigen::MatrixXd& C,
@@ -67,15 +72,28 @@ KalmanUpdateInfo ExtendedKalmanFilter::update_selected(const Eigen::VectorXd& nu
   S_ = R;
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < m; ++i) S_(i, j) += PCt_(rows[i], j);
-  const KalmanUpdateInfo info = finish_update(nu);
   if (form_ == CovarianceUpdate::kJoseph) {
+    const KalmanUpdateInfo info = finish_update(nu);
     Eigen::MatrixXd C = Eigen::MatrixXd::Zero(m, N);
     for (int j = 0; j < m; ++j) C(j, rows[j]) = 1.;
     apply_joseph(C, R);
-  } else {
-    P_.noalias() -= PCt_ * KT_;
+    symmetrise();
+    return info;
   }
-  symmetrise();
+  // Standard form through the factor S = L Lᵀ (header): x⁺ = x⁻ + (P Cᵀ)(S⁻¹ν), and with M = L⁻¹ (C P)
+  // (m × N), K (C P) = (P Cᵀ) S⁻¹ (C P) = Mᵀ M, a symmetric rank-m downdate of which only the lower triangle
+  // is computed (half the multiply-adds of (P Cᵀ) Kᵀ), then mirrored.
+  S_chol_.compute(S_);
+  Sinv_nu_ = nu;
+  S_chol_.solveInPlace(Sinv_nu_);
+  KalmanUpdateInfo info;
+  info.m = m;
+  info.nis = nu.dot(Sinv_nu_);
+  x_.noalias() += PCt_ * Sinv_nu_;
+  KT_ = PCt_.transpose();  // becomes M
+  S_chol_.solveLowerInPlace(KT_);
+  P_.selfadjointView<Eigen::Lower>().rankUpdate(KT_.transpose(), -1.);
+  mirror_lower();
   return info;
 }
 
@@ -102,6 +120,12 @@ void ExtendedKalmanFilter::apply_joseph(const Eigen::MatrixXd& C, const Eigen::M
   P_.noalias() = tmp_ * IKC_.transpose();
   tmp_.noalias() = K_ * R;
   P_.noalias() += tmp_ * K_.transpose();
+}
+
+void ExtendedKalmanFilter::mirror_lower() {
+  const Eigen::Index N = P_.rows();
+  for (Eigen::Index j = 0; j < N; ++j)
+    for (Eigen::Index i = 0; i < j; ++i) P_(i, j) = P_(j, i);
 }
 
 void ExtendedKalmanFilter::symmetrise() {

@@ -58,8 +58,10 @@ class ExtendedKalmanFilter {
   // difference, e.g. angles compared modulo 2π).
   KalmanUpdateInfo update_with_innovation(const Eigen::VectorXd& nu, const Eigen::MatrixXd& C,
                                           const Eigen::MatrixXd& R);
-  // The common case C = rows `rows` of the identity (components of x measured directly): identical
-  // arithmetic to the dense update with that C, without forming it (no O(N² m) products with zeros).
+  // The common case C = rows `rows` of the identity (components of x measured directly): the dense update
+  // with that C, to rounding, without forming it (C P and P Cᵀ are rows and columns of P, no products with
+  // zeros). In the standard form P⁺ = P⁻ − Mᵀ M with M = L⁻¹ (C P⁻), S = L Lᵀ: the lower triangle only
+  // (symmetric rank-m update), then mirrored; x⁺ = x⁻ + (P⁻ Cᵀ)(S⁻¹ ν) (K never formed).
   KalmanUpdateInfo update_selected(const Eigen::VectorXd& nu, const std::vector<int>& rows,
                                    const Eigen::MatrixXd& R);
 
@@ -73,6 +75,7 @@ class ExtendedKalmanFilter {
   KalmanUpdateInfo finish_update(const Eigen::VectorXd& nu);
   void apply_joseph(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R);
   void symmetrise();
+  void mirror_lower();  // P's upper triangle ← its lower (after an update that computed only the lower)
 
   CovarianceUpdate form_;
   Eigen::VectorXd x_;

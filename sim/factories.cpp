@@ -3,8 +3,10 @@
 #include <cmath>
 
 #include "sim/box2d_plant.h"
+#include "sim/cost_descent_adaptive_controller.h"
 #include "sim/cost_descent_controller.h"
 #include "sim/ekf.h"
+#include "sim/los_path_following.h"
 #include "sim/model_plant.h"
 #include "sim/operator_reference.h"
 #include "sim/pseudo_diff_estimator.h"
@@ -20,7 +22,19 @@ std::unique_ptr<Plant> MakePlant(const PlantOptions& options, const RobotParams&
 
 std::unique_ptr<Controller> MakeController(const Scenario& s) {
   if (s.controller == ControllerKind::kGait) return std::make_unique<GaitController>(s.robot.n, s.gait);
+  if (s.controller == ControllerKind::kLosPathFollowing) {
+    // The gait is the scenario's serpenoid: α, ω = v, δ = 2πT/n (sim/los_path_following.h).
+    LosOptions o = s.los;
+    o.alpha = s.gains.serpenoid.alpha;
+    o.omega = s.gains.serpenoid.v;
+    o.delta = 2. * M_PI * s.gains.serpenoid.T / s.robot.n;
+    o.torque_limit = s.gains.torque_limit;
+    return std::make_unique<LosPathFollowingController>(s.robot, o);
+  }
   // The controller's model has the controller's friction, which may differ from the plant's (Case 3).
+  if (s.controller == ControllerKind::kCostDescentAdaptive)
+    return std::make_unique<CostDescentAdaptiveController>(s.robot, s.controller_friction, s.gains,
+                                                           s.adaptive);
   return std::make_unique<CostDescentController>(s.robot, s.controller_friction, s.gains);
 }
 

@@ -17,8 +17,9 @@ namespace snakesim {
 // ModelPlant or Box2dPlant by options.type, with this robot and ground friction.
 std::unique_ptr<Plant> MakePlant(const PlantOptions& options, const RobotParams& robot,
                                  const FrictionParams& friction);
-// The gait or the cost-descent controller; the latter with the controller's friction (Case 3: it may differ
-// from the plant's) and the scenario's gains.
+// The gait, the cost-descent controller, its failure-aware variant or the LOS path follower (Scenario::
+// controller); the cost-descent ones with the controller's friction (Case 3: it may differ from the plant's)
+// and the scenario's gains, the LOS one with the scenario's serpenoid as its gait.
 std::unique_ptr<Controller> MakeController(const Scenario& s);
 // The head reference, starting on the initial head pose unless the scenario gives an origin or heading.
 std::unique_ptr<Reference> MakeReference(const Scenario& s);

@@ -19,6 +19,20 @@ const char* ToString(EstimatorKind k) {
   return "truth";
 }
 
+const char* ToString(ControllerKind k) {
+  switch (k) {
+    case ControllerKind::kCostDescent:
+      return "cost_descent";
+    case ControllerKind::kLosPathFollowing:
+      return "los_path_following";
+    case ControllerKind::kCostDescentAdaptive:
+      return "cost_descent_adaptive";
+    case ControllerKind::kGait:
+      break;
+  }
+  return "gait";
+}
+
 State InitialStateOf(const Scenario& s) {
   const int n = s.robot.n;
   State x(n);
@@ -90,9 +104,9 @@ std::string ValidateScenario(const Scenario& s) {
   const ReferenceSpec& rf = s.reference;
   const ControllerGains& g = s.gains;
   if (!e.str().empty()) {
-  } else if (s.controller == ControllerKind::kCostDescent && g.K_phi.size() != 0 && g.K_phi.size() != r.n - 1)
+  } else if (s.controller != ControllerKind::kGait && g.K_phi.size() != 0 && g.K_phi.size() != r.n - 1)
     e << "controller.gains.K_phi has " << g.K_phi.size() << " entries: need n - 1 = " << r.n - 1;
-  else if (s.controller == ControllerKind::kCostDescent &&
+  else if (s.controller != ControllerKind::kGait &&
            ((g.K_w1.array() < 0.).any() || (g.K_w2.array() < 0.).any() || (g.K_phi.array() < 0.).any()))
     e << "controller.gains: K_w1, K_w2 and K_phi must be >= 0";
   else if (!(g.torque_limit > 0.))

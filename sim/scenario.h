@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "sim/controller_gains.h"
+#include "sim/cost_descent_adaptive_controller.h"
 #include "sim/ekf.h"
 #include "sim/gait_controller.h"
+#include "sim/los_path_following.h"
 #include "sim/plant.h"
 #include "sim/pseudo_diff_estimator.h"
 #include "sim/robot.h"
@@ -32,7 +34,13 @@ struct InitialState {
   Eigen::VectorXd phi;  // kExplicit: n−1 joint angles
 };
 
-enum class ControllerKind { kGait, kCostDescent };
+// kGait: sim/gait_controller.h; kCostDescent: the paper's (sim/cost_descent_controller.h);
+// kLosPathFollowing: the LOS baseline (sim/los_path_following.h); kCostDescentAdaptive: the failure-aware
+// variant (sim/cost_descent_adaptive_controller.h). Every type but the gait reads controller.gains and
+// controller.serpenoid (the LOS controller uses only their serpenoid and torque_limit), so that one scenario
+// file runs under each of them (`table --set controller.type=...`).
+enum class ControllerKind { kGait, kCostDescent, kLosPathFollowing, kCostDescentAdaptive };
+const char* ToString(ControllerKind k);  // the scenario file's names
 
 // The head reference w^r(t) (sim/reference.h, sim/references.h, sim/operator_reference.h).
 enum class ReferenceKind { kStraight, kRightTurn, kSine, kSineSec6, kCircle, kOperator };
@@ -88,7 +96,9 @@ struct Scenario {
   InitialState initial;
   ControllerKind controller = ControllerKind::kGait;
   GaitOptions gait;       // kGait
-  ControllerGains gains;  // kCostDescent (paper eqs. 9, 14, 15)
+  ControllerGains gains;  // kCostDescent, kCostDescentAdaptive (paper eqs. 9, 14, 15); serpenoid for LOS too
+  LosOptions los;          // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
+  AdaptiveOptions adaptive;  // kCostDescentAdaptive
   ReferenceSpec reference;
   std::vector<FailureSpec> failures;
   EstimatorKind estimator = EstimatorKind::kTruth;
@@ -108,7 +118,7 @@ struct Scenario {
   }
   // The serpenoid of the chosen controller (also used for the serpenoid initial shapes).
   const SerpenoidParams& serpenoid() const {
-    return controller == ControllerKind::kCostDescent ? gains.serpenoid : gait.serpenoid;
+    return controller == ControllerKind::kGait ? gait.serpenoid : gains.serpenoid;
   }
 };
 

@@ -72,19 +72,73 @@ class SmallCholesky {
       big_->solveInPlace(B);
       return;
     }
-    // Eigen's triangular solves (blocked, vectorised across the right-hand sides): a written-out
-    // substitution is a chain of dependent multiply-subtracts, latency-bound at 10-30 columns.
-    const auto L = L_.triangularView<Eigen::Lower>();
-    L.solveInPlace(B);
-    L.adjoint().solveInPlace(B);
+    if (B.cols() == 1) {
+      // One right-hand side: Eigen's triangular solves (a written-out substitution is a chain of
+      // dependent multiply-subtracts).
+      const auto L = L_.triangularView<Eigen::Lower>();
+      L.solveInPlace(B);
+      L.adjoint().solveInPlace(B);
+      return;
+    }
+    forwardRows(B);
+    backwardRows(B);
   }
   template <typename Derived>
   void solveInPlace(Eigen::MatrixBase<Derived>&& B) const {
     solveInPlace(B);
   }
+  // B ← L⁻¹ B (the forward half of solveInPlace: A⁻¹ = L⁻ᵀ L⁻¹).
+  template <typename Derived>
+  void solveLowerInPlace(Eigen::MatrixBase<Derived>& B) const {
+    if (blocked()) {
+      big_->matrixL().solveInPlace(B);
+      return;
+    }
+    if (B.cols() == 1)
+      L_.triangularView<Eigen::Lower>().solveInPlace(B);
+    else
+      forwardRows(B);
+  }
 
  private:
   bool blocked() const { return blocked_; }
+
+  // Several right-hand sides (the EKF's H⁻¹ ∂r/∂η, H⁻¹E, L⁻¹ C P: 9-31 columns at n = 10), one column at
+  // a time in the forms that read L by columns (contiguous) and vectorise:
+  //   L y = b (column-oriented):  y_j = b_j / L_jj,  b_{j+1:} −= y_j L_{j+1:, j}
+  //   Lᵀ x = y (dot products):     x_j = (y_j − L_{j+1:, j} · x_{j+1:}) / L_jj,  j = k−1 … 0
+  // Eigen's blocked triangular solve spends about 3x the instructions at these sizes (callgrind, k = 12,
+  // 22 columns: its packing and blocking overhead).
+  template <typename Derived>
+  void forwardRows(Eigen::MatrixBase<Derived>& B) const {
+    const Eigen::Index k = L_.rows();
+    const double* L = L_.data();
+    for (Eigen::Index c = 0; c < B.cols(); ++c) {
+      double* b = &B.coeffRef(0, c);
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const double y = b[j] / L[j * k + j];
+        b[j] = y;
+        if (j + 1 < k)
+          Eigen::Map<Eigen::VectorXd>(b + j + 1, k - j - 1) -=
+              y * Eigen::Map<const Eigen::VectorXd>(L + j * k + j + 1, k - j - 1);
+      }
+    }
+  }
+  template <typename Derived>
+  void backwardRows(Eigen::MatrixBase<Derived>& B) const {
+    const Eigen::Index k = L_.rows();
+    const double* L = L_.data();
+    for (Eigen::Index c = 0; c < B.cols(); ++c) {
+      double* b = &B.coeffRef(0, c);
+      for (Eigen::Index j = k - 1; j >= 0; --j) {
+        double v = b[j];
+        if (j + 1 < k)
+          v -= Eigen::Map<const Eigen::VectorXd>(L + j * k + j + 1, k - j - 1)
+                   .dot(Eigen::Map<const Eigen::VectorXd>(b + j + 1, k - j - 1));
+        b[j] = v / L[j * k + j];
+      }
+    }
+  }
 
   Eigen::MatrixXd L_;
   std::optional<Eigen::LLT<Eigen::MatrixXd>> big_;  // k ≥ kBlockedFrom (optional: an LLT built empty leaves

@@ -117,6 +117,11 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
   if (DragD("link length [m]", &len, 0.001f, 0.01, 1.)) e.robot.l = 0.5 * len, ch = true;
   ch |= DragD("link mass [kg]", &e.robot.m, 0.002f, 1e-3, 10.);
   ch |= DragD("inertia J [kg m²]", &e.robot.J, 1e-5f, 1e-7, 1., "%.3g");
+  // The controller (ControllerKind's order; the scenario's gains and serpenoid go with it).
+  int controller = static_cast<int>(e.controller);
+  if (ImGui::Combo("controller", &controller,
+                   "gait\0cost descent (paper)\0LOS path following\0cost descent, failure-aware\0"))
+    e.controller = static_cast<ControllerKind>(controller), ch = true;
   ImGui::TextDisabled("plant");
   int plant = e.plant.type == PlantType::kModel ? 1 : 0;
   if (ImGui::Combo("plant", &plant, "box2d\0analytic model (RK4)\0")) {
