@@ -58,7 +58,8 @@ std::string ResolveScenarioPath(const std::string& name) {
   if (const std::string what = DescribeNonRegularFile(name); !what.empty())
     throw InputError(name + ": " + what);
   const fs::path dir = fs::path(AssetsDir()) / "scenarios";
-  for (const fs::path& c : {dir / name, dir / (name + ".json"), dir / "paper" / (name + ".json")})
+  for (const fs::path& c : {dir / name, dir / (name + ".json"), dir / "paper" / (name + ".json"),
+                            dir / "world" / (name + ".json")})
     if (fs::is_regular_file(c, ec)) return c.string();
   std::string known;
   for (const std::string& k : ListScenarios()) known += (known.empty() ? "" : ", ") + k;

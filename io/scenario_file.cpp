@@ -64,10 +64,14 @@ void ReadPlant(JsonReader& r, Scenario& s) {
   if (auto f = r.object("friction")) ReadFriction(*f, s.plant_friction);
   if (auto b = r.object("box2d")) {
     Box2dOptions& o = s.plant.box2d;
-    o.velocity_iterations = b->integer("velocity_iterations", o.velocity_iterations, 1, 1000);
-    o.position_iterations = b->integer("position_iterations", o.position_iterations, 1, 1000);
+    // 0: the rule of Box2dSolverRule (sim/box2d_plant.h).
+    o.velocity_iterations = b->integer("velocity_iterations", o.velocity_iterations, 0, 1000);
+    o.position_iterations = b->integer("position_iterations", o.position_iterations, 0, 1000);
+    o.substeps = b->integer("substeps", o.substeps, 0, 1000);
     o.joint_limits = b->boolean("joint_limits", o.joint_limits);
     o.joint_limit = b->number("joint_limit", o.joint_limit, 0., M_PI, true);
+    o.self_collision = b->boolean("self_collision", o.self_collision);
+    o.link_width = b->number("link_width", o.link_width, 0., kMaxLinkLength, true);
     b->finish();
   }
   if (s.plant.actuation == Actuation::kServo && s.plant.type != PlantType::kBox2d)
@@ -212,6 +216,38 @@ void ReadReference(JsonReader& r, Scenario& s) {
   r.finish();
 }
 
+// world: {"obstacles": [{"type": "circle", "x", "y", "r"} | {"type": "box", "x", "y", "w", "h", "angle"}],
+// "contact_friction"} (sim/world.h).
+void ReadWorld(JsonReader& r, Scenario& s) {
+  WorldSpec& w = s.plant.world;
+  w.contact_friction = r.number("contact_friction", w.contact_friction, 0., 1e3);
+  for (JsonReader& o : r.objects("obstacles")) {
+    Obstacle ob;
+    if (!o.has("type")) o.fail("type", "is required ('circle' or 'box')");
+    ob.type = o.choice("type", "circle", {"circle", "box"}) == "box" ? Obstacle::Type::kBox
+                                                                     : Obstacle::Type::kCircle;
+    for (const char* k : {"x", "y"})
+      if (!o.has(k)) o.fail(k, "is required (the obstacle's centre, m)");
+    ob.x = o.number("x", 0., -1e5, 1e5);
+    ob.y = o.number("y", 0., -1e5, 1e5);
+    if (ob.type == Obstacle::Type::kCircle) {
+      if (!o.has("r")) o.fail("r", "is required (the circle's radius, m)");
+      ob.r = o.number("r", ob.r, 0., 1e5, true);
+    } else {
+      for (const char* k : {"w", "h"})
+        if (!o.has(k)) o.fail(k, "is required (the box's width and height, m)");
+      ob.w = o.number("w", ob.w, 0., 1e5, true);
+      ob.h = o.number("h", ob.h, 0., 1e5, true);
+      ob.angle = o.number("angle", 0., -1e3, 1e3);
+    }
+    o.finish();
+    w.obstacles.push_back(ob);
+  }
+  r.finish();
+  if (!w.obstacles.empty() && s.plant.type == PlantType::kModel)
+    r.fail("obstacles", "need plant.type = box2d: the model plant has no contacts");
+}
+
 void ReadFailures(JsonReader& top, Scenario& s) {
   for (JsonReader& f : top.objects("failures")) {
     FailureSpec spec;
@@ -296,6 +332,7 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
   if (!controller_friction_given) s.controller_friction = s.plant_friction;
   if (auto o = r.object("initial")) ReadInitial(*o, s);
   if (auto o = r.object("reference")) ReadReference(*o, s);
+  if (auto o = r.object("world")) ReadWorld(*o, s);
   ReadFailures(r, s);
   if (auto o = r.object("estimator")) ReadEstimator(*o, s);
   if (auto o = r.object("noise")) ReadNoise(*o, s);

@@ -29,6 +29,9 @@ std::vector<std::string> TraceColumns(int n) {
   // The torque the controller commanded (eq. 7, after the torque limit, 0 on a failed joint), before the
   // torque noise and, with servo actuation, before the motors (paper Fig. 14 compares it with tau_i).
   for (int i = 1; i < n; ++i) c.push_back(fmt::format("tau_cmd_{}", i));
+  // The norm of the contact force on each link (obstacles and other links, sim/world.h; 0 on the model
+  // plant).
+  for (int i = 1; i <= n; ++i) c.push_back(fmt::format("contact_force_{}", i));
   return c;
 }
 
@@ -38,7 +41,7 @@ std::string TraceHeader(int n) {
   return s + "\n";
 }
 
-int TraceWidth(int n) { return 1 + 4 * (n + 2) + 3 * (n - 1) + 5; }
+int TraceWidth(int n) { return 1 + 4 * (n + 2) + 3 * (n - 1) + 5 + n; }
 
 void TraceValues(const TraceRow& r, double* out) {
   *out++ = r.t;
@@ -52,6 +55,8 @@ void TraceValues(const TraceRow& r, double* out) {
   for (Eigen::Index i = 0; i < r.x.q.size(); ++i) *out++ = i < r.estimate.q.size() ? r.estimate.q(i) : NAN;
   for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) *out++ = i < r.estimate.qd.size() ? r.estimate.qd(i) : NAN;
   for (Eigen::Index i = 0; i < r.tau.size(); ++i) *out++ = i < r.tau_cmd.size() ? r.tau_cmd(i) : NAN;
+  const Eigen::Index n = r.x.q.size() - 2;
+  for (Eigen::Index i = 0; i < n; ++i) *out++ = i < r.contact_force.size() ? r.contact_force(i) : 0.;
 }
 
 std::string TraceLine(const double* v, int width) {

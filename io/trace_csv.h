@@ -19,7 +19,7 @@ namespace snakesim {
 std::vector<std::string> TraceColumns(int n);
 std::string TraceHeader(int n);
 std::string TraceLine(const TraceRow& row);
-// One row as numbers in the order of TraceColumns(n) (failed_i as 0 or 1): TraceWidth(n) = 7n + 11 values.
+// One row as numbers in the order of TraceColumns(n) (failed_i as 0 or 1): TraceWidth(n) = 8n + 11 values.
 // TraceLine(TraceValues(row)) is TraceLine(row), byte for byte; the Session spools these numbers and formats
 // them when it exports, and the Python module returns them as arrays.
 int TraceWidth(int n);

@@ -221,6 +221,7 @@ std::string TraceUnit(const std::string& c) {
   if (c == "dx_h" || c == "dy_h" || c == "dxhat_h" || c == "dyhat_h") return "m/s";
   if (StartsWith(c, "dtheta") || StartsWith(c, "dphi")) return "rad/s";
   if (StartsWith(c, "theta") || StartsWith(c, "phi")) return "rad";
+  if (StartsWith(c, "contact_force_")) return "N";
   return "1";
 }
 

@@ -70,6 +70,9 @@ Scene DescribeScene(const Session& s, const SceneOptions& o) {
     }
   }
   if (o.reference && row.ref.w.allFinite() && s.rows() > 0) sc.reference_pose = row.ref.w;
+  sc.obstacles = s.scenario().plant.world.obstacles;
+  for (Eigen::Index i = 0; i < row.contact_force.size(); ++i)
+    sc.in_contact.push_back(row.contact_force(i) > 0.);
   return sc;
 }
 

@@ -14,6 +14,7 @@
 
 #include "sim/robot.h"
 #include "sim/state.h"
+#include "sim/world.h"
 
 namespace snakesim {
 
@@ -57,6 +58,8 @@ struct Scene {
   std::vector<bool> failed;                       // per joint, counting requests not yet applied
   std::optional<SnakeGeometry> ghost;             // the estimate the controller used
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> friction;  // per link: centre, centre + scale F
+  std::vector<Obstacle> obstacles;  // the world's static shapes (sim/world.h)
+  std::vector<bool> in_contact;     // per link: touched an obstacle or another link during the last step
 };
 
 Scene DescribeScene(const Session& s, const SceneOptions& o);

@@ -1,5 +1,6 @@
 #include "sim/box2d_plant.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -19,8 +20,22 @@ Eigen::Vector2d ToEigen(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
 
 }  // namespace
 
+Box2dSolver Box2dSolverRule(const Box2dOptions& o, int n, double dt) {
+  Box2dSolver s;
+  const int per_ms = std::max(1, static_cast<int>(std::ceil(dt / 1e-3 - 1e-9)));
+  s.substeps = o.substeps > 0 ? o.substeps : ((n + 24) / 25) * per_ms;
+  s.velocity_iterations = o.velocity_iterations > 0 ? o.velocity_iterations : 20;
+  s.position_iterations = o.position_iterations > 0 ? o.position_iterations : 4;
+  return s;
+}
+
 Box2dPlant::Box2dPlant(const RobotParams& robot, const FrictionParams& friction, const PlantOptions& options)
-    : robot_(robot), friction_(friction), options_(options), applied_(Eigen::VectorXd::Zero(robot.n - 1)) {
+    : robot_(robot),
+      friction_(friction),
+      options_(options),
+      applied_(Eigen::VectorXd::Zero(robot.n - 1)),
+      contact_(Eigen::VectorXd::Zero(robot.n)),
+      impulse_(Eigen::Matrix2Xd::Zero(2, robot.n)) {
   build(State(robot.n));
 }
 
@@ -30,6 +45,7 @@ void Box2dPlant::reset(const State& s) {
   assert(s.links() == robot_.n);
   build(s);
   applied_.setZero();
+  contact_.setZero();
 }
 
 void Box2dPlant::build(const State& s) {
@@ -45,6 +61,9 @@ void Box2dPlant::build(const State& s) {
   joints_.clear();
 
   const SnakeModel model(robot_, friction_);
+  const Box2dOptions& o = options_.box2d;
+  const bool shapes = o.self_collision || !options_.world.obstacles.empty();
+  int index = 0;
   for (const LinkPose& k : model.links(s)) {
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
@@ -52,6 +71,20 @@ void Box2dPlant::build(const State& s) {
     bd.angle = static_cast<float>(k.theta - angle0_);
     bd.allowSleep = false;
     b2Body* body = world_->CreateBody(&bd);
+    if (shapes) {
+      b2PolygonShape box;
+      box.SetAsBox(static_cast<float>(l), static_cast<float>(0.5 * o.link_width));
+      b2FixtureDef fd;
+      fd.shape = &box;
+      fd.density = 0.f;  // the mass data is set below
+      fd.friction = static_cast<float>(options_.world.contact_friction);
+      // Links collide with obstacles always, with each other only with self_collision: a link's group is
+      // negative (never collide within the group) without it.
+      fd.filter.groupIndex = o.self_collision ? 0 : -1;
+      fd.userData.pointer = static_cast<uintptr_t>(index + 1);  // 1-based link index, 0 = obstacle
+      body->CreateFixture(&fd);
+    }
+    ++index;
     b2MassData md;
     md.mass = static_cast<float>(robot_.m);
     md.center = b2Vec2(static_cast<float>(d), 0.f);
@@ -64,7 +97,6 @@ void Box2dPlant::build(const State& s) {
     links_.push_back(body);
   }
 
-  const Box2dOptions& o = options_.box2d;
   const bool servo = options_.actuation == Actuation::kServo;
   for (int i = 0; i + 1 < n; ++i) {
     b2RevoluteJointDef jd;
@@ -81,6 +113,48 @@ void Box2dPlant::build(const State& s) {
     jd.motorSpeed = 0.f;
     jd.maxMotorTorque = 0.f;
     joints_.push_back(static_cast<b2RevoluteJoint*>(world_->CreateJoint(&jd)));
+  }
+  build_world_shapes();
+}
+
+void Box2dPlant::build_world_shapes() {
+  for (const Obstacle& ob : options_.world.obstacles) {
+    b2BodyDef bd;
+    bd.type = b2_staticBody;
+    bd.position = ToB2(Eigen::Vector2d(ob.x, ob.y) - origin_);
+    bd.angle = ob.type == Obstacle::Type::kBox ? static_cast<float>(ob.angle) : 0.f;
+    b2Body* body = world_->CreateBody(&bd);
+    b2FixtureDef fd;
+    fd.friction = static_cast<float>(options_.world.contact_friction);
+    b2CircleShape circle;
+    b2PolygonShape box;
+    if (ob.type == Obstacle::Type::kCircle) {
+      circle.m_radius = static_cast<float>(ob.r);
+      fd.shape = &circle;
+    } else {
+      box.SetAsBox(static_cast<float>(0.5 * ob.w), static_cast<float>(0.5 * ob.h));
+      fd.shape = &box;
+    }
+    body->CreateFixture(&fd);
+  }
+}
+
+void Box2dPlant::accumulate_contact_impulses() {
+  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+    if (!c->IsTouching()) continue;
+    const b2Manifold* m = c->GetManifold();
+    if (m->pointCount == 0) continue;
+    b2WorldManifold wm;
+    c->GetWorldManifold(&wm);
+    // The impulse on fixture B is +Σ (P_n n + P_t t), on A its opposite (n points from A to B).
+    const Eigen::Vector2d n(wm.normal.x, wm.normal.y), t(n.y(), -n.x());  // b2Cross(n, 1)
+    Eigen::Vector2d P = Eigen::Vector2d::Zero();
+    for (int k = 0; k < m->pointCount; ++k)
+      P += static_cast<double>(m->points[k].normalImpulse) * n +
+           static_cast<double>(m->points[k].tangentImpulse) * t;
+    const uintptr_t a = c->GetFixtureA()->GetUserData().pointer, b = c->GetFixtureB()->GetUserData().pointer;
+    if (a > 0) impulse_.col(static_cast<Eigen::Index>(a - 1)) -= P;
+    if (b > 0) impulse_.col(static_cast<Eigen::Index>(b - 1)) += P;
   }
 }
 
@@ -101,14 +175,13 @@ void Box2dPlant::apply_friction() {
 
 void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
   const int nj = robot_.n - 1;
-  apply_friction();
-  if (options_.actuation == Actuation::kTorque) {
+  if (dt != solver_dt_) {
+    solver_ = Box2dSolverRule(options_.box2d, robot_.n, dt);
+    solver_dt_ = dt;
+  }
+  const bool torque = options_.actuation == Actuation::kTorque;
+  if (torque) {
     assert(cmd.tau.size() == nj);
-    for (int i = 0; i < nj; ++i) {
-      const float tau = static_cast<float>(cmd.tau(i));
-      links_[i]->ApplyTorque(-tau, true);
-      links_[i + 1]->ApplyTorque(tau, true);
-    }
     applied_ = cmd.tau;
   } else {
     assert(cmd.servo_speed.size() == nj && cmd.servo_max_torque.size() == nj);
@@ -117,17 +190,31 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
       joints_[i]->SetMotorSpeed(static_cast<float>(cmd.servo_speed(i)));
       joints_[i]->SetMaxMotorTorque(static_cast<float>(cmd.servo_max_torque(i)));
     }
+    applied_.setZero();
   }
-  world_->Step(static_cast<float>(dt), options_.box2d.velocity_iterations,
-               options_.box2d.position_iterations);
+  impulse_.setZero();
+  const double h = dt / solver_.substeps;
+  for (int k = 0; k < solver_.substeps; ++k) {
+    // Forces are cleared after every world step: friction (from the velocities now) and torques each time.
+    apply_friction();
+    if (torque)
+      for (int i = 0; i < nj; ++i) {
+        const float tau = static_cast<float>(cmd.tau(i));
+        links_[i]->ApplyTorque(-tau, true);
+        links_[i + 1]->ApplyTorque(tau, true);
+      }
+    world_->Step(static_cast<float>(h), solver_.velocity_iterations, solver_.position_iterations);
+    accumulate_contact_impulses();
+    if (!torque) {
+      const float inv_h = static_cast<float>(1. / h);
+      for (int i = 0; i < nj; ++i) applied_(i) += joints_[i]->GetMotorTorque(inv_h) / solver_.substeps;
+    }
+  }
+  contact_ = impulse_.colwise().norm().transpose() / dt;
   const b2Vec2 head = links_[0]->GetPosition();
   if (head.LengthSquared() > kShiftDistance * kShiftDistance) {
     world_->ShiftOrigin(head);
     origin_ += ToEigen(head);
-  }
-  if (options_.actuation == Actuation::kServo) {
-    const float inv_dt = static_cast<float>(1. / dt);
-    for (int i = 0; i < nj; ++i) applied_(i) = joints_[i]->GetMotorTorque(inv_dt);
   }
 }
 

@@ -7,8 +7,11 @@
 //
 // Bodies (0 = head link): the body origin is the link's geometric centre, local x along e(θ_i) (tail → head),
 // head end at local (+l, 0). Mass m with its centre at local (d, 0), d = RobotParams::com_offset, and inertia
-// J about that centre (Box2D is given I = J + m d² about the origin). No fixtures: nothing collides, and
-// friction acts at the geometric centre (the wheels). Joint i joins body i (A, anchor (−l, 0)) and body i+1
+// J about that centre (Box2D is given I = J + m d² about the origin). Each link has one box fixture, 2l ×
+// link_width, of density 0 (the mass data above is set by hand) when it can touch something: other links
+// (self_collision; adjacent links are filtered out by the joint's collideConnected = false) or the world's
+// obstacles (static bodies, sim/world.h), with friction μ_c = contact_friction. Ground friction acts at the
+// geometric centre (the wheels). Joint i joins body i (A, anchor (−l, 0)) and body i+1
 // (B, anchor (+l, 0)) with reference angle 0, so GetJointAngle() = θ_B − θ_A = φ_i.
 //
 // Box2D integrates in float with semi-implicit Euler (v⁺ = v + dt M⁻¹(F + constraint impulses), x⁺ = x +
@@ -25,6 +28,15 @@
 
 namespace snakesim {
 
+// The solver settings a plant step uses: the options' values where they are > 0, else the rule
+//   substeps = ⌈n / 25⌉ · ⌈dt / 1 ms⌉,  velocity_iterations = 20,  position_iterations = 4,
+// measured in docs/model.md ("Long bodies on Box2D"): n ≤ 25 at 1 ms keeps the settings every earlier
+// result was computed with (one world step, 20 + 4 iterations).
+struct Box2dSolver {
+  int substeps = 1, velocity_iterations = 20, position_iterations = 4;
+};
+Box2dSolver Box2dSolverRule(const Box2dOptions& o, int n, double dt);
+
 class Box2dPlant : public Plant {
  public:
   Box2dPlant(const RobotParams& robot, const FrictionParams& friction, const PlantOptions& options);
@@ -33,6 +45,7 @@ class Box2dPlant : public Plant {
   void step(const ActuatorCommand& cmd, double dt) override;
   void state_into(State& s) const override;
   const Eigen::VectorXd& applied_torque() const override { return applied_; }
+  const Eigen::VectorXd& contact_force() const override { return contact_; }
   const RobotParams& robot() const override { return robot_; }
   const FrictionParams& friction() const override { return friction_; }
   std::string name() const override { return "box2d"; }
@@ -40,6 +53,9 @@ class Box2dPlant : public Plant {
  private:
   void build(const State& s);
   void apply_friction();
+  void build_world_shapes();
+  // Adds each touching contact's impulses (normal and tangent, world frame) to impulse_ (per link).
+  void accumulate_contact_impulses();
 
   RobotParams robot_;
   FrictionParams friction_;
@@ -48,6 +64,10 @@ class Box2dPlant : public Plant {
   std::vector<b2Body*> links_;
   std::vector<b2RevoluteJoint*> joints_;
   Eigen::VectorXd applied_;
+  Eigen::VectorXd contact_;   // ‖contact force‖ per link over the last step [N]
+  Eigen::Matrix2Xd impulse_;  // Σ contact impulses per link over the last step [N s]
+  Box2dSolver solver_;
+  double solver_dt_ = -1.;                            // the dt solver_ was chosen for
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  // world position of Box2D's origin [m]
   double angle0_ = 0.;                                // world angle of Box2D's zero angle, k·2π [rad]
 };

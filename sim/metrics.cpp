@@ -29,6 +29,7 @@ void MetricsAccumulator::integrate_to(double t) {
   int_ey_ += ey_ * dt;
   int_eth_ += eth_ * dt;
   int_ep_ += ep_ * dt;
+  if (in_contact_) contact_time_ += dt;
 }
 
 void MetricsAccumulator::add(const TraceRow& row) {
@@ -52,6 +53,9 @@ void MetricsAccumulator::add(const TraceRow& row) {
   ey_ = std::abs(y - row.ref.w(1));
   eth_ = std::abs(WrapAngle(row.x.q(2) - row.ref.w(2)));
   ep_ = std::hypot(x - row.ref.w(0), y - row.ref.w(1));
+  const double fc = row.contact_force.size() > 0 ? row.contact_force.maxCoeff() : 0.;
+  in_contact_ = fc > 0.;
+  max_contact_force_ = std::max(max_contact_force_, fc);
   max_ex_ = std::max(max_ex_, ex_);
   max_ey_ = std::max(max_ey_, ey_);
   max_ep_ = std::max(max_ep_, ep_);
@@ -102,6 +106,8 @@ const std::vector<std::string>& MetricNames() {
                                                  "final_theta_1",
                                                  "rms_est_err_pos",
                                                  "rms_est_err_phi",
+                                                 "contact_time",
+                                                 "max_contact_force",
                                                  "diverged_at"};
   return names;
 }
@@ -146,6 +152,8 @@ Metrics MetricsAccumulator::finish(double tf, const State& xf, long steps, bool 
   m.set("final_theta_1", xf.q(2));
   m.set("rms_est_err_pos", est_rows_ > 0 ? std::sqrt(sum_est_pos2_ / est_rows_) : nan);
   m.set("rms_est_err_phi", est_phi_count_ > 0 ? std::sqrt(sum_est_phi2_ / est_phi_count_) : nan);
+  m.set("contact_time", a.contact_time_);
+  m.set("max_contact_force", max_contact_force_);
   for (size_t i = 0; i < ever_failed_.size(); ++i)
     if (ever_failed_[i]) m.failed_joints.push_back(static_cast<int>(i) + 1);
   m.diverged = diverged;

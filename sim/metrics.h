@@ -12,6 +12,8 @@
 //   max_tau_norm = max_t ‖τ(t)‖ (applied torque), max_abs_phi = max_{t,i} |φ_i(t)|.
 //   failed_joints: the 1-based joints that were failed at any control step.
 //   Estimation error of the estimate the controller used (0 with the truth estimator), over the rows:
+//   contact_time: time with any contact force on a link (obstacles or other links, sim/world.h) [s];
+//   max_contact_force = max_{t,i} contact_force_i [N].
 //   rms_est_err_pos = √(mean_t ‖p̂_h − p_h‖²) [m], rms_est_err_phi = √(mean_{t,i} wrap(φ̂_i − φ_i)²) [rad].
 #include <string>
 #include <utility>
@@ -57,6 +59,8 @@ class MetricsAccumulator {
   double max_ex_ = 0., max_ey_ = 0., max_eth_ = 0., t_max_eth_ = 0., max_eth_10_ = 0., max_ep_ = 0.;
   double int_ex_ = 0., int_ey_ = 0., int_eth_ = 0., int_ep_ = 0.;
   std::vector<bool> ever_failed_;
+  bool in_contact_ = false;  // the pending row had a contact
+  double contact_time_ = 0., max_contact_force_ = 0.;
   double sum_est_pos2_ = 0., sum_est_phi2_ = 0.;
   long est_rows_ = 0, est_phi_count_ = 0;
 };

@@ -5,7 +5,8 @@ namespace snakesim {
 ModelPlant::ModelPlant(const RobotParams& robot, const FrictionParams& friction)
     : model_(robot, friction),
       eta_(Eigen::VectorXd::Zero(2 * (robot.n + 2))),
-      tau_(Eigen::VectorXd::Zero(robot.n - 1)) {}
+      tau_(Eigen::VectorXd::Zero(robot.n - 1)),
+      no_contact_(Eigen::VectorXd::Zero(robot.n)) {}
 
 void ModelPlant::reset(const State& s) {
   eta_ = s.eta();

@@ -15,6 +15,7 @@ class ModelPlant : public Plant {
   void step(const ActuatorCommand& cmd, double dt) override;
   void state_into(State& s) const override;
   const Eigen::VectorXd& applied_torque() const override { return tau_; }
+  const Eigen::VectorXd& contact_force() const override { return no_contact_; }  // no contacts (world.h)
   const RobotParams& robot() const override { return model_.robot(); }
   const FrictionParams& friction() const override { return model_.friction(); }
   std::string name() const override { return "model"; }
@@ -23,6 +24,7 @@ class ModelPlant : public Plant {
   SnakeModel model_;
   Eigen::VectorXd eta_;
   Eigen::VectorXd tau_;
+  Eigen::VectorXd no_contact_;                 // n zeros
   Eigen::VectorXd k1_, k2_, k3_, k4_, stage_;  // RK4 workspaces (no allocation per step)
 };
 

@@ -10,6 +10,7 @@
 
 #include "sim/robot.h"
 #include "sim/state.h"
+#include "sim/world.h"
 
 namespace snakesim {
 
@@ -17,10 +18,16 @@ enum class PlantType { kBox2d, kModel };
 enum class Actuation { kTorque, kServo };
 
 struct Box2dOptions {
-  int velocity_iterations = 20;  // Box2D solver iterations per step; 20 keeps a 10-link chain stiff
-  int position_iterations = 4;   // at least 1, or the chain comes apart
-  bool joint_limits = false;     // revolute limits on φ (off, as in the paper's model)
+  // Solver effort. 0 = the rule of Box2dSolverRule (sim/box2d_plant.h), which follows n and the step.
+  int velocity_iterations = 0;  // Box2D velocity iterations per world step
+  int position_iterations = 0;  // position iterations per world step (at least 1, or the chain comes apart)
+  int substeps = 0;             // world steps of dt / substeps per plant step
+  bool joint_limits = false;    // revolute limits on φ (off, as in the paper's model)
   double joint_limit = 1.5707963267948966;  // |φ_i| ≤ joint_limit [rad] when joint_limits is on
+  // Non-adjacent links collide (a box of 2l × link_width per link); adjacent links never do (they share a
+  // joint). On for new scenarios; the paper's scenarios turn it off (their model has no contacts).
+  bool self_collision = true;
+  double link_width = 0.04;  // [m], the links' collision shape across the body (self_collision, obstacles)
 };
 
 struct PlantOptions {
@@ -28,6 +35,7 @@ struct PlantOptions {
   Actuation actuation = Actuation::kTorque;
   double dt = 1e-3;  // plant step [s]
   Box2dOptions box2d;
+  WorldSpec world;  // obstacles (box2d only: the model plant has no contacts) and contact friction
 };
 
 class Plant {
@@ -45,6 +53,9 @@ class Plant {
   }
   // Joint torques the plant actually applied during the last step (servo: the motors' torques).
   virtual const Eigen::VectorXd& applied_torque() const = 0;
+  // Norm of the contact force on each link during the last step (n values, N; 0 without contacts, always 0
+  // on the model plant), world.h.
+  virtual const Eigen::VectorXd& contact_force() const = 0;
   virtual const RobotParams& robot() const = 0;
   virtual const FrictionParams& friction() const = 0;
   virtual std::string name() const = 0;

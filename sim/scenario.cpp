@@ -87,6 +87,14 @@ std::string ValidateScenario(const Scenario& s) {
     e << "initial.phi has " << s.initial.phi.size() << " entries: need n - 1 = " << r.n - 1;
   else if (s.plant.actuation == Actuation::kServo && s.plant.type != PlantType::kBox2d)
     e << "plant.actuation = servo: only the box2d plant has servo motors";
+  else if (!s.plant.world.obstacles.empty() && s.plant.type != PlantType::kBox2d)
+    e << "world.obstacles: " << s.plant.world.obstacles.size()
+      << " obstacle(s) need plant.type = box2d (the model plant has no contacts)";
+  else if (const std::string we = ValidateWorld(s.plant.world); !we.empty())
+    e << we;
+  else if (!(s.plant.box2d.link_width > 0. && s.plant.box2d.link_width <= kMaxLinkLength))
+    e << "plant.box2d.link_width = " << s.plant.box2d.link_width << ": must be in (0, " << kMaxLinkLength
+      << "]";
   const ReferenceSpec& rf = s.reference;
   const ControllerGains& g = s.gains;
   if (!e.str().empty()) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/energy.h"
 #include "sim/factories.h"
 #include "sim/snake_model.h"
 
@@ -33,6 +34,8 @@ void Simulation::reset() {
   rng_.seed(scenario_.seed);
   normal_.reset();
   last_ = TraceRow{};
+  kinetic_ = KineticEnergy(scenario_.robot, x_);
+  unexplained_ = 0.;
   update_failures();
 }
 
@@ -77,6 +80,22 @@ std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau)
   else
     return "";
   m << " at t = " << t_ << " s";
+  return m.str();
+}
+
+std::string Simulation::check_energy(double work) {
+  const double before = kinetic_;
+  kinetic_ = KineticEnergy(scenario_.robot, x_);
+  // What the step gained beyond the torques' work, accumulated with a leak (half-life ~14 control steps) so
+  // that one noisy step does not count but a run of them does; a floor of n m (0.1 m/s)² keeps starts from
+  // rest and tiny energies from tripping it (docs/model.md "Long bodies on Box2D").
+  unexplained_ = 0.95 * unexplained_ + std::max(0., kinetic_ - before - std::max(work, 0.));
+  const RobotParams& r = scenario_.robot;
+  const double bound = std::max(before, kinetic_) + r.n * r.m * 0.01;
+  if (unexplained_ <= bound) return "";
+  std::ostringstream m;
+  m << "energy growth no torque explains (kinetic energy " << kinetic_ << " J, " << unexplained_
+    << " J gained beyond the torques' work over the last steps) at t = " << t_ << " s";
   return m.str();
 }
 
@@ -130,12 +149,16 @@ bool Simulation::step() {
   }
   Eigen::VectorXd& applied = applied_;
   applied.setZero(u.tau.size());
+  Eigen::VectorXd& contact = last_.contact_force;
+  contact.setZero(x_.links());
   const double dt = scenario_.plant.dt;
   for (int k = 0; k < substeps_; ++k) {
     plant_->step(cmd, dt);
     applied += plant_->applied_torque();
+    contact += plant_->contact_force();
   }
   applied /= substeps_;
+  contact /= substeps_;
   // log the row for [t, t + T_c)
   last_.t = t_;
   last_.x = x_;
@@ -153,6 +176,7 @@ bool Simulation::step() {
   plant_steps_ += substeps_;
   t_ = plant_steps_ * dt;  // counted, not summed, so that times are exact multiples of the plant step
   divergence_ = check_finite(x_, applied);
+  if (divergence_.empty()) divergence_ = check_energy(TorqueWork(applied, last_.x, x_, substeps_ * dt));
   return true;
 }
 

@@ -33,6 +33,7 @@ struct TraceRow {
   double V = 0.;            // cost (paper eq. 9); NaN for controllers without one
   double tau_norm = 0.;     // ‖τ‖ of the applied torque
   JointMask failed;
+  Eigen::VectorXd contact_force;  // n: mean over [t, t + T_c) of ‖contact force‖ on each link [N] (world.h)
 };
 
 class Simulation {
@@ -75,6 +76,9 @@ class Simulation {
  private:
   void update_failures();
   std::string check_finite(const State& x, const Eigen::VectorXd& tau) const;
+  // "" or the divergence message when the last step gained more kinetic energy than its torques did work
+  // (sim/energy.h).
+  std::string check_energy(double work);
   double gaussian(double sigma);  // one N(0, σ²) draw from rng_ (no draw when σ = 0)
 
   Scenario scenario_;
@@ -100,7 +104,9 @@ class Simulation {
   ActuatorCommand cmd_;
   Eigen::VectorXd applied_;
   std::string divergence_;
-  std::mt19937_64 rng_;  // both noise streams, from scenario_.seed
+  double kinetic_ = 0.;      // T at t (sim/energy.h)
+  double unexplained_ = 0.;  // leaky sum of the energy gained beyond the torques' work [J]
+  std::mt19937_64 rng_;      // both noise streams, from scenario_.seed
   std::normal_distribution<double> normal_;
 };
 

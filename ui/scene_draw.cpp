@@ -32,6 +32,9 @@ constexpr ImU32 kGhost = IM_COL32(255, 255, 255, 70);
 constexpr ImU32 kFriction = IM_COL32(130, 230, 120, 220);
 constexpr ImU32 kTarget = IM_COL32(240, 90, 220, 255);
 constexpr ImU32 kText = IM_COL32(220, 225, 232, 255);
+constexpr ImU32 kObstacle = IM_COL32(120, 110, 100, 255);
+constexpr ImU32 kObstacleEdge = IM_COL32(190, 180, 165, 255);
+constexpr ImU32 kContact = IM_COL32(255, 140, 40, 255);
 }  // namespace col
 
 // Grid lines as 1-pixel rectangles: axis-aligned lines need no anti-aliasing, and llvmpipe fills two
@@ -89,8 +92,28 @@ std::vector<ImVec2> ToScreen(const ViewTransform& v, const std::vector<Eigen::Ve
   return pts;
 }
 
+void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obstacle>& obstacles) {
+  for (const Obstacle& o : obstacles) {
+    const Eigen::Vector2d c(o.x, o.y);
+    if (o.type == Obstacle::Type::kCircle) {
+      const ImVec2 p = ToIm(v.to_screen(c));
+      const float r = static_cast<float>(v.to_pixels(o.r));
+      dl->AddCircleFilled(p, r, col::kObstacle, 0);
+      dl->AddCircle(p, r, col::kObstacleEdge, 0, 1.5f);
+      continue;
+    }
+    const Eigen::Vector2d e(std::cos(o.angle), std::sin(o.angle)), n(-e.y(), e.x());
+    const Eigen::Vector2d a = 0.5 * o.w * e, b = 0.5 * o.h * n;
+    const ImVec2 q[4] = {ToIm(v.to_screen(c - a - b)), ToIm(v.to_screen(c + a - b)),
+                         ToIm(v.to_screen(c + a + b)), ToIm(v.to_screen(c - a + b))};
+    dl->AddConvexPolyFilled(q, 4, col::kObstacle);
+    dl->AddPolyline(q, 4, col::kObstacleEdge, ImDrawFlags_Closed, 1.5f);
+  }
+}
+
 void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
-               const std::vector<bool>& failed, int hovered_joint, bool ghost) {
+               const std::vector<bool>& failed, int hovered_joint, bool ghost,
+               const std::vector<bool>& in_contact = {}) {
   const float r = std::max(3.f, static_cast<float>(v.to_pixels(0.014)));
   for (std::size_t i = g.links.size(); i-- > 0;) {
     const LinkSegment& L = g.links[i];
@@ -99,7 +122,9 @@ void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
                  col::kGhost, 1.5f);
     else
       AddCapsule(dl, ToIm(v.to_screen(L.tail)), ToIm(v.to_screen(L.head)), r,
-                 i == 0 ? col::kHeadLink : col::kLink, col::kLinkOutline, 1.5f);
+                 i == 0 ? col::kHeadLink : col::kLink,
+                 i < in_contact.size() && in_contact[i] ? col::kContact : col::kLinkOutline,
+                 i < in_contact.size() && in_contact[i] ? 2.5f : 1.5f);
   }
   if (ghost) return;
   // The head: a nose at p_h and two eyes, facing θ_1.
@@ -163,6 +188,7 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     AddDashedPolyline(dl, ahead.data(), static_cast<int>(ahead.size()), col::kRefAhead, 2.f * sc, 8.f * sc,
                       5.f * sc);
   }
+  DrawObstacles(dl, v, scene.obstacles);
   if (scene.target) {
     const ImVec2 p = ToIm(v.to_screen(*scene.target));
     const float r = 9.f * sc;
@@ -187,7 +213,7 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
     dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
   }
-  DrawSnake(dl, v, scene.body, scene.failed, ui.hovered_joint, false);
+  DrawSnake(dl, v, scene.body, scene.failed, ui.hovered_joint, false, scene.in_contact);
   // The estimate over the truth, translucent: where they differ the ghost stands out.
   if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.failed, ui.hovered_joint, true);
   for (const auto& [from, to] : scene.friction)

@@ -1,0 +1,45 @@
+#pragma once
+// Kinetic energy of the robot and the work of the joint torques, for the divergence check of a run
+// (sim/simulation.cpp).
+//
+//   T = Σ_i ½ m ‖v_i + ω_i d ê(θ_i)‖² + ½ J ω_i²,
+// with v_i the velocity of link i's geometric centre (model.md: v_1 = ṗ_h − l θ̇_1 ê(θ_1), v_{i+1} = v_i −
+// l θ̇_i ê(θ_i) − l θ̇_{i+1} ê(θ_{i+1})), ω_i = θ̇_i, θ_{i+1} = θ_i + φ_i, d the centre-of-mass offset and J the
+// inertia about the centre of mass. Ground friction and inelastic contacts only take energy out, so over a
+// control step of length T_c with the torque τ held
+//   T(t + T_c) − T(t) ≤ W = T_c τᵀ (φ̇(t) + φ̇(t + T_c)) / 2     (the trapezoid rule for ∫ τᵀφ̇ dt),
+// up to the integrator's error; a step that gains much more is a numerical explosion, not physics.
+#include <cmath>
+
+#include "sim/robot.h"
+#include "sim/state.h"
+
+namespace snakesim {
+
+inline double KineticEnergy(const RobotParams& r, const State& s) {
+  const int n = r.n;
+  double theta = s.q(2), omega = s.qd(2);
+  double vx = s.qd(0), vy = s.qd(1);  // the head end of link i
+  double T = 0.;
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) {
+      theta += s.q(2 + i);
+      omega += s.qd(2 + i);
+    }
+    const double ex = -std::sin(theta), ey = std::cos(theta);             // ê(θ_i)
+    const double cx = vx - r.l * omega * ex, cy = vy - r.l * omega * ey;  // centre
+    const double mx = cx + omega * r.com_offset * ex, my = cy + omega * r.com_offset * ey;
+    T += 0.5 * r.m * (mx * mx + my * my) + 0.5 * r.J * omega * omega;
+    vx = cx - r.l * omega * ex;
+    vy = cy - r.l * omega * ey;
+  }
+  return T;
+}
+
+// W of one control step: the trapezoid rule with the joint rates before (qd0) and after (qd1).
+inline double TorqueWork(const Eigen::VectorXd& tau, const State& before, const State& after, double Tc) {
+  const Eigen::Index nj = tau.size();
+  return 0.5 * Tc * tau.dot(before.qd.tail(nj) + after.qd.tail(nj));
+}
+
+}  // namespace snakesim
