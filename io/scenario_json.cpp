@@ -123,10 +123,22 @@ json ScenarioToJson(const Scenario& s) {
              {"friction", FrictionJson(s.plant_friction)}};
   plant["box2d"] = {{"velocity_iterations", s.plant.box2d.velocity_iterations},
                     {"position_iterations", s.plant.box2d.position_iterations},
+                    {"substeps", s.plant.box2d.substeps},
                     {"joint_limits", s.plant.box2d.joint_limits},
-                    {"joint_limit", s.plant.box2d.joint_limit}};
+                    {"joint_limit", s.plant.box2d.joint_limit},
+                    {"self_collision", s.plant.box2d.self_collision},
+                    {"link_width", s.plant.box2d.link_width}};
   j["plant"] = plant;
-  json c{{"type", s.controller == ControllerKind::kGait ? "gait" : "cost_descent"},
+  json obstacles = json::array();
+  for (const Obstacle& o : s.plant.world.obstacles) {
+    if (o.type == Obstacle::Type::kCircle)
+      obstacles.push_back({{"type", "circle"}, {"x", o.x}, {"y", o.y}, {"r", o.r}});
+    else
+      obstacles.push_back(
+          {{"type", "box"}, {"x", o.x}, {"y", o.y}, {"w", o.w}, {"h", o.h}, {"angle", o.angle}});
+  }
+  j["world"] = {{"contact_friction", s.plant.world.contact_friction}, {"obstacles", obstacles}};
+  json c{{"type", ToString(s.controller)},
          {"period", s.control_period},
          {"friction", FrictionJson(s.controller_friction)},
          {"serpenoid", SerpenoidJson(s.serpenoid())}};
@@ -140,6 +152,24 @@ json ScenarioToJson(const Scenario& s) {
     if (s.gains.K_phi.size() == s.robot.n - 1) g["K_phi"] = VectorJson(s.gains.K_phi);
     SetFinite(g, "torque_limit", s.gains.torque_limit);
     c["gains"] = g;
+  }
+  if (s.controller == ControllerKind::kLosPathFollowing) {
+    const LosOptions& o = s.los;
+    c["los"] = {{"kp", o.kp},
+                {"kd", o.kd},
+                {"k_theta", o.k_theta},
+                {"lookahead", o.lookahead},
+                {"phi0_max", o.phi0_max},
+                {"speed_gain", o.speed_gain},
+                {"omega_max_ratio", o.omega_max_ratio},
+                {"point", o.point == LosPoint::kHead ? "head" : "cm"}};
+  }
+  if (s.controller == ControllerKind::kCostDescentAdaptive) {
+    const AdaptiveOptions& o = s.adaptive;
+    c["adaptive"] = {{"failed_phi_weight", o.failed_phi_weight},
+                     {"neighbour_phi_weight", o.neighbour_phi_weight},
+                     {"amplitude_exponent", o.amplitude_exponent},
+                     {"max_alpha", o.max_alpha}};
   }
   j["controller"] = c;
   json init{{"x_h", s.initial.x_h},

@@ -29,9 +29,37 @@ TEST(ScenarioJson, EveryRegisteredScenarioRoundTrips) {
     EXPECT_EQ(back.failures.size(), s.failures.size()) << name;
     EXPECT_EQ(back.estimator, s.estimator) << name;
     EXPECT_EQ(back.control_dt(), s.control_dt()) << name;
+    EXPECT_EQ(back.controller, s.controller) << name;
+    EXPECT_EQ(back.plant.box2d.self_collision, s.plant.box2d.self_collision) << name;
+    EXPECT_EQ(back.plant.box2d.link_width, s.plant.box2d.link_width) << name;
+    EXPECT_EQ(back.plant.world.contact_friction, s.plant.world.contact_friction) << name;
+    ASSERT_EQ(back.plant.world.obstacles.size(), s.plant.world.obstacles.size()) << name;
+    for (size_t k = 0; k < s.plant.world.obstacles.size(); ++k) {
+      const Obstacle &a = back.plant.world.obstacles[k], &b = s.plant.world.obstacles[k];
+      EXPECT_TRUE(a.type == b.type && a.x == b.x && a.y == b.y && a.r == b.r && a.w == b.w && a.h == b.h &&
+                  a.angle == b.angle)
+          << name << " obstacle " << k;
+    }
     ++checked;
   }
   EXPECT_GT(checked, 10);
+}
+
+// The new controller types and their own keys survive the round trip too.
+TEST(ScenarioJson, ControllerTypesRoundTrip) {
+  for (const char* type : {"gait", "cost_descent", "los_path_following", "cost_descent_adaptive"}) {
+    nlohmann::json doc = {{"robot", {{"n", 6}}}, {"controller", {{"type", type}}}};
+    if (std::string(type) == "los_path_following")
+      doc["controller"]["los"] = {{"kp", 3.5}, {"point", "head"}};
+    if (std::string(type) == "cost_descent_adaptive")
+      doc["controller"]["adaptive"] = {{"failed_phi_weight", 0.25}};
+    const Scenario s = ParseScenario(doc, "c.json");
+    const Scenario back = ParseScenario(ScenarioToJson(s), "c.json");
+    EXPECT_EQ(back.controller, s.controller) << type;
+    EXPECT_EQ(back.los.kp, s.los.kp) << type;
+    EXPECT_EQ(back.los.point, s.los.point) << type;
+    EXPECT_EQ(back.adaptive.failed_phi_weight, s.adaptive.failed_phi_weight) << type;
+  }
 }
 
 TEST(ScenarioJson, SessionExportPutsTheScenarioIntoTraceH5) {
