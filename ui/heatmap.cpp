@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "figure/axes_layout.h"
 #include "ui/draw_util.h"
 #include "ui/plot.h"
 
@@ -15,18 +16,6 @@ namespace {
 constexpr unsigned char kHeatmapStops[][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},
                                               {44, 113, 142}, {33, 144, 141}, {39, 173, 129},
                                               {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
-
-std::string HeatmapTickLabel(double v, double step) {
-  char buf[32];
-  if (std::abs(v) < std::abs(step) * 1e-6) return "0";
-  const double a = std::abs(step);
-  if (a >= 1e5 || a < 1e-4)
-    std::snprintf(buf, sizeof buf, "%.2g", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, static_cast<int>(-std::floor(std::log10(a) + 1e-9))),
-                  v);
-  return buf;
-}
 
 bool HeatmapIsDark(ImU32 c) {
   const double r = (c >> IM_COL32_R_SHIFT) & 0xFF, g = (c >> IM_COL32_G_SHIFT) & 0xFF,
@@ -78,7 +67,7 @@ void DrawHeatmap(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const HeatmapOptions& o, 
   const std::vector<double> ticks = NiceTicks(lo, hi, 6);
   const double tstep = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.;
   float tick_w = 0.f;
-  for (double t : ticks) tick_w = std::max(tick_w, text_w(HeatmapTickLabel(t, tstep)));
+  for (double t : ticks) tick_w = std::max(tick_w, text_w(figure::TickLabel(t, tstep)));
   const float bar_w = 1.2f * fs;
   const float label_w = o.colorbar_label.empty() ? 0.f : text_w(o.colorbar_label) + 3 * pad;
   const float right = std::max(3 * pad + bar_w + pad + tick_w + pad, label_w);
@@ -142,7 +131,7 @@ void DrawHeatmap(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const HeatmapOptions& o, 
       const float y = static_cast<float>(bb.y - (t - lo) / (hi - lo) * (bb.y - ba.y));
       dl->AddLine(ImVec2(bb.x, y), ImVec2(bb.x + pad, y), o.frame);
       dl->AddText(font, fs, ImVec2(bb.x + 2 * pad, y - 0.5f * fs), o.text,
-                  HeatmapTickLabel(t, tstep).c_str());
+                  figure::TickLabel(t, tstep).c_str());
     }
     if (!o.colorbar_label.empty()) {
       const float w = text_w(o.colorbar_label);

@@ -12,17 +12,7 @@ namespace snakesim::ui {
 
 namespace {
 
-std::string TickLabel(double v, double step) {
-  char buf[32];
-  if (std::abs(v) < step * 1e-6) return "0";
-  const double a = std::abs(step);
-  if (a >= 1e5 || a < 1e-4)
-    std::snprintf(buf, sizeof buf, "%.2g", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, static_cast<int>(-std::floor(std::log10(a) + 1e-9))),
-                  v);
-  return buf;
-}
+using figure::TickLabel;  // the tick labels of figure/axes_layout.h, as the cairo figures
 
 // Index range [i0, i1) of a sorted series covering [x0, x1], with one point either side for continuity.
 void VisibleRange(const PlotSeries& s, double x0, double x1, bool sorted, int* i0, int* i1) {
@@ -124,15 +114,7 @@ void DataRange(const std::vector<PlotSeries>& series, bool sorted, double x0, do
 }  // namespace
 
 std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
-  std::vector<double> t;
-  if (!(hi > lo) || max_ticks < 1) return t;
-  // At least two ticks, so that an axis always shows its scale: a finer step if the first gives fewer.
-  for (int n = max_ticks; n <= 8 * max_ticks && t.size() < 2; n *= 2) {
-    t.clear();
-    const double step = NiceStep((hi - lo) / n);
-    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) t.push_back(v);
-  }
-  return t;
+  return figure::NiceTicks(lo, hi, max_ticks);
 }
 
 ImU32 SeriesColor(int i, int alpha) {
