@@ -202,7 +202,9 @@ TEST(FuzzScenario, MutatedDocumentsAreAcceptedValidOrRejectedNamingTheFile) {
   EXPECT_GE(total, std::min(mutants, 10000L));
   EXPECT_EQ(tally.accepted + tally.rejected, total);
   EXPECT_GT(tally.accepted, 100) << "the mutations should leave some documents valid";
-  EXPECT_LT(tally.slowest_s, 2.) << "a document took too long: " << tally.slowest_what;
+  // A guard against a parser that hangs or goes quadratic, not a speed target: the slowest document takes
+  // milliseconds on an idle machine, and a shared one (ctest -j, sanitizers, other builds) slows it 10-100x.
+  EXPECT_LT(tally.slowest_s, 10.) << "a document took too long: " << tally.slowest_what;
 }
 
 // The inputs that broke the parser before (each was found by the corpus above), kept as plain cases.
