@@ -26,6 +26,78 @@ int JointUnderPoint(const ViewTransform& view, const std::vector<Eigen::Vector2d
   return best;
 }
 
+bool GrabLinkAt(const ViewTransform& view, const Session& s, const Eigen::Vector2d& screen, double radius_px,
+                RequestQueue& q) {
+  const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
+  const Eigen::Vector2d w = view.to_world(screen);
+  int best = -1;
+  double best_d = radius_px / view.pixels_per_meter;
+  Eigen::Vector2d best_point = w;
+  for (std::size_t i = 0; i < g.links.size(); ++i) {
+    const Eigen::Vector2d a = g.links[i].tail, b = g.links[i].head, ab = b - a;
+    const double u = std::clamp((w - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0., 1.);
+    const Eigen::Vector2d p = a + u * ab;
+    const double d = (w - p).norm();
+    if (d <= best_d) {
+      best_d = d;
+      best = static_cast<int>(i);
+      best_point = p;
+    }
+  }
+  if (best < 0) return false;
+  const LinkSegment& k = g.links[best];
+  const Eigen::Vector2d e(std::cos(k.theta), std::sin(k.theta));
+  Perturbation p;
+  p.link = best;
+  p.local = Eigen::Vector2d((best_point - 0.5 * (k.tail + k.head)).dot(e), 0.);  // on the link's axis
+  p.target = w;
+  q.post(SetDrag{p});
+  return true;
+}
+
+void DragTo(const ViewTransform& view, const Session& s, const Eigen::Vector2d& screen, RequestQueue& q) {
+  if (!s.drag()) return;
+  Perturbation p = *s.drag();
+  const Eigen::Vector2d w = view.to_world(screen);
+  if (w == p.target) return;  // nothing new to record
+  p.target = w;
+  q.post(SetDrag{p});
+}
+
+void ReleaseDragAt(RequestQueue& q) { q.post(ReleaseDrag{}); }
+
+Obstacle ObstacleFromDrag(Obstacle::Type type, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  Obstacle o;
+  o.type = type;
+  if (type == Obstacle::Type::kCircle) {
+    o.x = a.x();
+    o.y = a.y();
+    o.r = (b - a).norm();
+  } else {
+    o.x = 0.5 * (a.x() + b.x());
+    o.y = 0.5 * (a.y() + b.y());
+    o.w = std::abs(b.x() - a.x());
+    o.h = std::abs(b.y() - a.y());
+    o.angle = 0.;
+  }
+  return o;
+}
+
+int ObstacleUnderPoint(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& w, double slack) {
+  for (int k = static_cast<int>(obstacles.size()); k-- > 0;) {  // the last drawn is on top
+    const Obstacle& o = obstacles[k];
+    const Eigen::Vector2d d = w - Eigen::Vector2d(o.x, o.y);
+    if (o.type == Obstacle::Type::kCircle) {
+      if (d.norm() <= o.r + slack) return k;
+      continue;
+    }
+    const double c = std::cos(o.angle), s = std::sin(o.angle);
+    const double u = c * d.x() + s * d.y(), v = -s * d.x() + c * d.y();  // in the box's frame
+    if (std::abs(u) <= 0.5 * o.w + slack && std::abs(v) <= 0.5 * o.h + slack) return k;
+  }
+  return -1;
+}
+
 double JointPickRadius(const ViewTransform& view, double content_scale) {
   // Half the distance between neighbouring joints (2l apart) at most, so the nearest one always wins.
   return std::max(6. * content_scale, std::min(14. * content_scale, view.to_pixels(0.06)));

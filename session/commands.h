@@ -9,6 +9,7 @@
 #include "session/session.h"
 #include "session/steering.h"
 #include "session/view_transform.h"
+#include "sim/world.h"
 
 namespace snakesim {
 
@@ -25,6 +26,20 @@ bool ClickAt(const ViewTransform& view, const Session& s, const Eigen::Vector2d&
              RequestQueue& q);
 // Drop or drag the steering target at a screen point (switches to the operator reference if needed).
 void TargetAt(const ViewTransform& view, const Eigen::Vector2d& screen, RequestQueue& q);
+
+// Drag the robot (Ctrl + left-drag, session/requests.h SetDrag): grab the link under a screen point (within
+// radius_px of its segment) at that point, and pull it towards the cursor. GrabLinkAt returns false (and
+// posts nothing) when no link is there; DragTo moves the target of the drag in force; ReleaseDragAt lets go.
+bool GrabLinkAt(const ViewTransform& view, const Session& s, const Eigen::Vector2d& screen, double radius_px,
+                RequestQueue& q);
+void DragTo(const ViewTransform& view, const Session& s, const Eigen::Vector2d& screen, RequestQueue& q);
+void ReleaseDragAt(RequestQueue& q);
+
+// The obstacle tool (session/requests.h AddObstacle …): the obstacle a click-drag from world point a to b
+// makes (circle: centre a, radius |b − a|; box: the axis-aligned box with corners a and b), and the index of
+// the topmost obstacle containing a world point (within slack [m]), or −1.
+Obstacle ObstacleFromDrag(Obstacle::Type type, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+int ObstacleUnderPoint(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& world, double slack);
 
 // One frame of live steering from held keys and the gamepad: takes over from a scripted reference when a
 // steering key is pressed (the operator reference restarts at the head, at the current reference speed)

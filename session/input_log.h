@@ -32,7 +32,8 @@ struct InputLog {
   void record(long step, const Request& r) {
     if (IsRecordedInput(r)) inputs.push_back({step, r});
   }
-  // Whether a request changes the run (and so is logged): not exports, steps, resets or the timeline's own.
+  // Whether a request changes the run (and so is logged): not exports, saved scenarios, steps, resets or
+  // the timeline's own.
   static bool IsRecordedInput(const Request& r);
 };
 

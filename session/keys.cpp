@@ -17,10 +17,10 @@ int FromName(const std::string& name) {
     const char* name;
     int code;
   };
-  static constexpr Named kNamed[] = {{"space", kSpace}, {"period", kPeriod}, {"up", kUp},
-                                     {"down", kDown},   {"left", kLeft},     {"right", kRight},
-                                     {"home", kHome},   {"tab", kTab},       {"escape", kEscape},
-                                     {"esc", kEscape},  {"f1", kF1},         {"f12", kF12}};
+  static constexpr Named kNamed[] = {
+      {"space", kSpace}, {"period", kPeriod}, {"up", kUp},         {"down", kDown},          {"left", kLeft},
+      {"right", kRight}, {"home", kHome},     {"tab", kTab},       {"escape", kEscape},      {"esc", kEscape},
+      {"f1", kF1},       {"f12", kF12},       {"delete", kDelete}, {"backspace", kBackspace}};
   for (const Named& n : kNamed)
     if (name == n.name) return n.code;
   return -1;

@@ -11,8 +11,8 @@ constexpr int k0 = 48, k1 = 49, k9 = 57;
 constexpr int kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, kG = 71, kL = 76, kN = 78, kO = 79, kP = 80,
               kQ = 81, kR = 82, kS = 83, kT = 84, kV = 86, kW = 87, kX = 88;
 constexpr int kLeftBracket = 91, kRightBracket = 93;
-constexpr int kEscape = 256, kEnter = 257, kTab = 258, kRight = 262, kLeft = 263, kDown = 264, kUp = 265,
-              kHome = 268;
+constexpr int kEscape = 256, kEnter = 257, kTab = 258, kBackspace = 259, kDelete = 261, kRight = 262,
+              kLeft = 263, kDown = 264, kUp = 265, kHome = 268;
 constexpr int kF1 = 290, kF12 = 301;
 constexpr int kLeftShift = 340, kLeftControl = 341, kRightShift = 344;
 
@@ -39,6 +39,10 @@ inline constexpr Binding kBindings[] = {
     {"click a joint", "fail it / repair it (hover shows its index, angle and torque)"},
     {"1 … 9", "fail / repair joint 1 … 9"},
     {"left / middle drag", "pan the view (stops following the robot)"},
+    {"Ctrl + left-drag a link", "pull it with a spring (Box2D plant; the controller keeps working)"},
+    {"obstacle tool: circle / box",
+     "left-drag: a circle (centre, radius) / a box (corner to corner); drag an obstacle: move it"},
+    {"Del  or  right-click an obstacle", "delete it (the selected one; with the obstacle tool on)"},
     {"mouse wheel", "zoom about the cursor (about the centre while following)"},
     {"F", "follow the robot on / off (its centre of mass stays in the middle)"},
     {"C  or  Home", "fit the robot in view"},
@@ -47,6 +51,7 @@ inline constexpr Binding kBindings[] = {
     {"L", "reset the panel layout (also View -> Reset layout)"},
     {"Enter  or  Esc", "leave a text field (keys act as shortcuts again)"},
     {"Ctrl+E", "export trace.csv + metrics.json of the session so far (a new timestamped folder)"},
+    {"Ctrl+S", "save the session as a scenario JSON for snakesim run (robot, obstacles, failures, gains)"},
     {"F12", "save a screenshot (a new timestamped PNG)"},
     {"V", "record a video on / off (a new timestamped MP4 in the export folder; needs ffmpeg)"},
     {"F1", "show / hide this list"},

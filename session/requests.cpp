@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "session/output_dir.h"
+#include "session/scenario_snapshot.h"
 #include "session/session.h"
 #include "session/timeline.h"
 
@@ -98,6 +99,53 @@ std::string Apply(Session& s, const Request& r) {
             return std::string();
           },
           [&](const ResumeFrom& q) { return ResumeSession(s, q.row); },
+          [&](const SetDrag& q) {
+            const bool grabbed = s.drag().has_value();
+            const std::string err = s.set_drag(q.perturbation);
+            if (!err.empty()) return "not applied: " + err;
+            return grabbed ? std::string() : fmt::format("dragging link {}", q.perturbation.link + 1);
+          },
+          [&](const AddObstacle& q) {
+            std::vector<Obstacle> w = s.scenario().plant.world.obstacles;
+            w.push_back(q.obstacle);
+            const std::string err = s.set_obstacles(w);
+            if (!err.empty()) return "not applied: " + err;
+            return q.obstacle.type == Obstacle::Type::kCircle
+                       ? fmt::format("obstacle {} added: circle at ({:.2f}, {:.2f}) m, r = {:.2f} m",
+                                     w.size(), q.obstacle.x, q.obstacle.y, q.obstacle.r)
+                       : fmt::format("obstacle {} added: box at ({:.2f}, {:.2f}) m, {:.2f} × {:.2f} m",
+                                     w.size(), q.obstacle.x, q.obstacle.y, q.obstacle.w, q.obstacle.h);
+          },
+          [&](const MoveObstacle& q) {
+            std::vector<Obstacle> w = s.scenario().plant.world.obstacles;
+            if (q.index < 0 || q.index >= static_cast<int>(w.size()))
+              return fmt::format("not applied: no obstacle {}", q.index + 1);
+            w[q.index].x = q.centre.x();
+            w[q.index].y = q.centre.y();
+            const std::string err = s.set_obstacles(w);
+            return err.empty() ? std::string() : "not applied: " + err;
+          },
+          [&](const RemoveObstacle& q) {
+            std::vector<Obstacle> w = s.scenario().plant.world.obstacles;
+            if (q.index < 0 || q.index >= static_cast<int>(w.size()))
+              return fmt::format("not applied: no obstacle {}", q.index + 1);
+            w.erase(w.begin() + q.index);
+            const std::string err = s.set_obstacles(w);
+            if (!err.empty()) return "not applied: " + err;
+            return fmt::format("obstacle {} deleted", q.index + 1);
+          },
+          [&](const SetJointLimits& q) {
+            const std::string err = s.set_joint_limits(q.on, q.limit);
+            if (!err.empty()) return "not applied: " + err;
+            return q.on ? fmt::format("joint stops at ±{:.1f}° (live)", q.limit * 180. / M_PI)
+                        : std::string("joint stops off (live)");
+          },
+          [&](const SaveScenario& q) { return SaveSessionScenario(s, q.dir); },
+          [&](const ReleaseDrag&) {
+            const bool grabbed = s.drag().has_value();
+            s.set_drag(std::nullopt);
+            return grabbed ? std::string("drag released") : std::string();
+          },
           [&](const ExportSession& q) {
             std::string tp, mp;
             if (q.timestamped && q.dir.empty()) return std::string("export failed: no output folder set");
@@ -120,7 +168,7 @@ std::string Apply(Session& s, const Request& r) {
 }  // namespace
 
 bool IsErrorMessage(const std::string& m) {
-  for (const char* p : {"export failed", "not applied", "screenshot failed", "error"})
+  for (const char* p : {"export failed", "not applied", "screenshot failed", "save failed", "error"})
     if (m.rfind(p, 0) == 0) return true;
   return false;
 }

@@ -9,6 +9,7 @@
 #include "io/trace_writer.h"
 #include "sim/controller_gains.h"
 #include "sim/operator_reference.h"
+#include "sim/perturbation.h"
 #include "sim/scenario.h"
 
 namespace snakesim {
@@ -65,15 +66,51 @@ struct ExportSession {
   TraceExportOptions trace = {};  // trace.csv (default) or trace.h5, every k-th step, or none
 };
 
+// Drag the robot (sim/perturbation.h: a spring from a point of a link to a world target; the window's
+// Ctrl + left-drag, the scripts' `drag K X Y`): grab or move the target, and let go. Box2D plant only (the
+// model plant refuses, with a message). Recorded in the input log, so the timeline replays it.
+struct SetDrag {
+  Perturbation perturbation;
+};
+struct ReleaseDrag {};
+
+// The obstacle tool (sim/world.h; Box2D plant only): add an obstacle, move obstacle `index` (0-based, in
+// world.obstacles) to a new centre, or delete it. They change the session's scenario (kept by a reset, and
+// in File -> Save scenario) and the running plant's world at once. Recorded in the input log.
+struct AddObstacle {
+  Obstacle obstacle;
+};
+struct MoveObstacle {
+  int index;
+  Eigen::Vector2d centre;  // [m]
+};
+struct RemoveObstacle {
+  int index;
+};
+// Joint stops (plant.box2d.joint_limits, joint_limit: |φ_i| ≤ limit [rad]) from now on, live on the
+// running Box2D plant and in the session's scenario (kept by a reset). Recorded in the input log.
+struct SetJointLimits {
+  bool on;
+  double limit;
+};
+
+// File -> Save scenario (session/scenario_snapshot.h): the session as a scenario JSON in the output folder
+// dir (a new timestamped name). Not an input of the run.
+struct SaveScenario {
+  std::string dir;
+};
+
 // The timeline (session/timeline.h): rebuild the run at row `row` of its record (the state after that many
 // control steps) by resimulating its inputs from t = 0, and continue from there.
 struct ResumeFrom {
   long row;
 };
 
-using Request = std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains,
-                             SetControlPeriod, ResetRun, RebuildRun, StepOnce, UseOperator, UseScripted,
-                             SetOperatorCommand, SetTarget, ClearTarget, ExportSession, ResumeFrom>;
+using Request =
+    std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains, SetControlPeriod,
+                 ResetRun, RebuildRun, StepOnce, UseOperator, UseScripted, SetOperatorCommand, SetTarget,
+                 ClearTarget, ExportSession, ResumeFrom, SetDrag, ReleaseDrag, AddObstacle, MoveObstacle,
+                 RemoveObstacle, SetJointLimits, SaveScenario>;
 
 struct RequestQueue {
   std::vector<Request> items;

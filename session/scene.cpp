@@ -84,6 +84,8 @@ Scene DescribeScene(const Session& s, const SceneOptions& o) {
   sc.obstacles = s.scenario().plant.world.obstacles;
   for (Eigen::Index i = 0; i < row.contact_force.size(); ++i)
     sc.in_contact.push_back(row.contact_force(i) > 0.);
+  if (!at)
+    if (const std::optional<Eigen::Vector2d> p = s.drag_point()) sc.drag.emplace(*p, s.drag()->target);
   return sc;
 }
 

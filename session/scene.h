@@ -64,6 +64,8 @@ struct Scene {
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> friction;  // per link: centre, centre + scale F
   std::vector<Obstacle> obstacles;  // the world's static shapes (sim/world.h)
   std::vector<bool> in_contact;     // per link: touched an obstacle or another link during the last step
+  // The drag (Session::drag): from the grabbed point of the link to the target it is pulled to (now only).
+  std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> drag;
 };
 
 Scene DescribeScene(const Session& s, const SceneOptions& o);

@@ -22,12 +22,12 @@ struct VerbSpec {
 };
 constexpr VerbSpec kVerbs[] = {
     {"key", 1, 1},          {"hold", 2, 2},        {"move", 2, 2},        {"move_world", 2, 2},
-    {"click", 2, 3},        {"click_world", 2, 3}, {"click_joint", 1, 1}, {"drag", 4, 5},
+    {"click", 2, 3},        {"click_world", 2, 3}, {"click_joint", 1, 1}, {"drag", 3, 5},
     {"fail", 1, 1},         {"repair", 1, 1},      {"gain", 2, 100},      {"reference", 1, 3},
     {"command", 2, 2},      {"target", 2, 2},      {"play", 0, 0},        {"pause", 0, 0},
     {"speed", 1, 1},        {"screenshot", 1, 1},  {"export", 1, 1},      {"end", 0, 0},
     {"click_widget", 1, 1}, {"open", 0, 6},        {"schedule", 2, 3},    {"show", 2, 2},
-    {"tab", 1, 1},
+    {"tab", 1, 1},          {"release", 0, 0},
 };
 
 // The view options a script can switch (`show NAME on|off`).
@@ -59,6 +59,10 @@ int ScriptJoint(const ScriptAction& a, std::size_t i, const std::string& file, c
   if (k < 1 || k > s.scenario().robot.n - 1)
     throw InputError(fmt::format("{}:{}: joint {} (1 … {})", file, a.line, k, s.scenario().robot.n - 1));
   return k - 1;
+}
+
+bool IsLinkDrag(const ScriptAction& a) {
+  return a.verb == "drag" && (a.args.size() == 3 || (a.args.size() == 5 && a.args[3] == "for"));
 }
 
 Script ParseScript(const std::string& text, const std::string& file) {
@@ -104,7 +108,24 @@ Script ParseScript(const std::string& text, const std::string& file) {
       if (key::FromName(name) < 0)
         throw InputError(fmt::format("{}:{}: unknown key '{}'", file, n, a.args[0]));
     }
+    if (a.verb == "drag" && a.args.size() == 4 && a.args[3] == "for")
+      throw InputError(fmt::format("{}:{}: drag K X Y for SECONDS", file, n));
     s.actions.push_back(a);
+    if (IsLinkDrag(a)) {
+      (void)ScriptNumber(a, 0, file);
+      (void)ScriptNumber(a, 1, file);
+      (void)ScriptNumber(a, 2, file);
+      if (a.args.size() == 5) {  // drag … for S: a release S seconds later
+        const double hold = ScriptNumber(a, 4, file);
+        if (!(hold >= 0.) || !std::isfinite(hold))
+          throw InputError(fmt::format("{}:{}: drag … for '{}': seconds ≥ 0", file, n, a.args[4]));
+        ScriptAction r;
+        r.at = a.at + hold;
+        r.verb = "release";
+        r.line = n;
+        s.actions.push_back(r);
+      }
+    }
   }
   std::stable_sort(s.actions.begin(), s.actions.end(),
                    [](const ScriptAction& x, const ScriptAction& y) { return x.at < y.at; });
@@ -183,6 +204,17 @@ bool PlaySessionAction(const ScriptAction& a, const std::string& f, const Sessio
   } else if (v == "command") {
     q.post(s.operator_reference() ? Request(SetOperatorCommand{{num(0), num(1)}})
                                   : Request(UseOperator{{num(0), num(1)}}));
+  } else if (IsLinkDrag(a)) {
+    const int k = static_cast<int>(num(0));
+    if (k < 1 || k > s.scenario().robot.n || k != num(0))
+      throw InputError(
+          fmt::format("{}:{}: drag: link {} (1 … {})", f, a.line, a.args[0], s.scenario().robot.n));
+    Perturbation p = s.drag() && s.drag()->link == k - 1 ? *s.drag() : Perturbation{};
+    p.link = k - 1;
+    p.target = Eigen::Vector2d(num(1), num(2));
+    q.post(SetDrag{p});
+  } else if (v == "release") {
+    q.post(ReleaseDrag{});
   } else if (v == "target") {
     q.post(SetTarget{Eigen::Vector2d(num(0), num(1))});
   } else if (v == "play" || v == "pause") {

@@ -13,6 +13,9 @@
 //   click X Y [B]         click (B = left, right, middle)         click_world X Y [B]
 //   click_joint K         click joint K (1-based) where it is on screen now
 //   drag X0 Y0 X1 Y1 [B]  press, move over 10 frames, release
+//   drag K X Y [for S]    pull link K (1-based, 1 = head) by its centre towards world point (X, Y) [m] with
+//                         the drag's spring (sim/perturbation.h; Box2D plant), for S seconds or until
+//   release               lets go (a later `drag K …` moves the target or grabs another link)
 //   fail K / repair K     joint K (1-based) through the joints panel's request
 //   gain NAME V…          K_w1 x y θ | K_w2 x y θ | K_phi v (all) or v_1 … v_{n−1} | alpha | v | T |
 //                         period | torque_limit (inf = none)
@@ -23,7 +26,8 @@
 //   open SECTION…         open exactly these control sections (steering joints gains scenario view export)
 //   click_widget NAME     click a named panel button where it was drawn last frame (joints.schedule_add,
 //                         joints.repair_all, gains.paper_defaults, gains.scenario, scenario.apply,
-//                         toolbar.play, toolbar.step, toolbar.reset, export.export)
+//                         toolbar.play, toolbar.step, toolbar.reset, export.export,
+//                         export.save_scenario, world.circle, world.box)
 //   schedule K AT [fail|repair]   fill the joints panel's schedule fields (then click joints.schedule_add)
 //   show grid|trail|reference|ghost|friction|follow on|off    view options
 //   tab tracking|errors|cost      the plots tab
@@ -63,6 +67,8 @@ Script LoadScript(const std::string& path);
 double ScriptNumber(const ScriptAction& a, std::size_t i, const std::string& file);
 int ScriptButton(const ScriptAction& a, std::size_t i, const std::string& file);
 int ScriptJoint(const ScriptAction& a, std::size_t i, const std::string& file, const Session& s);
+// Whether a `drag` action is the robot's (drag K X Y [for S]) rather than the mouse's (drag X0 Y0 X1 Y1 [B]).
+bool IsLinkDrag(const ScriptAction& a);
 
 // Plays an action that acts on the session or the run alone (fail, repair, gain, reference, command, target,
 // export, play, pause, speed): posts its requests to q or sets fe.run. False for the front end's verbs

@@ -10,7 +10,9 @@
 #include "io/scenario_json.h"
 #include "io/trace_csv.h"
 #include "session/anchored_reference.h"
+#include "session/scene.h"
 #include "session/timeline.h"
+#include "sim/box2d_plant.h"
 #include "sim/factories.h"
 
 namespace snakesim {
@@ -54,6 +56,7 @@ void Session::rebuild(const Scenario& s) {
     if (!SameFile(o.scenario, s)) sources_.push_back(o);
   if (source_ >= static_cast<int>(sources_.size())) source_ = 0;
   sim_ = std::make_unique<Simulation>(scenario_);
+  drag_.reset();  // the new plant holds none
   op_ = nullptr;
   const int joints = scenario_.robot.n - 1;
   pending_.assign(joints, -1);
@@ -106,6 +109,44 @@ void Session::rebuild(const Scenario& s) {
   }
   for (const ScheduledFailure& f : schedule_) carried.push_back(ScheduleFailure{f.joint, f.at, f.fail});
   log_.restart(scenario_, std::move(carried));
+}
+
+std::string Session::set_drag(const std::optional<Perturbation>& p) {
+  Box2dPlant* plant = dynamic_cast<Box2dPlant*>(&sim_->plant());
+  if (!plant) {
+    if (!p) return "";
+    return "dragging needs the Box2D plant (the model plant of eqs. 1-5 has no external forces)";
+  }
+  std::string err = plant->set_perturbation(p);
+  if (err.empty()) drag_ = p;
+  return err;
+}
+
+std::string Session::set_obstacles(const std::vector<Obstacle>& obstacles) {
+  Box2dPlant* plant = dynamic_cast<Box2dPlant*>(&sim_->plant());
+  if (!plant) return "obstacles need the Box2D plant (the model plant has no contacts)";
+  std::string err = plant->set_obstacles(obstacles);
+  if (err.empty()) scenario_.plant.world.obstacles = obstacles;
+  return err;
+}
+
+std::string Session::set_joint_limits(bool on, double limit) {
+  Box2dPlant* plant = dynamic_cast<Box2dPlant*>(&sim_->plant());
+  if (!plant) return "joint stops need the Box2D plant (the model plant has none)";
+  if (!(limit > 0. && limit <= M_PI)) return "plant.box2d.joint_limit must be in (0, π] rad";
+  plant->set_joint_limits(on, limit);
+  scenario_.plant.box2d.joint_limits = on;
+  scenario_.plant.box2d.joint_limit = limit;
+  return "";
+}
+
+std::optional<Eigen::Vector2d> Session::drag_point() const {
+  if (!drag_) return std::nullopt;
+  const SnakeGeometry g = SnakeGeometryOf(scenario_.robot, sim_->true_state());
+  if (drag_->link < 0 || drag_->link >= static_cast<int>(g.links.size())) return std::nullopt;
+  const LinkSegment& k = g.links[drag_->link];
+  const Eigen::Vector2d e(std::cos(k.theta), std::sin(k.theta)), en(-e.y(), e.x());
+  return 0.5 * (k.tail + k.head) + drag_->local.x() * e + drag_->local.y() * en;
 }
 
 void Session::restart_fresh(const Scenario& s) {

@@ -116,6 +116,21 @@ class Session {
   void set_serpenoid_fade(bool on) { fade_on_stop_ = on; }
   double serpenoid_fade() const { return serpenoid_fade_; }  // the factor on α now (1: none)
 
+  // The drag (sim/perturbation.h; Box2D plant only) from the next step on; nullopt lets go. "" or why the
+  // plant refuses it (the model plant: always). A reset or a rebuild lets go.
+  std::string set_drag(const std::optional<Perturbation>& p);
+  const std::optional<Perturbation>& drag() const { return drag_; }
+  // The grabbed point in the world now [m] (the drag's line runs from it to the target), if dragging.
+  std::optional<Eigen::Vector2d> drag_point() const;
+
+  // The world's obstacles from now on (the obstacle tool, session/requests.h AddObstacle …): the scenario's
+  // world.obstacles and the running plant's static bodies. "" or why not (the model plant has no contacts;
+  // a bad shape, sim/world.h ValidateWorld); then nothing changes.
+  std::string set_obstacles(const std::vector<Obstacle>& obstacles);
+  // Joint stops |φ_i| ≤ limit (plant.box2d.joint_limits, joint_limit) from now on: the scenario's keys and
+  // the running plant's joints. "" or why not (the model plant has no stops; limit must be in (0, π]).
+  std::string set_joint_limits(bool on, double limit);
+
   ReferenceMode reference_mode() const { return mode_; }
   int scripted_source() const { return source_; }
   const std::vector<ScriptedSource>& sources() const { return sources_; }
@@ -174,6 +189,7 @@ class Session {
       nullptr;  // the trace rows so far, as numbers (a temporary file: a long session is large)
   std::vector<double> spool_row_;  // one row's numbers (TraceValues)
   InputLog log_;
+  std::optional<Perturbation> drag_;
 };
 
 }  // namespace snakesim

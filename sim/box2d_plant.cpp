@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <string>
 
 #include "sim/snake_dynamics.h"
 #include "sim/snake_model.h"
@@ -46,6 +47,42 @@ void Box2dPlant::reset(const State& s) {
   build(s);
   applied_.setZero();
   contact_.setZero();
+  perturbation_.reset();
+  perturbation_work_ = 0.;
+}
+
+std::string Box2dPlant::set_perturbation(const std::optional<Perturbation>& p) {
+  if (p) {
+    if (p->link < 0 || p->link >= robot_.n)
+      return "drag: link " + std::to_string(p->link + 1) + " (1 … " + std::to_string(robot_.n) + ")";
+    if (!p->local.allFinite() || !p->target.allFinite() || !std::isfinite(p->stiffness) ||
+        !std::isfinite(p->damping) || !(p->stiffness >= 0.) || !(p->damping >= 0.) || !(p->max_force >= 0.))
+      return "drag: the point, target, stiffness, damping and max force must be finite and ≥ 0";
+  }
+  perturbation_ = p;
+  return "";
+}
+
+double Box2dPlant::apply_perturbation() {
+  perturbation_force_.setZero();
+  if (!perturbation_) return 0.;
+  const Perturbation& p = *perturbation_;
+  b2Body* body = links_[p.link];
+  const b2Vec2 local = ToB2(p.local);
+  const Eigen::Vector2d x = origin_ + ToEigen(body->GetWorldPoint(local));
+  const Eigen::Vector2d v = ToEigen(body->GetLinearVelocityFromLocalPoint(local));
+  Eigen::Vector2d F = p.stiffness * (p.target - x) - p.damping * v;
+  const double norm = F.norm();
+  if (norm > p.max_force) F *= p.max_force / norm;
+  perturbation_force_ = F;
+  body->ApplyForce(ToB2(F), body->GetWorldPoint(local), true);
+  return F.dot(v);
+}
+
+double Box2dPlant::perturbation_power() const {
+  if (!perturbation_) return 0.;
+  const b2Body* body = links_[perturbation_->link];
+  return perturbation_force_.dot(ToEigen(body->GetLinearVelocityFromLocalPoint(ToB2(perturbation_->local))));
 }
 
 void Box2dPlant::build(const State& s) {
@@ -71,19 +108,7 @@ void Box2dPlant::build(const State& s) {
     bd.angle = static_cast<float>(k.theta - angle0_);
     bd.allowSleep = false;
     b2Body* body = world_->CreateBody(&bd);
-    if (shapes) {
-      b2PolygonShape box;
-      box.SetAsBox(static_cast<float>(l), static_cast<float>(0.5 * o.link_width));
-      b2FixtureDef fd;
-      fd.shape = &box;
-      fd.density = 0.f;  // the mass data is set below
-      fd.friction = static_cast<float>(options_.world.contact_friction);
-      // Links collide with obstacles always, with each other only with self_collision: a link's group is
-      // negative (never collide within the group) without it.
-      fd.filter.groupIndex = o.self_collision ? 0 : -1;
-      fd.userData.pointer = static_cast<uintptr_t>(index + 1);  // 1-based link index, 0 = obstacle
-      body->CreateFixture(&fd);
-    }
+    if (shapes) add_link_shape(body, index);
     ++index;
     b2MassData md;
     md.mass = static_cast<float>(robot_.m);
@@ -117,7 +142,46 @@ void Box2dPlant::build(const State& s) {
   build_world_shapes();
 }
 
+void Box2dPlant::add_link_shape(b2Body* body, int index) {
+  const Box2dOptions& o = options_.box2d;
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(robot_.l), static_cast<float>(0.5 * o.link_width));
+  b2FixtureDef fd;
+  fd.shape = &box;
+  fd.density = 0.f;  // the mass data is set by hand (a fixture of density 0 leaves it alone)
+  fd.friction = static_cast<float>(options_.world.contact_friction);
+  // Links collide with obstacles always, with each other only with self_collision: a link's group is
+  // negative (never collide within the group) without it.
+  fd.filter.groupIndex = o.self_collision ? 0 : -1;
+  fd.userData.pointer = static_cast<uintptr_t>(index + 1);  // 1-based link index, 0 = obstacle
+  body->CreateFixture(&fd);
+}
+
+std::string Box2dPlant::set_obstacles(const std::vector<Obstacle>& obstacles) {
+  WorldSpec w = options_.world;
+  w.obstacles = obstacles;
+  if (std::string err = ValidateWorld(w); !err.empty()) return err;
+  for (b2Body* b : obstacles_) world_->DestroyBody(b);  // and their contacts
+  obstacles_.clear();
+  options_.world.obstacles = obstacles;
+  if (!obstacles.empty())
+    for (std::size_t i = 0; i < links_.size(); ++i)
+      if (!links_[i]->GetFixtureList()) add_link_shape(links_[i], static_cast<int>(i));
+  build_world_shapes();
+  return "";
+}
+
+void Box2dPlant::set_joint_limits(bool on, double limit) {
+  options_.box2d.joint_limits = on;
+  options_.box2d.joint_limit = limit;
+  for (b2RevoluteJoint* j : joints_) {
+    j->SetLimits(static_cast<float>(-limit), static_cast<float>(limit));
+    j->EnableLimit(on);
+  }
+}
+
 void Box2dPlant::build_world_shapes() {
+  obstacles_.clear();
   for (const Obstacle& ob : options_.world.obstacles) {
     b2BodyDef bd;
     bd.type = b2_staticBody;
@@ -136,6 +200,7 @@ void Box2dPlant::build_world_shapes() {
       fd.shape = &box;
     }
     body->CreateFixture(&fd);
+    obstacles_.push_back(body);
   }
 }
 
@@ -193,10 +258,12 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
     applied_.setZero();
   }
   impulse_.setZero();
+  perturbation_work_ = 0.;
   const double h = dt / solver_.substeps;
   for (int k = 0; k < solver_.substeps; ++k) {
     // Forces are cleared after every world step: friction (from the velocities now) and torques each time.
     apply_friction();
+    const double power_before = apply_perturbation();
     if (torque)
       for (int i = 0; i < nj; ++i) {
         const float tau = static_cast<float>(cmd.tau(i));
@@ -205,6 +272,7 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
       }
     world_->Step(static_cast<float>(h), solver_.velocity_iterations, solver_.position_iterations);
     accumulate_contact_impulses();
+    if (perturbation_) perturbation_work_ += 0.5 * h * (power_before + perturbation_power());
     if (!torque) {
       const float inv_h = static_cast<float>(1. / h);
       for (int i = 0; i < nj; ++i) applied_(i) += joints_[i]->GetMotorTorque(inv_h) / solver_.substeps;

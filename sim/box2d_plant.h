@@ -22,8 +22,11 @@
 #include <box2d/box2d.h>
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "sim/perturbation.h"
 #include "sim/plant.h"
 
 namespace snakesim {
@@ -49,11 +52,27 @@ class Box2dPlant : public Plant {
   const RobotParams& robot() const override { return robot_; }
   const FrictionParams& friction() const override { return friction_; }
   std::string name() const override { return "box2d"; }
+  // The drag (sim/perturbation.h) from the next step on, until cleared (nullopt) or reset(). Returns "" or
+  // what is wrong with it (then nothing changes).
+  std::string set_perturbation(const std::optional<Perturbation>& p);
+  const std::optional<Perturbation>& perturbation() const { return perturbation_; }
+  double perturbation_work() const { return perturbation_work_; }  // its work over the last step [J]
+  // The world's obstacles from now on (the app's obstacle tool: add, move, delete live): the static bodies
+  // are replaced by these (the links get their collision boxes if they had none). Returns "" or what is wrong
+  // with them (ValidateWorld, sim/world.h; then nothing changes). A reset() keeps them.
+  std::string set_obstacles(const std::vector<Obstacle>& obstacles);
+  // Joint stops (plant.box2d.joint_limits, joint_limit) from now on, on every revolute joint; a reset()
+  // keeps them.
+  void set_joint_limits(bool on, double limit);
 
  private:
   void build(const State& s);
   void apply_friction();
+  // The drag's spring force at its point (plant.h), for the coming world step; returns F · ṗ now [W].
+  double apply_perturbation();
+  double perturbation_power() const;
   void build_world_shapes();
+  void add_link_shape(b2Body* body, int index);
   // Adds each touching contact's impulses (normal and tangent, world frame) to impulse_ (per link).
   void accumulate_contact_impulses();
 
@@ -63,6 +82,7 @@ class Box2dPlant : public Plant {
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> links_;
   std::vector<b2RevoluteJoint*> joints_;
+  std::vector<b2Body*> obstacles_;  // the static bodies of options_.world.obstacles, in order
   Eigen::VectorXd applied_;
   Eigen::VectorXd contact_;   // ‖contact force‖ per link over the last step [N]
   Eigen::Matrix2Xd impulse_;  // Σ contact impulses per link over the last step [N s]
@@ -70,6 +90,9 @@ class Box2dPlant : public Plant {
   double solver_dt_ = -1.;                            // the dt solver_ was chosen for
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  // world position of Box2D's origin [m]
   double angle0_ = 0.;                                // world angle of Box2D's zero angle, k·2π [rad]
+  std::optional<Perturbation> perturbation_;
+  Eigen::Vector2d perturbation_force_ = Eigen::Vector2d::Zero();  // F of the current world step [N]
+  double perturbation_work_ = 0.;                                 // over the last step [J]
 };
 
 }  // namespace snakesim

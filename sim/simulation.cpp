@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/box2d_plant.h"
 #include "sim/energy.h"
 #include "sim/factories.h"
 #include "sim/snake_model.h"
@@ -152,8 +153,12 @@ bool Simulation::step() {
   Eigen::VectorXd& contact = last_.contact_force;
   contact.setZero(x_.links());
   const double dt = scenario_.plant.dt;
+  // A drag's work (sim/perturbation.h; Box2D plant only), for the energy check below.
+  double external_work = 0.;
+  const Box2dPlant* box2d = dynamic_cast<const Box2dPlant*>(plant_.get());
   for (int k = 0; k < substeps_; ++k) {
     plant_->step(cmd, dt);
+    if (box2d) external_work += box2d->perturbation_work();
     applied += plant_->applied_torque();
     contact += plant_->contact_force();
   }
@@ -176,7 +181,8 @@ bool Simulation::step() {
   plant_steps_ += substeps_;
   t_ = plant_steps_ * dt;  // counted, not summed, so that times are exact multiples of the plant step
   divergence_ = check_finite(x_, applied);
-  if (divergence_.empty()) divergence_ = check_energy(TorqueWork(applied, last_.x, x_, substeps_ * dt));
+  if (divergence_.empty())
+    divergence_ = check_energy(TorqueWork(applied, last_.x, x_, substeps_ * dt) + external_work);
   return true;
 }
 

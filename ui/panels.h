@@ -33,6 +33,8 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q);
 void GainsSection(UiState& ui, const Session& s, RequestQueue& q);
 void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q);
 void ViewSection(UiState& ui, const Session& s);
+// The obstacle tool and the joint stops, live: the end of the scenario section.
+void WorldSection(UiState& ui, const Session& s, RequestQueue& q);
 void ExportSection(UiState& ui, const Session& s, RequestQueue& q);
 // The live plots along the bottom.
 void DrawPlots(UiState& ui, const Session& s);

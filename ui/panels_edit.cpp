@@ -110,6 +110,10 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::EndCombo();
   }
   Scenario& e = ui.scenario_edit;
+  // The world tools (ui/panels_world.cpp) edit these live: the edit keeps the session's (an apply does not undo them).
+  e.plant.world.obstacles = s.scenario().plant.world.obstacles;
+  e.plant.box2d.joint_limits = s.scenario().plant.box2d.joint_limits;
+  e.plant.box2d.joint_limit = s.scenario().plant.box2d.joint_limit;
   bool ch = false;
   ImGui::TextDisabled("robot");
   ch |= ImGui::SliderInt("links n", &e.robot.n, 2, 30);
@@ -164,6 +168,9 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("revert")) ui.scenario_edit_valid = false;
+  // The world, edited live (not by apply): obstacles, joint stops (ui/panels_world.cpp).
+  ImGui::Separator();
+  WorldSection(ui, s, q);
 }
 
 }  // namespace snakesim::ui

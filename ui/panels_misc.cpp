@@ -79,7 +79,15 @@ void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
   RememberWidget(ui, "export.export");
   if (ImGui::Button("screenshot")) ui.screenshot_requested = true;
   ImGui::SameLine();
-  ImGui::TextDisabled("Ctrl+E exports, F12 saves a screenshot");
+  // File -> Save scenario (session/scenario_snapshot.h): robot, world, failures, gains and reference as a
+  // scenario JSON that snakesim run replays.
+  if (ImGui::Button("save scenario")) q.post(SaveScenario{ui.export_dir});
+  RememberWidget(ui, "export.save_scenario");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the session (robot, obstacles, failures and their times, gains, reference) as a "
+        "scenario JSON for snakesim run, in the folder above (Ctrl+S)");
+  ImGui::TextDisabled("Ctrl+E exports, Ctrl+S saves the scenario, F12 saves a screenshot");
   ImGui::TextDisabled("A reset or another scenario after %.0f s keeps the old session as before-reset-*.",
                       ui.keep_after_s);
   if (ImGui::TreeNodeEx("log", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -38,10 +38,18 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   if (Pressed(key::kF1)) ui.show_help = !ui.show_help;
   if (Pressed(key::kEscape)) ui.show_help = false;
   if (Pressed(key::kF12)) ui.screenshot_requested = true;
+  // Del (or Backspace) deletes the obstacle selected with the obstacle tool (ui/panels_world.cpp).
+  if ((Pressed(key::kDelete) || Pressed(key::kBackspace)) && ui.obstacle_tool != ObstacleTool::kNone &&
+      ui.selected_obstacle >= 0 &&
+      ui.selected_obstacle < static_cast<int>(s.scenario().plant.world.obstacles.size())) {
+    q.post(RemoveObstacle{ui.selected_obstacle});
+    ui.selected_obstacle = -1;
+  }
   if (io.KeyCtrl) {
     if (Pressed(key::kQ)) ui.quit_requested = true;
     if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir, true, "session", ui.export_trace});
-    return;  // Ctrl+letter is never a plain shortcut
+    if (Pressed(key::kS)) q.post(SaveScenario{ui.export_dir});  // File -> Save scenario
+    return;                                                     // Ctrl+letter is never a plain shortcut
   }
   const bool scrubbed = !ui.timeline.live();
   if (Pressed(key::kSpace) && !s.sim().diverged()) {

@@ -35,6 +35,7 @@ constexpr ImU32 kText = IM_COL32(220, 225, 232, 255);
 constexpr ImU32 kObstacle = IM_COL32(120, 110, 100, 255);
 constexpr ImU32 kObstacleEdge = IM_COL32(190, 180, 165, 255);
 constexpr ImU32 kContact = IM_COL32(255, 140, 40, 255);
+constexpr ImU32 kDrag = IM_COL32(255, 230, 90, 255);
 }  // namespace col
 
 // Grid lines as 1-pixel rectangles: axis-aligned lines need no anti-aliasing, and llvmpipe fills two
@@ -92,23 +93,27 @@ std::vector<ImVec2> ToScreen(const ViewTransform& v, const std::vector<Eigen::Ve
   return pts;
 }
 
-void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obstacle>& obstacles) {
-  for (const Obstacle& o : obstacles) {
-    const Eigen::Vector2d c(o.x, o.y);
-    if (o.type == Obstacle::Type::kCircle) {
-      const ImVec2 p = ToIm(v.to_screen(c));
-      const float r = static_cast<float>(v.to_pixels(o.r));
-      dl->AddCircleFilled(p, r, col::kObstacle, 0);
-      dl->AddCircle(p, r, col::kObstacleEdge, 0, 1.5f);
-      continue;
-    }
-    const Eigen::Vector2d e(std::cos(o.angle), std::sin(o.angle)), n(-e.y(), e.x());
-    const Eigen::Vector2d a = 0.5 * o.w * e, b = 0.5 * o.h * n;
-    const ImVec2 q[4] = {ToIm(v.to_screen(c - a - b)), ToIm(v.to_screen(c + a - b)),
-                         ToIm(v.to_screen(c + a + b)), ToIm(v.to_screen(c - a + b))};
-    dl->AddConvexPolyFilled(q, 4, col::kObstacle);
-    dl->AddPolyline(q, 4, col::kObstacleEdge, ImDrawFlags_Closed, 1.5f);
+// One obstacle: filled (fill != 0) and outlined.
+void DrawObstacle(ImDrawList* dl, const ViewTransform& v, const Obstacle& o, ImU32 fill, ImU32 edge,
+                  float width) {
+  const Eigen::Vector2d c(o.x, o.y);
+  if (o.type == Obstacle::Type::kCircle) {
+    const ImVec2 p = ToIm(v.to_screen(c));
+    const float r = static_cast<float>(v.to_pixels(o.r));
+    if (fill) dl->AddCircleFilled(p, r, fill, 0);
+    dl->AddCircle(p, r, edge, 0, width);
+    return;
   }
+  const Eigen::Vector2d e(std::cos(o.angle), std::sin(o.angle)), n(-e.y(), e.x());
+  const Eigen::Vector2d a = 0.5 * o.w * e, b = 0.5 * o.h * n;
+  const ImVec2 q[4] = {ToIm(v.to_screen(c - a - b)), ToIm(v.to_screen(c + a - b)),
+                       ToIm(v.to_screen(c + a + b)), ToIm(v.to_screen(c - a + b))};
+  if (fill) dl->AddConvexPolyFilled(q, 4, fill);
+  dl->AddPolyline(q, 4, edge, ImDrawFlags_Closed, width);
+}
+
+void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obstacle>& obstacles) {
+  for (const Obstacle& o : obstacles) DrawObstacle(dl, v, o, col::kObstacle, col::kObstacleEdge, 1.5f);
 }
 
 void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
@@ -190,6 +195,16 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
                       5.f * sc);
   }
   DrawObstacles(dl, v, scene.obstacles);
+  // The obstacle tool: the selected obstacle, and the one being drawn.
+  if (ui.obstacle_tool != ObstacleTool::kNone && ui.selected_obstacle >= 0 &&
+      ui.selected_obstacle < static_cast<int>(scene.obstacles.size()))
+    DrawObstacle(dl, v, scene.obstacles[ui.selected_obstacle], 0, col::kHover, 2.5f * sc);
+  if (ui.drag == DragKind::kNewObstacle)
+    DrawObstacle(dl, v,
+                 ObstacleFromDrag(
+                     ui.obstacle_tool == ObstacleTool::kBox ? Obstacle::Type::kBox : Obstacle::Type::kCircle,
+                     ui.obstacle_anchor, ui.obstacle_cursor),
+                 IM_COL32(120, 110, 100, 120), col::kHover, 2.f * sc);
   if (scene.target) {
     const ImVec2 p = ToIm(v.to_screen(*scene.target));
     const float r = 9.f * sc;
@@ -217,6 +232,12 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   DrawSnake(dl, v, scene.body, scene.failed, ui.hovered_joint, false, scene.in_contact);
   // The estimate over the truth, translucent: where they differ the ghost stands out.
   if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.failed, ui.hovered_joint, true);
+  if (scene.drag) {  // the drag's spring: grabbed point → cursor
+    const ImVec2 a = ToIm(v.to_screen(scene.drag->first)), b = ToIm(v.to_screen(scene.drag->second));
+    dl->AddLine(a, b, col::kDrag, 2.f * sc);
+    dl->AddCircleFilled(a, 4.f * sc, col::kDrag);
+    dl->AddCircle(b, 6.f * sc, col::kDrag, 0, 2.f * sc);
+  }
   for (const auto& [from, to] : scene.friction)
     AddArrow(dl, ToIm(v.to_screen(from)), ToIm(v.to_screen(to)), col::kFriction, 2.f, 8.f * sc);
   if (scene.reference_pose) {

@@ -2,6 +2,7 @@
 // Everything the UI remembers between frames, in one struct the app owns (no function-local statics):
 // the front end's state that the engine reads (session/front_end.h), and what only the panels need.
 // Plain data: tests use it without ImGui.
+#include <Eigen/Core>
 #include <deque>
 #include <map>
 #include <string>
@@ -29,7 +30,9 @@ struct ViewOptions {
   double friction_scale = 0.2;  // arrow length per newton [m/N]: 0.25 N (a link at 0.2 m/s) ≈ 5 cm
 };
 
-enum class DragKind { kNone, kPan, kJoint, kTarget };
+// kLink: Ctrl + drag pulls a link; kNewObstacle / kMoveObstacle: the obstacle tool (ui/panels_world.cpp).
+enum class DragKind { kNone, kPan, kJoint, kTarget, kLink, kNewObstacle, kMoveObstacle };
+enum class ObstacleTool { kNone, kCircle, kBox };
 
 struct UiState : FrontEnd {
   ViewOptions view_options;
@@ -41,6 +44,12 @@ struct UiState : FrontEnd {
   int drag_joint = -1;
   double drag_distance = 0.;  // pixels moved since the press
   bool fit_requested = true;  // fit the robot on the first frame
+  // The obstacle tool (the world tools, ui/panels_world.cpp): the shape a left-drag on empty ground makes, the obstacle selected
+  // (Del deletes it; −1 none), and the drag in progress (start point, or the grab's offset from the centre).
+  ObstacleTool obstacle_tool = ObstacleTool::kNone;
+  int selected_obstacle = -1;
+  Eigen::Vector2d obstacle_anchor = Eigen::Vector2d::Zero();  // [m]
+  Eigen::Vector2d obstacle_cursor = Eigen::Vector2d::Zero();  // [m], the cursor during kNewObstacle
 
   // Panels
   bool show_toolbar = true;

@@ -1,5 +1,6 @@
 #include "ui/viewport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -47,15 +48,38 @@ void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
     const Eigen::Vector2d about = ui.view_options.follow_head ? ui.view.origin + 0.5 * ui.view.size : m;
     ui.view.zoom_about(about, std::pow(1.2, io.MouseWheel));
   }
+  // The obstacle tool (the world tools, ui/panels_world.cpp): on the live run only.
+  const bool tool = ui.obstacle_tool != ObstacleTool::kNone && ui.timeline.live();
+  const std::vector<Obstacle>& obstacles = s.scenario().plant.world.obstacles;
+  if (ui.selected_obstacle >= static_cast<int>(obstacles.size())) ui.selected_obstacle = -1;
+  const Eigen::Vector2d mw = ui.view.to_world(m);
+  const double slack = 4. * ui.content_scale / ui.view.pixels_per_meter;
   if (hovered && ui.drag == DragKind::kNone) {
     if (ImGui::IsMouseClicked(0)) {
       ui.drag_distance = 0.;
+      // Ctrl + left-drag on a link pulls it with a spring (session/commands.h GrabLinkAt), live runs only.
+      if (io.KeyCtrl && ui.timeline.live() &&
+          GrabLinkAt(ui.view, s, m, JointPickRadius(ui.view, ui.content_scale), q)) {
+        ui.drag = DragKind::kLink;
+        return;
+      }
+      if (tool) {  // press on an obstacle: select and move it; on the ground: draw a new one
+        const int k = ObstacleUnderPoint(obstacles, mw, slack);
+        ui.selected_obstacle = k;
+        ui.drag = k >= 0 ? DragKind::kMoveObstacle : DragKind::kNewObstacle;
+        ui.obstacle_anchor = k >= 0 ? Eigen::Vector2d(obstacles[k].x, obstacles[k].y) - mw : mw;
+        ui.obstacle_cursor = mw;
+        return;
+      }
       if (ui.hovered_joint >= 0) {
         ui.drag = DragKind::kJoint;
         ui.drag_joint = ui.hovered_joint;
       } else {
         ui.drag = NearTarget(ui, s, mouse) ? DragKind::kTarget : DragKind::kPan;
       }
+    } else if (ImGui::IsMouseClicked(1) && tool && ObstacleUnderPoint(obstacles, mw, slack) >= 0) {
+      q.post(RemoveObstacle{ObstacleUnderPoint(obstacles, mw, slack)});  // right-click deletes
+      ui.selected_obstacle = -1;
     } else if (ImGui::IsMouseClicked(1)) {
       ui.drag = DragKind::kTarget;
       TargetAt(ui.view, m, q);
@@ -72,8 +96,23 @@ void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
     if (ui.drag_distance > kClickSlop) ui.view_options.follow_head = false;
   }
   if (ui.drag == DragKind::kTarget && d.squaredNorm() > 0.) TargetAt(ui.view, m, q);
+  if (ui.drag == DragKind::kLink && mouse_valid) DragTo(ui.view, s, m, q);
+  if (ui.drag == DragKind::kNewObstacle && mouse_valid) ui.obstacle_cursor = mw;
+  if (ui.drag == DragKind::kMoveObstacle && mouse_valid && d.squaredNorm() > 0. && ui.selected_obstacle >= 0)
+    q.post(MoveObstacle{ui.selected_obstacle, mw + ui.obstacle_anchor});
   if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) {
     if (ui.drag == DragKind::kJoint) q.post(ToggleJoint{ui.drag_joint});
+    if (ui.drag == DragKind::kLink) ReleaseDragAt(q);
+    if (ui.drag == DragKind::kNewObstacle) {
+      const Obstacle o = ObstacleFromDrag(
+          ui.obstacle_tool == ObstacleTool::kBox ? Obstacle::Type::kBox : Obstacle::Type::kCircle,
+          ui.obstacle_anchor, ui.obstacle_cursor);
+      // A click without a drag (under 1 cm) makes nothing: it only deselects.
+      if (o.type == Obstacle::Type::kCircle ? o.r >= 0.01 : std::min(o.w, o.h) >= 0.01) {
+        q.post(AddObstacle{o});
+        ui.selected_obstacle = static_cast<int>(obstacles.size());
+      }
+    }
     ui.drag = DragKind::kNone;
     ui.drag_joint = -1;
   }
@@ -106,6 +145,10 @@ void DrawViewport(UiState& ui, const Session& s, RequestQueue& q) {
   DrawScene(ImGui::GetWindowDrawList(), ui, s, false);
   if (ui.hovered_joint >= 0 && ui.drag != DragKind::kPan)
     JointTooltip(ui, s, ui.hovered_joint);
+  else if (hovered && ui.drag == DragKind::kNone && ui.obstacle_tool != ObstacleTool::kNone &&
+           ObstacleUnderPoint(s.scenario().plant.world.obstacles, ui.view.to_world(FromIm(io.MousePos)),
+                              4. * ui.content_scale / ui.view.pixels_per_meter) >= 0)
+    ImGui::SetTooltip("obstacle: drag to move, right-click or Del to delete");
   else if (hovered && ui.drag == DragKind::kNone && NearTarget(ui, s, io.MousePos))
     ImGui::SetTooltip("target: drag to move");
   ImGui::End();
