@@ -4,6 +4,7 @@
 #   app.png      snakesim render: the default scenario at t = 30 s, all panels
 #   case2.png    snakesim render: Case 2 (right turn, joint 5 free from t = 0) at t = 70 s, after the turn
 #   session.png  snakesim script tests/scripts/readme_session.txt: steered left, joint 4 clicked, friction on
+#   world.png    snakesim script tests/scripts/readme_world.txt: the peg field, link 6 dragged (issue 14)
 #   figure.png   snakesim plot: the paper's panels of a case1_right_turn run (snakesim run)
 #   click_fail.gif  snakesim script tests/scripts/readme_click_fail.txt --video: joint 5 failed by a click,
 #                the MP4 made into a GIF by ffmpeg (palettegen + paletteuse, 8 fps, 560 px wide, ≤ 2 MB)
@@ -24,6 +25,8 @@ mkdir -p "$OUT"
 "$BIN" render case2_right_turn --at 70 --panels all --open steering,joints --out "$OUT/case2.png"
 "$BIN" script tests/scripts/readme_session.txt --headless --out "$TMP/session" > /dev/null
 cp "$TMP/session/session.png" "$OUT/session.png"
+"$BIN" script tests/scripts/readme_world.txt --headless --out "$TMP/world" > /dev/null
+cp "$TMP/world/world.png" "$OUT/world.png"
 "$BIN" run case1_right_turn --out "$TMP/case1" > /dev/null
 "$BIN" plot "$TMP/case1/trace.csv" --size 1400x1000 --title "case1_right_turn (Box2D plant, EKF, seed 1)" \
   --out "$OUT/figure.png"
