@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -103,6 +104,23 @@ TEST(SessionSave, ASavedSessionReplaysItsTraceBitForBit) {
   EXPECT_EQ(f[0].joint, 3);
   EXPECT_EQ(f[0].at, 2.0);
   SaveExpectReplay(s, test::TempDir("session_save"));
+}
+
+// An obstacle added at t = 1 s on the path the body reaches later: saved as present from t = 0, the same
+// run, since nothing was at its place before it came (the file cannot say when it appeared).
+TEST(SessionSave, AnObstacleAddedMidRunBeforeTheBodyGetsThereReplaysToo) {
+  const Scenario sc = LoadScenario(ResolveScenarioPath("peg_field"));
+  Session s(sc);
+  SaveStepTo(s, 1.0);
+  Obstacle o;
+  o.type = Obstacle::Type::kCircle;
+  o.x = 0.7;
+  o.y = 0.0;
+  o.r = 0.04;
+  SaveApply(s, AddObstacle{o});
+  SaveStepTo(s, 10.0);
+  std::printf("[ save       ] contact_time %.3f s\n", s.metrics().get("contact_time"));
+  SaveExpectReplay(s, test::TempDir("session_save_mid"));
 }
 
 }  // namespace
