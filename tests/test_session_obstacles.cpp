@@ -1,9 +1,10 @@
-// The obstacle tool at the session level (session/requests.h AddObstacle, MoveObstacle, RemoveObstacle;
-// sim/box2d_plant.h set_obstacles): an obstacle added live in the robot's way is touched, a deleted one is
-// gone, the model plant refuses them, a reset keeps them, and the timeline's resimulation is the same run to
-// the last bit.
+// The world tools at the session level (session/requests.h AddObstacle, MoveObstacle, RemoveObstacle,
+// SetJointLimits; sim/box2d_plant.h set_obstacles, set_joint_limits): an obstacle added live in the robot's
+// way is touched, a deleted one is gone, the model plant refuses them, a reset keeps them, the timeline's
+// resimulation is the same run to the last bit, and joint stops switched on live hold the joints.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -101,6 +102,37 @@ TEST(SessionObstacles, TheModelPlantRefusesObstaclesWithAMessage) {
   EXPECT_TRUE(IsErrorMessage(m[0])) << m[0];
   EXPECT_NE(m[0].find("Box2D plant"), std::string::npos) << m[0];
   EXPECT_TRUE(s.scenario().plant.world.obstacles.empty());
+}
+
+TEST(SessionObstacles, JointStopsSwitchedLiveHoldTheJointsAndAreKeptByAReset) {
+  Scenario sc = test::Default();  // joint stops off; the serpenoid swings the joints beyond 0.3 rad
+  Session s(sc);
+  for (int k = 0; k < 3000; ++k) ASSERT_TRUE(s.step());
+  EXPECT_GT(s.sim().true_state().q.tail(sc.robot.n - 1).cwiseAbs().maxCoeff(), 0.4);
+  const std::vector<std::string> m = ObstacleApply(s, SetJointLimits{true, 0.3});
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0], "joint stops at ±17.2° (live)");
+  EXPECT_TRUE(s.scenario().plant.box2d.joint_limits);
+  EXPECT_EQ(s.scenario().plant.box2d.joint_limit, 0.3);
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(s.step()) << s.sim().divergence_message();  // pulled in
+  double worst = 0.;
+  for (int k = 0; k < 4000; ++k) {
+    ASSERT_TRUE(s.step()) << s.sim().divergence_message();
+    worst = std::max(worst, s.sim().true_state().q.tail(sc.robot.n - 1).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 0.3 + 0.02) << "the stops hold |φ_i| ≤ 0.3 rad (Box2D's limit slop)";
+  ObstacleApply(s, ResetRun{});
+  EXPECT_TRUE(s.scenario().plant.box2d.joint_limits) << "a reset keeps the stops";
+  const std::vector<std::string> off = ObstacleApply(s, SetJointLimits{false, 0.3});
+  EXPECT_EQ(off[0], "joint stops off (live)");
+  const std::vector<std::string> bad = ObstacleApply(s, SetJointLimits{true, 4.});
+  EXPECT_TRUE(IsErrorMessage(bad[0])) << bad[0];
+  Scenario model = test::Default();
+  model.plant.type = PlantType::kModel;
+  Session sm(model);
+  const std::vector<std::string> r = ObstacleApply(sm, SetJointLimits{true, 0.3});
+  EXPECT_TRUE(IsErrorMessage(r[0])) << r[0];
+  EXPECT_FALSE(sm.scenario().plant.box2d.joint_limits);
 }
 
 bool ObstacleSameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
