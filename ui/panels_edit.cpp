@@ -110,7 +110,8 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::EndCombo();
   }
   Scenario& e = ui.scenario_edit;
-  // The world tools (ui/panels_world.cpp) edit these live: the edit keeps the session's (an apply does not undo them).
+  // The world tools (ui/panels_world.cpp) edit these live: the edit keeps the session's (an apply does not
+  // undo them).
   e.plant.world.obstacles = s.scenario().plant.world.obstacles;
   e.plant.box2d.joint_limits = s.scenario().plant.box2d.joint_limits;
   e.plant.box2d.joint_limit = s.scenario().plant.box2d.joint_limit;

@@ -44,8 +44,9 @@ struct UiState : FrontEnd {
   int drag_joint = -1;
   double drag_distance = 0.;  // pixels moved since the press
   bool fit_requested = true;  // fit the robot on the first frame
-  // The obstacle tool (the world tools, ui/panels_world.cpp): the shape a left-drag on empty ground makes, the obstacle selected
-  // (Del deletes it; −1 none), and the drag in progress (start point, or the grab's offset from the centre).
+  // The obstacle tool (the world tools, ui/panels_world.cpp): the shape a left-drag on empty ground makes,
+  // the obstacle selected (Del deletes it; −1 none), and the drag in progress (start point, or the grab's
+  // offset from the centre).
   ObstacleTool obstacle_tool = ObstacleTool::kNone;
   int selected_obstacle = -1;
   Eigen::Vector2d obstacle_anchor = Eigen::Vector2d::Zero();  // [m]
