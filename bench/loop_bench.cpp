@@ -140,7 +140,10 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
               o));
     }
     add("loop_truth", n, LoopMicroseconds(sb, o), n == 100 ? 1000. : 0.);
-    add("loop_ekf", n, LoopMicroseconds(ScenarioOfSize(n, PlantType::kBox2d, true), o), n == 20 ? 500. : 0.);
+    add("loop_ekf", n, LoopMicroseconds(ScenarioOfSize(n, PlantType::kBox2d, true), o),
+        n == 20   ? 500.
+        : n == 10 ? 15.
+                  : 0.);
   }
   for (const auto& [part, pts] : growth)
     if (pts.size() >= 2) out.push_back(MakeFigure("exponent." + part, GrowthExponent(pts), ""));

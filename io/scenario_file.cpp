@@ -305,10 +305,11 @@ void ReadEstimator(JsonReader& r, Scenario& s) {
     s.pseudo_diff.cutoff_hz = r.number("cutoff_hz", s.pseudo_diff.cutoff_hz, 1e-3, 1e6);
   }
   if (s.estimator != EstimatorKind::kEkf) {
-    for (const char* key : {"sigma_tau", "sigma_meas", "initial_std_pos", "initial_std_angle",
-                            "initial_std_vel", "initial_std_rate", "process_noise_pos", "process_noise_angle",
-                            "process_noise_vel", "process_noise_rate", "max_substep", "transition",
-                            "jacobian", "covariance_update", "wrap_angle_innovation"})
+    for (const char* key :
+         {"sigma_tau", "sigma_meas", "initial_std_pos", "initial_std_angle", "initial_std_vel",
+          "initial_std_rate", "process_noise_pos", "process_noise_angle", "process_noise_vel",
+          "process_noise_rate", "max_substep", "transition", "jacobian_every", "mean", "jacobian",
+          "covariance_update", "wrap_angle_innovation"})
       if (r.has(key)) r.fail(key, "is only read with estimator.type 'ekf'");
     r.finish();
     return;
@@ -327,6 +328,9 @@ void ReadEstimator(JsonReader& r, Scenario& s) {
   k.max_substep = r.number("max_substep", k.max_substep, 1e-6, 1., false);
   k.transition = r.choice("transition", "euler", {"euler", "rk4"}) == "rk4" ? TransitionJacobian::kRk4
                                                                             : TransitionJacobian::kEuler;
+  k.jacobian_every = r.integer("jacobian_every", k.jacobian_every, 1, 1000);
+  k.mean = r.choice("mean", "taylor2", {"taylor2", "rk4"}) == "rk4" ? MeanPropagation::kRk4
+                                                                    : MeanPropagation::kTaylor2;
   k.jacobian = r.choice("jacobian", "analytic", {"analytic", "autodiff"}) == "autodiff"
                    ? JacobianMethod::kAutoDiff
                    : JacobianMethod::kAnalytic;

@@ -84,6 +84,8 @@ json EstimatorJson(const Scenario& s) {
   e["process_noise_vel"] = k.process_noise_vel, e["process_noise_rate"] = k.process_noise_rate;
   e["max_substep"] = k.max_substep;
   e["transition"] = k.transition == TransitionJacobian::kRk4 ? "rk4" : "euler";
+  e["jacobian_every"] = k.jacobian_every;
+  e["mean"] = k.mean == MeanPropagation::kRk4 ? "rk4" : "taylor2";
   e["jacobian"] = k.jacobian == JacobianMethod::kAutoDiff ? "autodiff" : "analytic";
   e["covariance_update"] = k.covariance_update == CovarianceUpdate::kJoseph ? "joseph" : "standard";
   e["wrap_angle_innovation"] = k.wrap_angle_innovation;

@@ -25,6 +25,7 @@ Eigen::MatrixXd SnakeEkf::InitialCovariance() const {
 
 void SnakeEkf::reset(const State& x0) {
   filter_.reset(x0.eta(), InitialCovariance());
+  linearised_ago_ = -1;
   have_time_ = false;
   t_prev_ = 0.;
   updates_ = 0;
@@ -66,6 +67,11 @@ void SnakeEkf::predict(const Eigen::VectorXd& tau, double T_c) {
   else
     u_.setZero(robot_.n - 1);
   const int substeps = std::max(1, static_cast<int>(std::ceil(T_c / options_.max_substep - 1e-9)));
+  if (substeps == 1 && options_.transition == TransitionJacobian::kEuler) {
+    predict_one_step(T_c);
+    return;
+  }
+  linearised_ago_ = -1;
   DiscreteTransition& tr = transition_;
   PropagateEtaInto(robot_, friction_, filter_.x(), u_, T_c, substeps, options_.transition, options_.jacobian,
                    propagation_, tr);
@@ -74,6 +80,42 @@ void SnakeEkf::predict(const Eigen::VectorXd& tau, double T_c) {
     filter_.predict_second_order(tr.eta, tr.A_bottom, tr.h, Q_);
   else
     filter_.predict(tr.eta, tr.F, Q_);
+}
+
+void SnakeEkf::predict_one_step(double T_c) {
+  const int k = robot_.n + 2;
+  const double h = T_c;
+  const Eigen::VectorXd& x = filter_.x();
+  const bool relinearise = linearised_ago_ < 0 || linearised_ago_ + 1 >= options_.jacobian_every ||
+                           T_c != T_linearised_ || A_b_.rows() != k;
+  if (relinearise) {
+    EtaDotLinearisation& l = propagation_.l1;
+    LineariseEtaDotInto(robot_, friction_, x, u_, true, options_.jacobian, propagation_.linearisation, l);
+    A_b_ = l.A.bottomRows(k);
+    ProcessNoiseInto(l.B, T_c, MMt_, Q_);
+    f_ = l.eta_dot;
+    linearised_ago_ = 0;
+    T_linearised_ = T_c;
+  } else {
+    EtaDotInto(robot_, friction_, x, u_, propagation_.dynamics, propagation_.qdd, f_);
+    ++linearised_ago_;
+  }
+  if (options_.mean == MeanPropagation::kTaylor2) {
+    // η̂ + h f + ½ h² A f with A f = [f_q̇; A_b f] (A's top rows are [0 I]).
+    x_pred_ = x + h * f_;
+    x_pred_.head(k) += (0.5 * h * h) * f_.tail(k);
+    x_pred_.tail(k).noalias() += (0.5 * h * h) * (A_b_ * f_);
+  } else {  // the RK4 step, as PropagateEtaInto computes it
+    stage_ = x + 0.5 * h * f_;
+    EtaDotInto(robot_, friction_, stage_, u_, propagation_.dynamics, propagation_.qdd, k2_);
+    stage_ = x + 0.5 * h * k2_;
+    EtaDotInto(robot_, friction_, stage_, u_, propagation_.dynamics, propagation_.qdd, k3_);
+    stage_ = x + h * k3_;
+    EtaDotInto(robot_, friction_, stage_, u_, propagation_.dynamics, propagation_.qdd, k4_);
+    x_pred_ = x;
+    x_pred_ += (h / 6.) * (f_ + 2. * k2_ + 2. * k3_ + k4_);
+  }
+  filter_.predict_second_order(x_pred_, A_b_, h, Q_);
 }
 
 KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {

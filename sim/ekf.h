@@ -19,7 +19,17 @@
 // T_c|λ| ≤ 0.25 and F's O((T_c A)²) error only perturbs the covariance (A is strongly non-normal, so single
 // entries of F can be off by ~0.2; tests/test_ekf_jacobian.cpp prints them). On the tracking tests kEuler
 // and kRk4 give the same errors to three digits, and kEuler needs one Jacobian per step instead of four.
-// The mean is always the full RK4 step. kRk4 gives the exact derivative of the RK4 map (long periods).
+// kRk4 gives the exact derivative of the RK4 map (long periods).
+//
+// Cost (one substep, kEuler): relinearising costs more than the rest of an update together (the analytic
+// ∂r/∂η, H⁻¹ of it and of E, Q), and along a run A changes on the gait's time scale (seconds), not the
+// control period's. So A, B and Q are recomputed every jacobian_every periods (default 8) and kept in
+// between, and the prior mean is the second-order Taylor step η̂ + h f + ½ h² A f from the same A (one
+// dynamics evaluation, f, per period instead of RK4's four; O(h³) against O(h⁵) per step, at h = 1 ms far
+// below the model's mismatch with the plant). Instructions per update() at n = 10 (callgrind, the bench's
+// `ekf` loop): 215k with jacobian_every = 1 and the RK4 mean, 180k with the Taylor mean, 136k / 115k / 104k
+// with jacobian_every = 2 / 4 / 8. Estimation errors on the three tracking setups of tests/test_ekf.cpp
+// (matched plant, joint 5 passive, Case 3 mismatch) change by less than 0.1 % at 8 (the test prints them).
 //
 // A = ∂(f + Bτ)/∂η is analytic by default (JacobianMethod::kAnalytic, O(n²)); the AutoDiff version through
 // the templated model is kept as the reference that the tests compare it with. Cost of one update()
@@ -40,6 +50,11 @@
 #include "sim/small_cholesky.h"
 
 namespace snakesim {
+
+// The prior mean η̂⁻ over one control period h = T_c (one substep):
+//   kRk4:     the RK4 step of η̇ (three more evaluations of the dynamics)
+//   kTaylor2: η̂ + h f + ½ h² A f, f = η̇(η̂), A = ∂η̇/∂η (the linearisation the covariance uses): O(h³) per step
+enum class MeanPropagation { kRk4, kTaylor2 };
 
 struct EkfOptions {
   double sigma_tau = 1e-3;   // torque noise per joint [N m] (paper Sec. V)
@@ -64,6 +79,11 @@ struct EkfOptions {
   double process_noise_rate = 0.5;    // θ̇_1, φ̇_i [rad s^-3/2]
 
   double max_substep = 1e-3;  // longest RK4 step of the prediction [s] (the model plant's default dt)
+  // With one substep and kEuler (the defaults): relinearise (A, B and so Q) every `jacobian_every`
+  // predictions and keep them in between (1: every control period), and propagate the mean by RK4 (kRk4) or
+  // by the second-order Taylor step from the linearisation (kTaylor2). See "Cost" in the header comment.
+  int jacobian_every = 8;
+  MeanPropagation mean = MeanPropagation::kTaylor2;
   TransitionJacobian transition = TransitionJacobian::kEuler;
   JacobianMethod jacobian = JacobianMethod::kAnalytic;  // kAutoDiff: the reference, slower (ekf_jacobian.h)
   CovarianceUpdate covariance_update = CovarianceUpdate::kStandard;
@@ -122,6 +142,12 @@ class SnakeEkf : public Estimator {
   PropagationWorkspace propagation_;
   DiscreteTransition transition_;
   Eigen::MatrixXd MMt_, Q_;
+  // The one-substep Euler path (predict_one_step): A's bottom rows, f, the prior mean, the age of A.
+  void predict_one_step(double T_c);
+  Eigen::MatrixXd A_b_;
+  Eigen::VectorXd f_, x_pred_, stage_, k2_, k3_, k4_;
+  int linearised_ago_ = -1;  // predictions since A_b_ and Q_ were computed (−1: never)
+  double T_linearised_ = 0.;
 };
 
 }  // namespace snakesim

@@ -113,17 +113,6 @@ void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, c
   }
 }
 
-// η̇ = [q̇; q̈] into out, with the caller's storage (qdd: q̈).
-void EtaDotInto(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& eta,
-                const Eigen::VectorXd& tau, DynamicsWorkspace& w, Eigen::VectorXd& qdd,
-                Eigen::VectorXd& out) {
-  const Eigen::Index k = eta.size() / 2;
-  out.resize(2 * k);
-  out.head(k) = eta.tail(k);
-  ForwardDynamicsInto(rp, fp, eta.head(k), eta.tail(k), tau, w, qdd);
-  out.tail(k) = qdd;
-}
-
 // A M using A = [0 I; A_21 A_22]: the top block is a copy, only the bottom half is a product.
 Eigen::MatrixXd TimesA(const Eigen::MatrixXd& A, const Eigen::MatrixXd& M) {
   const Eigen::Index k = A.rows() / 2;
@@ -134,6 +123,16 @@ Eigen::MatrixXd TimesA(const Eigen::MatrixXd& A, const Eigen::MatrixXd& M) {
 }
 
 }  // namespace
+
+void EtaDotInto(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& eta,
+                const Eigen::VectorXd& tau, DynamicsWorkspace& w, Eigen::VectorXd& qdd,
+                Eigen::VectorXd& out) {
+  const Eigen::Index k = eta.size() / 2;
+  out.resize(2 * k);
+  out.head(k) = eta.tail(k);
+  ForwardDynamicsInto(rp, fp, eta.head(k), eta.tail(k), tau, w, qdd);
+  out.tail(k) = qdd;
+}
 
 void LineariseEtaDotInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
                          const Eigen::VectorXd& tau, bool with_B, JacobianMethod method,

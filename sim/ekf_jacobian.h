@@ -83,6 +83,10 @@ VecX<T> InertiaTimes(const RobotParams& rp, const VecX<T>& q, const Eigen::Vecto
   return out;
 }
 
+// η̇ = f(η) + B(η) τ = [q̇; q̈] into out, with the caller's storage (qdd: q̈); no linearisation.
+void EtaDotInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
+                const Eigen::VectorXd& tau, DynamicsWorkspace& w, Eigen::VectorXd& qdd, Eigen::VectorXd& out);
+
 enum class JacobianMethod { kAnalytic, kAutoDiff };
 
 // η̇ and its linearisation at (η, τ).

@@ -175,6 +175,91 @@ TEST(SnakeEkf, StaysUsefulUnderCase3FrictionMismatch) {
   EXPECT_LT(r3.mean_nis_per_dof, 1.3);
 }
 
+// With jacobian_every = 1 and the RK4 mean, SnakeEkf::predict is the filter on PropagateEta's transition
+// (bit for bit); the Taylor mean differs from RK4's by O(h³).
+TEST(SnakeEkf, OneStepPredictionMatchesPropagateEta) {
+  const int n = 10;
+  const RobotParams rp = Robot(n);
+  State x0(n);
+  for (int i = 0; i < n + 2; ++i) {
+    x0.q(i) = 0.3 * std::sin(1. + 2. * i);
+    x0.qd(i) = 0.4 * std::cos(3. + i);
+  }
+  const Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(n - 1, -0.2, 0.3);
+  EkfOptions o;
+  o.jacobian_every = 1;
+  o.mean = MeanPropagation::kRk4;
+  SnakeEkf ekf(rp, FrictionParams{}, o);
+  ekf.reset(x0);
+  ekf.predict(tau, 1e-3);
+  const DiscreteTransition tr =
+      PropagateEta(rp, FrictionParams{}, x0.eta(), tau, 1e-3, 1, TransitionJacobian::kEuler);
+  ExtendedKalmanFilter f;
+  f.reset(x0.eta(), ekf.InitialCovariance());
+  f.predict_second_order(tr.eta, tr.A_bottom, tr.h, ekf.ProcessNoise(tr.B, 1e-3));
+  EXPECT_EQ(ekf.eta(), f.x());
+  EXPECT_EQ(ekf.covariance(), f.P());
+
+  o.mean = MeanPropagation::kTaylor2;
+  SnakeEkf taylor(rp, FrictionParams{}, o);
+  taylor.reset(x0);
+  taylor.predict(tau, 1e-3);
+  EXPECT_EQ(taylor.covariance(), f.P());  // the same A and Q
+  // Third order: halving h divides the difference from RK4 by about 8 (≥ 6 allowed).
+  double d[2];
+  for (const int halve : {0, 1}) {
+    const double h = halve ? 5e-4 : 1e-3;
+    taylor.reset(x0);
+    taylor.predict(tau, h);
+    d[halve] = (taylor.eta() -
+                PropagateEta(rp, FrictionParams{}, x0.eta(), tau, h, 1, TransitionJacobian::kEuler).eta)
+                   .cwiseAbs()
+                   .maxCoeff();
+  }
+  std::cout << "Taylor mean against RK4: " << d[0] << " at h = 1 ms, " << d[1] << " at 0.5 ms\n";
+  EXPECT_GT(d[1], 0.);
+  EXPECT_GT(d[0] / d[1], 6.);
+}
+
+// The one-substep prediction with A kept for `jacobian_every` periods and the Taylor mean (EkfOptions)
+// against relinearising every period with the RK4 mean, on the three setups above (same plant run, same
+// noise draws, 5 s): the estimation errors may not grow by more than 5 % (+ 0.1 mm / 1 mrad of slack) up to
+// the default of 8 periods; 16 is printed for the record.
+TEST(SnakeEkf, KeptJacobianAndTaylorMeanKeepTheAccuracy) {
+  struct Case {
+    const char* what;
+    FrictionParams plant;
+    int free_joint;
+  };
+  const Case cases[] = {{"all joints measured", FrictionParams{}, -1},
+                        {"joint 5 passive and unmeasured", FrictionParams{}, 4},
+                        {"Case 3 friction mismatch, joint 5 unmeasured", FrictionParams::TableII(), 4}};
+  for (const Case& c : cases) {
+    TrackingSetup s;
+    s.seconds = 5.;
+    s.plant_friction = c.plant;
+    s.free_joint = c.free_joint;
+    s.options.jacobian_every = 1;
+    s.options.mean = MeanPropagation::kRk4;
+    const TrackingResult ref = RunOnModelPlant(s);
+    for (const int every : {1, 8, 16}) {
+      s.options.jacobian_every = every;
+      s.options.mean = MeanPropagation::kTaylor2;
+      const TrackingResult r = RunOnModelPlant(s);
+      std::cout << c.what << ", jacobian_every " << every << ", taylor2 mean: RMS pos " << 1e3 * r.rms_pos
+                << " mm (rk4, every period: " << 1e3 * ref.rms_pos << "), angle " << r.rms_angle << " ("
+                << ref.rms_angle << "), free joint " << r.rms_phi_free << " (" << ref.rms_phi_free
+                << "), velocity end " << r.vel_err_end << " (" << ref.vel_err_end << "), NIS/m "
+                << r.mean_nis_per_dof << " (" << ref.mean_nis_per_dof << ")\n";
+      if (every > EkfOptions{}.jacobian_every) continue;  // printed for the record
+      EXPECT_LT(r.rms_pos, 1.05 * ref.rms_pos + 1e-4) << c.what << ", every " << every;
+      EXPECT_LT(r.rms_angle, 1.05 * ref.rms_angle + 1e-3) << c.what << ", every " << every;
+      EXPECT_LT(r.rms_phi_free, 1.05 * ref.rms_phi_free + 1e-3) << c.what << ", every " << every;
+      EXPECT_LT(r.vel_err_end, 1.05 * ref.vel_err_end + 1e-3) << c.what << ", every " << every;
+    }
+  }
+}
+
 // The first update after reset only corrects; a lost joint angle shrinks the measurement and leaves that
 // angle's variance above the measured ones'; an angle measured 2π away is the same angle.
 TEST(SnakeEkf, MeasurementBookkeeping) {

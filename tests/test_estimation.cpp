@@ -199,7 +199,8 @@ TEST(Estimation, EstimatorAndNoiseKeysAreReadAndValidated) {
                   "initial_std_angle": 0.06, "initial_std_vel": 0.2, "initial_std_rate": 0.7,
                   "process_noise_pos": 1e-4, "process_noise_angle": 2e-4, "process_noise_vel": 0.1,
                   "process_noise_rate": 1.0, "max_substep": 5e-4, "transition": "rk4", "jacobian": "autodiff",
-                  "covariance_update": "joseph", "wrap_angle_innovation": false},
+                  "covariance_update": "joseph", "wrap_angle_innovation": false, "jacobian_every": 3,
+                  "mean": "rk4"},
     "noise": {"torque_sigma": 1e-3, "measurement_sigma": 1e-2}
   })"),
                                    "tests/est.json");
@@ -220,6 +221,8 @@ TEST(Estimation, EstimatorAndNoiseKeysAreReadAndValidated) {
   EXPECT_EQ(s.ekf.jacobian, JacobianMethod::kAutoDiff);
   EXPECT_EQ(s.ekf.covariance_update, CovarianceUpdate::kJoseph);
   EXPECT_FALSE(s.ekf.wrap_angle_innovation);
+  EXPECT_EQ(s.ekf.jacobian_every, 3);
+  EXPECT_EQ(s.ekf.mean, MeanPropagation::kRk4);
   EXPECT_EQ(s.noise.torque_sigma, 1e-3);
   EXPECT_EQ(s.noise.measurement_sigma, 1e-2);
   // Defaults: the true state, no noise.
@@ -236,6 +239,9 @@ TEST(Estimation, EstimatorAndNoiseKeysAreReadAndValidated) {
                        {"estimator.initial_std_rate"});
   ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"transition", "euler2"}}}},
                        {"estimator.transition", "rk4"});
+  ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"jacobian_every", 0}}}},
+                       {"estimator.jacobian_every", "0"});
+  ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"mean", "euler"}}}}, {"estimator.mean", "taylor2"});
   ExpectEstimatorError({{"estimator", {{"type", "ekf"}, {"proces_noise_rate", 1}}}},
                        {"estimator.proces_noise_rate", "process_noise_rate"});
   ExpectEstimatorError({{"noise", {{"torque_sigma", -1e-3}}}}, {"noise.torque_sigma", "-0.001"});
