@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -144,6 +145,15 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
         n == 20   ? 500.
         : n == 10 ? 15.
                   : 0.);
+  }
+  // The paper's right turn with the true state at n = 100 on Box2D (Table I links, the default K_φ): the real
+  // closed loop of docs/model.md "Long bodies on Box2D", Box2dSolverRule's 8 world steps per plant step.
+  if (std::find(o.sizes.begin(), o.sizes.end(), 100) != o.sizes.end()) {
+    Scenario s = LoadScenario(ResolveScenarioPath("case1_right_turn_truth"));
+    s.robot.n = 100;
+    s.gains.K_phi = ControllerGains{}.K_phi;
+    s.plant.type = PlantType::kBox2d;
+    out.push_back(MakeFigure("step_us.loop_truth_box2d_turn.n100", LoopMicroseconds(s, o), "us", 1000.));
   }
   for (const auto& [part, pts] : growth)
     if (pts.size() >= 2) out.push_back(MakeFigure("exponent." + part, GrowthExponent(pts), ""));

@@ -23,7 +23,8 @@ Eigen::Vector2d ToEigen(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
 Box2dSolver Box2dSolverRule(const Box2dOptions& o, int n, double dt) {
   Box2dSolver s;
   const int per_ms = std::max(1, static_cast<int>(std::ceil(dt / 1e-3 - 1e-9)));
-  s.substeps = o.substeps > 0 ? o.substeps : (n <= 25 ? 1 : (2 * n + 24) / 25) * per_ms;
+  const int long_body = std::max((2 * n + 24) / 25, (n * n + 1249) / 1250);  // ⌈2n/25⌉, ⌈n²/1250⌉
+  s.substeps = o.substeps > 0 ? o.substeps : (n <= 25 ? 1 : long_body) * per_ms;
   s.velocity_iterations = o.velocity_iterations > 0 ? o.velocity_iterations : 20;
   s.position_iterations = o.position_iterations > 0 ? o.position_iterations : 4;
   return s;

@@ -29,7 +29,8 @@
 namespace snakesim {
 
 // The solver settings a plant step uses: the options' values where they are > 0, else the rule
-//   substeps = (n ≤ 25 ? 1 : ⌈2n / 25⌉) · ⌈dt / 1 ms⌉,  velocity_iterations = 20,  position_iterations = 4,
+//   substeps = (n ≤ 25 ? 1 : max(⌈2n / 25⌉, ⌈n² / 1250⌉)) · ⌈dt / 1 ms⌉ (4, 8, 32 at n = 50, 100, 200),
+//   velocity_iterations = 20,  position_iterations = 4,
 // measured in docs/model.md ("Long bodies on Box2D"): n ≤ 25 at 1 ms keeps the settings every earlier
 // result was computed with (one world step, 20 + 4 iterations).
 struct Box2dSolver {
