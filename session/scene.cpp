@@ -44,7 +44,7 @@ std::vector<Eigen::Vector2d> Path(const std::vector<double>& x, const std::vecto
 
 Scene DescribeScene(const Session& s, const SceneOptions& o) {
   Scene sc;
-  const History& h = s.history();
+  const History& h = o.history ? *o.history : s.history();
   const TraceRow* at = o.at;
   const double t = at ? at->t : s.sim().time();
   const std::size_t from = h.first_at_or_after(t - o.trail_seconds);

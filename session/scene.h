@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "session/history.h"
 #include "sim/robot.h"
 #include "sim/simulation.h"
 #include "sim/state.h"
@@ -50,6 +51,8 @@ struct SceneOptions {
   // A past instant from the record (session/timeline.h) instead of now: the body, failures, estimate and
   // reference of that row; the trail up to it, and the reference ahead as it was recorded after it.
   const TraceRow* at = nullptr;
+  const History* history = nullptr;  // the trail's and reference's samples instead of s.history() (a window
+                                     // of the record: session/record_history.h)
 };
 
 struct Scene {

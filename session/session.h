@@ -133,6 +133,8 @@ class Session {
 
   Eigen::Vector3d head_pose() const;  // [x_h, y_h, θ_1]
   const History& history() const { return history_; }
+  // Samples the live history keeps (History::capacity; tests make it small to reach its end quickly).
+  void set_history_capacity(std::size_t samples) { history_.capacity = samples; }
   long rows() const { return rows_; }
   Metrics metrics() const { return metrics_.finish(*sim_); }
   // Writes DIR/trace.csv and DIR/metrics.json of the session so far (the formats of `snakesim run`).

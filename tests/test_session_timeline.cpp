@@ -11,8 +11,10 @@
 #include "io/scenario_file.h"
 #include "io/trace_csv.h"
 #include "session/history_path.h"
+#include "session/record_history.h"
 #include "session/registry.h"
 #include "session/requests.h"
+#include "session/scene.h"
 #include "session/session.h"
 #include "session/timeline.h"
 #include "tests/test_support.h"
@@ -252,6 +254,77 @@ TEST(DecimatedPath, KeepsAFewPointsWithinTheToleranceAndFollowsTheHistoryIncreme
   p.update(h, &History::x_h, &History::y_h, row.t - 40., row.t - 10., 4. * tol);
   EXPECT_EQ(p.rebuilds(), r + 1);
   EXPECT_LT(p.xs().size(), before);
+}
+
+// Scrubbed back beyond what the live history keeps, the plots and the trail come from the record (the
+// spool): a history of 1000 samples (10 s) over a 40 s run keeps only the last 5-10 s.
+TEST(RecordHistory, AnInstantOlderThanTheLiveHistoryIsReadFromTheRecord) {
+  Session s(test::Default());
+  s.set_history_capacity(1000);
+  for (int k = 0; k < 40000; ++k) ASSERT_TRUE(s.step());  // t = 40 s
+  ASSERT_GT(s.history().dropped, 0u);
+  ASSERT_GT(s.history().t.front(), 25.);
+  TimelineCursor c;
+  ScrubBy(c, s, -28.);  // t = 12 s: long gone from the live history
+  ASSERT_FALSE(c.live());
+  ASSERT_NEAR(c.shown->t, 12., 1e-9);
+  EXPECT_EQ(s.history().first_at_or_after(c.shown->t - 30.), 0u);
+  EXPECT_EQ(s.history().t.front() > c.shown->t, true) << "the live history has nothing to draw there";
+
+  ShownHistory shown;
+  shown.update(c, s, 5., 2.);
+  ASSERT_TRUE(shown.from_record());
+  const History& h = shown.get(s);
+  // The window [7, 14] s at the history's 10 ms: about 700 samples, each the record's row at its time.
+  ASSERT_GT(h.size(), 690u);
+  ASSERT_LT(h.size(), 710u);
+  EXPECT_GE(h.t.front(), 7. - 1e-9);
+  EXPECT_LT(h.t.front(), 7. + 0.01);
+  EXPECT_LE(h.t.back(), 14. + 1e-9);
+  EXPECT_GT(h.t.back(), 14. - 0.011);
+  EXPECT_EQ(h.tau.size(), static_cast<std::size_t>(s.scenario().robot.n - 1));
+  for (std::size_t i = 0; i < h.size(); i += 97) {
+    const long k = RecordRowAtTime(s, h.t[i]);
+    const std::optional<TraceRow> r = RecordedRow(s, k);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->t, h.t[i]);
+    EXPECT_EQ(r->x.q(0), h.x_h[i]);
+    EXPECT_EQ(r->x.q(1), h.y_h[i]);
+    EXPECT_EQ(r->ref.w(0), h.xr[i]);
+    EXPECT_EQ(r->V, h.V[i]);
+    EXPECT_EQ(r->tau(3), h.tau[3][i]);
+    if (i > 0) EXPECT_NEAR(h.t[i] - h.t[i - 1], 0.01, 1e-9);
+  }
+  // The viewport's trail from it: the last 5 s up to the instant shown, not after it.
+  SceneOptions so;
+  so.trail_seconds = 5.;
+  so.at = &*c.shown;
+  so.history = &h;
+  const Scene scene = DescribeScene(s, so);
+  ASSERT_GT(scene.trail.size(), 400u);
+  const std::size_t end = h.first_at_or_after(c.shown->t + 1e-9);
+  EXPECT_EQ(scene.trail.back().x(), h.x_h[end - 1]);
+  EXPECT_LE(h.t[end - 1], c.shown->t);
+  EXPECT_FALSE(scene.reference_ahead.empty());  // the reference after the instant, as recorded
+  so.history = nullptr;
+  EXPECT_TRUE(DescribeScene(s, so).trail.empty()) << "without the record the trail was empty";
+
+  // Kept between frames: read again only when the instant or the window changes; live again: the live one.
+  const long reads = shown.reads();
+  shown.update(c, s, 5., 2.);
+  EXPECT_EQ(shown.reads(), reads);
+  ScrubBy(c, s, 1.);
+  shown.update(c, s, 5., 2.);
+  EXPECT_EQ(shown.reads(), reads + 1);
+  EXPECT_NEAR(shown.get(s).t.back(), 15., 0.011);
+  ScrubBy(c, s, 20.);  // t = 33 s: within the live history
+  shown.update(c, s, 5., 2.);
+  EXPECT_FALSE(shown.from_record());
+  EXPECT_EQ(&shown.get(s), &s.history());
+  ScrubBy(c, s, 100.);
+  ASSERT_TRUE(c.live());
+  shown.update(c, s, 5., 2.);
+  EXPECT_FALSE(shown.from_record());
 }
 
 }  // namespace

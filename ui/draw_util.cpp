@@ -58,6 +58,20 @@ void AddDashedPolyline(ImDrawList* dl, const ImVec2* pts, int count, ImU32 col, 
   }
 }
 
+std::vector<ImVec2> ThinPolyline(const std::vector<ImVec2>& pts, float min_px) {
+  if (pts.size() <= 2) return pts;
+  std::vector<ImVec2> out;
+  out.reserve(std::min<std::size_t>(pts.size(), 1024));
+  out.push_back(pts.front());
+  const float min2 = min_px * min_px;
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    const float dx = pts[i].x - out.back().x, dy = pts[i].y - out.back().y;
+    if (dx * dx + dy * dy >= min2) out.push_back(pts[i]);
+  }
+  out.push_back(pts.back());
+  return out;
+}
+
 void AddArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 col, float thickness, float head) {
   const float dx = to.x - from.x, dy = to.y - from.y;
   const float len = std::sqrt(dx * dx + dy * dy);

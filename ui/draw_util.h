@@ -3,6 +3,9 @@
 #include <imgui.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace snakesim::ui {
 
@@ -14,6 +17,13 @@ inline Eigen::Vector2d FromIm(const ImVec2& v) { return Eigen::Vector2d(v.x, v.y
 // A polyline drawn as dashes of `dash` pixels separated by `gap` pixels, continuous across vertices.
 void AddDashedPolyline(ImDrawList* dl, const ImVec2* pts, int count, ImU32 col, float thickness, float dash,
                        float gap);
+// The polyline without the points closer than min_px to the last one kept (the first and the last stay):
+// a path of thousands of samples a fraction of a pixel apart then costs its length in pixels, not its
+// sample count (the viewport's trail and the reference behind it, 30 s at 10 ms).
+std::vector<ImVec2> ThinPolyline(const std::vector<ImVec2>& pts, float min_px);
+// A line width rounded to whole pixels (at least 1): ImGui draws those from its baked line texture, 2
+// triangles per segment where a fractional width takes 6 (llvmpipe's cost per triangle dominates a plot).
+inline float WholePixels(float width) { return std::max(1.f, std::round(width)); }
 // An arrow from `from` to `to` with a filled head of size `head` pixels.
 void AddArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 col, float thickness, float head);
 // A capsule (stadium) between a and b of radius r, with an outline.

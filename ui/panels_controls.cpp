@@ -68,6 +68,19 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
 }
 
 void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
+  // The reference and the error of the instant shown (a scrubbed timeline, a replay), not of the live run.
+  const RefSample& ref = ShownRow(ui.timeline, s).ref;
+  const Eigen::VectorXd& q_shown = ShownState(ui.timeline, s).q;
+  auto shown_values = [&]() {
+    ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
+    ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
+                std::remainder(ref.w(2) - q_shown(2), 2. * M_PI));
+  };
+  if (ui.timeline.replay) {  // nothing to steer: the recorded run's reference at the instant shown
+    ImGui::TextDisabled("replay: the recorded reference");
+    shown_values();
+    return;
+  }
   const bool op = s.reference_mode() == ReferenceMode::kOperator;
   if (ImGui::RadioButton("operator", op) && !op) q.post(UseOperator{s.operator_command()});
   ImGui::SameLine();
@@ -100,11 +113,7 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
   } else {
     ImGui::TextDisabled("steering keys or a right-click take over");
   }
-  const RefSample& ref = s.sim().last_row().ref;
-  const Eigen::Vector3d w = s.head_pose();
-  ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
-  ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - w(0), ref.w(1) - w(1)),
-              std::remainder(ref.w(2) - w(2), 2. * M_PI));
+  shown_values();
 }
 
 void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {

@@ -42,7 +42,7 @@ PlotOptions TimeAxes(const UiState& ui, const Session& s, const char* title, con
 // k plots side by side in a row of the given height, then the path plot on the right.
 void Row(UiState& ui, const Session& s, float height,
          const std::vector<std::pair<PlotOptions, std::vector<PlotSeries>>>& plots) {
-  const History& h = s.history();
+  const History& h = ui.shown_history.get(s);
   const float gap = ImGui::GetStyle().ItemSpacing.x;
   const float avail = ImGui::GetContentRegionAvail().x;
   const float path_w = std::min(avail * 0.3f, height * 1.25f);
@@ -97,7 +97,7 @@ void DrawPlots(UiState& ui, const Session& s) {
   }
   ui.plots_rect = BeginPanel("Plots", &ui.show_plots, Panel::kPlots, &ui.layout.plots, ui,
                              ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-  const History& h = s.history();
+  const History& h = ui.shown_history.get(s);  // from the record beyond the live history
   const std::size_t end = ui.timeline.live() ? h.size() : h.first_at_or_after(ui.timeline.shown->t + 1e-9);
   if (ImGui::BeginTabBar("plots")) {
     const float fs = ImGui::GetFontSize();

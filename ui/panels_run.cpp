@@ -202,6 +202,11 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::TextColored(ImVec4(1.f, 0.75f, 0.2f, 1.f), "%s", buf);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("This machine cannot step the simulation at the requested speed: it runs slower.");
+  } else if (ui.timeline.replay) {  // nothing is simulated: the playback speed of the recorded trace
+    std::snprintf(buf, sizeof buf, ui.run.playing ? "replay at %.2fx" : "replay, paused (%.2fx)",
+                  ui.run.speed);
+    next(buf);
+    ImGui::TextUnformatted(buf);
   } else {
     std::snprintf(buf, sizeof buf, "%.2fx real time", ui.run.playing ? ui.run.rtf : 0.);
     next(buf);

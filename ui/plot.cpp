@@ -49,8 +49,12 @@ void Flush(ImDrawList* dl, std::vector<ImVec2>& pts, const PlotSeries& s, bool r
   pts.clear();
 }
 
-// Draws one series; a sorted series with more points than 2× the pixel width keeps each column's min/max.
-void DrawSeries(ImDrawList* dl, const PlotSeries& s, const Mapper& m, bool sorted) {
+// Draws one series; a sorted series with more points than 2× the pixel width keeps each column's min/max
+// (one point where they are within a pixel), so that a full window costs its width in pixels whatever the
+// sample count. Widths are whole pixels (WholePixels: textured lines, a third of the triangles).
+void DrawSeries(ImDrawList* dl, const PlotSeries& series, const Mapper& m, bool sorted) {
+  PlotSeries s = series;
+  s.thickness = WholePixels(s.thickness);
   int i0, i1;
   VisibleRange(s, m.x0, m.x1, sorted, &i0, &i1);
   std::vector<ImVec2> pts;
@@ -72,8 +76,9 @@ void DrawSeries(ImDrawList* dl, const PlotSeries& s, const Mapper& m, bool sorte
   auto emit = [&]() {
     if (imin < 0) return;
     const int a = std::min(imin, imax), b = std::max(imin, imax);
-    pts.push_back(m(s.x[a], s.y[a]));
-    if (b != a) pts.push_back(m(s.x[b], s.y[b]));
+    const ImVec2 pa = m(s.x[a], s.y[a]), pb = m(s.x[b], s.y[b]);
+    pts.push_back(pa);
+    if (b != a && std::abs(pb.y - pa.y) >= 1.f) pts.push_back(pb);
   };
   for (int i = i0; i < i1; ++i) {
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
@@ -216,9 +221,9 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
       const ImVec2 la(x, y + 0.5f * fs), lb(x + sample, y + 0.5f * fs);
       if (s.dashed) {
         const ImVec2 seg[2] = {la, lb};
-        AddDashedPolyline(dl, seg, 2, s.color, s.thickness, 5.f, 3.f);
+        AddDashedPolyline(dl, seg, 2, s.color, WholePixels(s.thickness), 5.f, 3.f);
       } else {
-        dl->AddLine(la, lb, s.color, s.thickness);
+        dl->AddLine(la, lb, s.color, WholePixels(s.thickness));
       }
       dl->AddText(font, fs, ImVec2(lb.x + pad, y), o.text, s.label.c_str());
       return lb.x + pad + font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x + 3 * pad;

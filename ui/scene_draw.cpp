@@ -174,20 +174,22 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   so.ahead_seconds = o.ahead_seconds;
   so.friction_scale = o.friction_scale;
   if (!ui.timeline.live()) so.at = &*ui.timeline.shown;  // a past instant (the toolbar's timeline)
+  so.history = &ui.shown_history.get(s);
   const Scene scene = DescribeScene(s, so);
   if (!scene.trail.empty()) {
-    const auto pts = ToScreen(v, scene.trail);
-    if (pts.size() > 1) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col::kTrail, 0, 2.f * sc);
+    const auto pts = ThinPolyline(ToScreen(v, scene.trail), 2.f);
+    if (pts.size() > 1)
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col::kTrail, 0, WholePixels(2.f * sc));
   }
   if (o.show_reference) {
     if (!scene.reference_behind.empty()) {
-      const auto pts = ToScreen(v, scene.reference_behind);
-      AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), col::kRefBehind, 1.5f * sc, 6.f * sc,
-                        5.f * sc);
+      const auto pts = ThinPolyline(ToScreen(v, scene.reference_behind), 2.f);
+      AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), col::kRefBehind, WholePixels(1.5f * sc),
+                        6.f * sc, 5.f * sc);
     }
     const auto ahead = ToScreen(v, scene.reference_ahead);
-    AddDashedPolyline(dl, ahead.data(), static_cast<int>(ahead.size()), col::kRefAhead, 2.f * sc, 8.f * sc,
-                      5.f * sc);
+    AddDashedPolyline(dl, ahead.data(), static_cast<int>(ahead.size()), col::kRefAhead, WholePixels(2.f * sc),
+                      8.f * sc, 5.f * sc);
   }
   DrawObstacles(dl, v, scene.obstacles);
   if (scene.target) {

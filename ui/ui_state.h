@@ -11,6 +11,7 @@
 #include "session/front_end.h"
 #include "session/history_path.h"
 #include "session/panel_layout.h"
+#include "session/record_history.h"
 #include "session/steering.h"
 #include "session/view_transform.h"
 #include "sim/scenario.h"
@@ -56,6 +57,9 @@ struct UiState : FrontEnd {
   double step_seconds = 0.01;  // [s] N and the Step button step this much (whole control steps)
   // The head-path plot's polylines, decimated to its pixels and kept between frames (history_path.h).
   DecimatedPath head_path, reference_path;
+  // What the plots and the trail draw: the live history, or the scrubbed instant's window read back from
+  // the record when it is older than the history keeps (session/record_history.h; DrawFrame updates it).
+  ShownHistory shown_history;
 
   // Edits in progress (applied by the panels' buttons through requests)
   std::vector<std::string> scenario_names;  // the registry, for the scenario picker
