@@ -72,6 +72,32 @@ std::vector<ImVec2> ThinPolyline(const std::vector<ImVec2>& pts, float min_px) {
   return out;
 }
 
+void SimplifyPolyline(std::vector<ImVec2>* pts_in, float tol) {
+  std::vector<ImVec2>& pts = *pts_in;
+  if (pts.size() <= 2) return;
+  const float tol2 = tol * tol;
+  // Distance² of p from the segment a–b.
+  auto off = [](ImVec2 p, ImVec2 a, ImVec2 b) {
+    const float dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+    float u = l2 > 0.f ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / l2 : 0.f;
+    u = std::fmin(1.f, std::fmax(0.f, u));
+    const float ex = a.x + u * dx - p.x, ey = a.y + u * dy - p.y;
+    return ex * ex + ey * ey;
+  };
+  std::size_t kept = 1, anchor = 0;  // pts[0, kept) are the output; pts[anchor + 1 … i) are dropped so far
+  constexpr std::size_t kMaxRun = 256;  // bounds the checks per point
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    const ImVec2 a = pts[kept - 1], c = pts[i + 1];
+    bool drop = i - anchor < kMaxRun;
+    for (std::size_t j = anchor + 1; drop && j <= i; ++j) drop = off(pts[j], a, c) <= tol2;
+    if (drop) continue;
+    pts[kept++] = pts[i];
+    anchor = i;
+  }
+  pts[kept++] = pts.back();
+  pts.resize(kept);
+}
+
 void AddArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 col, float thickness, float head) {
   const float dx = to.x - from.x, dy = to.y - from.y;
   const float len = std::sqrt(dx * dx + dy * dy);

@@ -21,6 +21,10 @@ void AddDashedPolyline(ImDrawList* dl, const ImVec2* pts, int count, ImU32 col, 
 // a path of thousands of samples a fraction of a pixel apart then costs its length in pixels, not its
 // sample count (the viewport's trail and the reference behind it, 30 s at 10 ms).
 std::vector<ImVec2> ThinPolyline(const std::vector<ImVec2>& pts, float min_px);
+// The polyline with every point dropped that lies within tol pixels of the chord between its kept
+// neighbours (greedy, each dropped point checked against the chord that replaces it; the first and the last
+// stay): a smooth curve sampled per pixel column keeps its bends and spikes and loses the straight runs.
+void SimplifyPolyline(std::vector<ImVec2>* pts, float tol);
 // A line width rounded to whole pixels (at least 1): ImGui draws those from its baked line texture, 2
 // triangles per segment where a fractional width takes 6 (llvmpipe's cost per triangle dominates a plot).
 inline float WholePixels(float width) { return std::max(1.f, std::round(width)); }

@@ -177,13 +177,15 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   so.history = &ui.shown_history.get(s);
   const Scene scene = DescribeScene(s, so);
   if (!scene.trail.empty()) {
-    const auto pts = ThinPolyline(ToScreen(v, scene.trail), 2.f);
+    auto pts = ThinPolyline(ToScreen(v, scene.trail), 1.f);
+    SimplifyPolyline(&pts, 0.5f);
     if (pts.size() > 1)
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col::kTrail, 0, WholePixels(2.f * sc));
   }
   if (o.show_reference) {
     if (!scene.reference_behind.empty()) {
-      const auto pts = ThinPolyline(ToScreen(v, scene.reference_behind), 2.f);
+      auto pts = ThinPolyline(ToScreen(v, scene.reference_behind), 1.f);
+      SimplifyPolyline(&pts, 0.5f);
       AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), col::kRefBehind, WholePixels(1.5f * sc),
                         6.f * sc, 5.f * sc);
     }
