@@ -317,7 +317,8 @@ TEST(RecordHistory, AnInstantOlderThanTheLiveHistoryIsReadFromTheRecord) {
   shown.update(c, s, 5., 2.);
   EXPECT_EQ(shown.reads(), reads + 1);
   EXPECT_NEAR(shown.get(s).t.back(), 15., 0.011);
-  ScrubBy(c, s, 20.);  // t = 33 s: within the live history
+  ScrubBy(c, s, s.history().t.front() + 6. - c.shown->t);  // within the live history, 5 s behind included
+  ASSERT_FALSE(c.live());
   shown.update(c, s, 5., 2.);
   EXPECT_FALSE(shown.from_record());
   EXPECT_EQ(&shown.get(s), &s.history());

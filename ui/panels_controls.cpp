@@ -76,11 +76,8 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
                 std::remainder(ref.w(2) - q_shown(2), 2. * M_PI));
   };
-  if (ui.timeline.replay) {  // nothing to steer: the recorded run's reference at the instant shown
-    ImGui::TextDisabled("replay: the recorded reference");
-    shown_values();
-    return;
-  }
+  // A replay has nothing to steer: the controls stay in place (the panel keeps its layout), disabled.
+  ImGui::BeginDisabled(ui.timeline.replay);
   const bool op = s.reference_mode() == ReferenceMode::kOperator;
   if (ImGui::RadioButton("operator", op) && !op) q.post(UseOperator{s.operator_command()});
   ImGui::SameLine();
@@ -108,11 +105,14 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
       ImGui::SameLine();
       if (ImGui::SmallButton("clear (T)")) q.post(ClearTarget{});
     } else {
-      ImGui::TextDisabled("W/S speed, A/D turn, X stop; right-click: target");
+      ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+                                             : "W/S speed, A/D turn, X stop; right-click: target");
     }
   } else {
-    ImGui::TextDisabled("steering keys or a right-click take over");
+    ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+                                           : "steering keys or a right-click take over");
   }
+  ImGui::EndDisabled();
   shown_values();
 }
 

@@ -37,7 +37,7 @@ struct Mapper {
 // reduced: the min/max pairs reverse direction at every column, where a polyline's mitred joins break up;
 // separate segments draw them cleanly.
 void Flush(ImDrawList* dl, std::vector<ImVec2>& pts, const PlotSeries& s, bool reduced = false) {
-  SimplifyPolyline(&pts, 0.5f);  // straight runs at the screen's resolution: one segment
+  SimplifyPolyline(&pts, 0.3f);  // straight runs at the screen's resolution: one segment
   if (pts.size() >= 2) {
     if (s.dashed) {
       AddDashedPolyline(dl, pts.data(), static_cast<int>(pts.size()), s.color, s.thickness, 6.f, 4.f);
