@@ -1,5 +1,7 @@
 #include "bench/frame_bench.h"
 
+#include <imgui.h>
+
 #include <algorithm>
 
 #include "io/scenario_file.h"
@@ -74,8 +76,16 @@ std::vector<Figure> FrameFigures(const BenchOptions& o) {
       ui_ms->push_back(1e3 * (ThreadSeconds() - c0) / frames);
     }
   };
+  // What llvmpipe is given to rasterise (its cost is mostly per triangle): a count the machine's load does
+  // not move, unlike the wall times.
+  auto triangles = [&]() {
+    frame(true);
+    const ImDrawData* d = ImGui::GetDrawData();  // the renderer's context is current after a frame
+    return d ? d->TotalIdxCount / 3 : 0;
+  };
   std::vector<Figure> out = {MakeFigure("frame_ms_headless", Median(full), "ms", 25.),
                              MakeFigure("frame_ms_ui", Median(ui_only), "ms")};
+  const int tri_short = triangles();
   // One simulated hour later (10 minutes with --quick), at full speed, then the same frames.
   const double fill_to = o.long_session_seconds;
   const double f0 = WallSeconds();
@@ -92,6 +102,8 @@ std::vector<Figure> FrameFigures(const BenchOptions& o) {
   out.push_back(
       MakeFigure("session_rss_mb_1h", 1e-3 * static_cast<double>(ReadMemory().rss_kb) * 1.024, "MB", 300.));
   out.push_back(MakeFigure("session_fill_s_1h", fill_s, "s"));
+  out.push_back(MakeFigure("frame_triangles", tri_short, ""));
+  out.push_back(MakeFigure("frame_triangles_long", triangles(), ""));
   return out;
 }
 

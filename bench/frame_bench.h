@@ -15,6 +15,9 @@
 //                      drawn [MB = 10⁶ bytes] (target ≤ 300). The full-rate trace spool is a file on disk.
 //   session_fill_s_1h: the wall time the hour took to fill (no target: what the bench pays for the above).
 //                      --quick fills 10 simulated minutes instead and keeps the keys' names.
+//   frame_triangles, frame_triangles_long: the triangles of the two frames (ImDrawData index count / 3),
+//                      what llvmpipe rasterises; unlike the wall times, the machine's load does not move
+//                      them.
 #include <vector>
 
 #include "bench/bench_parts.h"
