@@ -248,7 +248,11 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
       std::vector<figure::Box> boxes;  // figure/axes_layout.h chooses, as for the cairo files
       for (const ImVec2& c : corners) boxes.push_back(figure::Box{c.x, c.y, c.x + lw, c.y + lh});
       std::vector<figure::PointSet> points;
-      for (const PlotSeries& s : series) points.push_back(figure::PointSet{s.x, s.y, s.count});
+      for (const PlotSeries& s : series) {  // the samples shown only: the cost is the window's, not the run's
+        int i0, i1;
+        VisibleRange(s, x0, x1, o.x_sorted, &i0, &i1);
+        points.push_back(figure::PointSet{s.x + i0, s.y + i0, i1 - i0});
+      }
       const int best =
           figure::LeastCoveredBox(boxes, points, figure::Mapper{{x0, x1, y0, y1}, {a.x, a.y, b.x, b.y}});
       const ImVec2 l0 = corners[best], l1(l0.x + lw, l0.y + lh);
