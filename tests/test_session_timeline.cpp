@@ -322,6 +322,19 @@ TEST(RecordHistory, AnInstantOlderThanTheLiveHistoryIsReadFromTheRecord) {
   shown.update(c, s, 5., 2.);
   EXPECT_FALSE(shown.from_record());
   EXPECT_EQ(&shown.get(s), &s.history());
+  {  // the live history's trail ends at the instant shown too, not at the live run's head
+    SceneOptions live_so;
+    live_so.trail_seconds = 5.;
+    live_so.at = &*c.shown;
+    live_so.history = &shown.get(s);
+    const Scene sc = DescribeScene(s, live_so);
+    const History& lh = s.history();
+    const std::size_t e = lh.first_at_or_after(c.shown->t + 1e-9);
+    ASSERT_FALSE(sc.trail.empty());
+    ASSERT_GT(e, 0u);
+    EXPECT_EQ(sc.trail.back().x(), lh.x_h[e - 1]);
+    EXPECT_LT(e, lh.size()) << "the history goes on after the instant shown";
+  }
   ScrubBy(c, s, 100.);
   ASSERT_TRUE(c.live());
   shown.update(c, s, 5., 2.);
