@@ -68,6 +68,16 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
 }
 
 void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
+  // The reference and the error of the instant shown (a scrubbed timeline, a replay), not of the live run.
+  const RefSample& ref = ShownRow(ui.timeline, s).ref;
+  const Eigen::VectorXd& q_shown = ShownState(ui.timeline, s).q;
+  auto shown_values = [&]() {
+    ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
+    ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
+                std::remainder(ref.w(2) - q_shown(2), 2. * M_PI));
+  };
+  // A replay has nothing to steer: the controls stay in place (the panel keeps its layout), disabled.
+  ImGui::BeginDisabled(ui.timeline.replay);
   const bool op = s.reference_mode() == ReferenceMode::kOperator;
   if (ImGui::RadioButton("operator", op) && !op) q.post(UseOperator{s.operator_command()});
   ImGui::SameLine();
@@ -95,16 +105,15 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
       ImGui::SameLine();
       if (ImGui::SmallButton("clear (T)")) q.post(ClearTarget{});
     } else {
-      ImGui::TextDisabled("W/S speed, A/D turn, X stop; right-click: target");
+      ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+                                             : "W/S speed, A/D turn, X stop; right-click: target");
     }
   } else {
-    ImGui::TextDisabled("steering keys or a right-click take over");
+    ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+                                           : "steering keys or a right-click take over");
   }
-  const RefSample& ref = s.sim().last_row().ref;
-  const Eigen::Vector3d w = s.head_pose();
-  ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
-  ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - w(0), ref.w(1) - w(1)),
-              std::remainder(ref.w(2) - w(2), 2. * M_PI));
+  ImGui::EndDisabled();
+  shown_values();
 }
 
 void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
