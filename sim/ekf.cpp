@@ -86,8 +86,9 @@ void SnakeEkf::predict_one_step(double T_c) {
   const int k = robot_.n + 2;
   const double h = T_c;
   const Eigen::VectorXd& x = filter_.x();
+  // (T_c = t − t_prev moves in its last bits from step to step: compared with a tolerance.)
   const bool relinearise = linearised_ago_ < 0 || linearised_ago_ + 1 >= options_.jacobian_every ||
-                           T_c != T_linearised_ || A_b_.rows() != k;
+                           std::abs(T_c - T_linearised_) > 1e-9 * T_linearised_ || A_b_.rows() != k;
   if (relinearise) {
     EtaDotLinearisation& l = propagation_.l1;
     LineariseEtaDotInto(robot_, friction_, x, u_, true, options_.jacobian, propagation_.linearisation, l);

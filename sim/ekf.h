@@ -29,7 +29,7 @@
 // below the model's mismatch with the plant). Instructions per update() at n = 10 (callgrind, the bench's
 // `ekf` loop): 215k with jacobian_every = 1 and the RK4 mean, 180k with the Taylor mean, 136k / 115k / 104k
 // with jacobian_every = 2 / 4 / 8. Estimation errors on the three tracking setups of tests/test_ekf.cpp
-// (matched plant, joint 5 passive, Case 3 mismatch) change by less than 0.1 % at 8 (the test prints them).
+// (matched plant, joint 5 passive, Case 3 mismatch) change by at most 1 % at 8 (the test prints them).
 //
 // A = ∂(f + Bτ)/∂η is analytic by default (JacobianMethod::kAnalytic, O(n²)); the AutoDiff version through
 // the templated model is kept as the reference that the tests compare it with. Cost of one update()
