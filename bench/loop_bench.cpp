@@ -18,12 +18,15 @@ namespace snakesim::bench {
 namespace {
 
 // A cost-descent scenario of n links on the sine reference (paper eq. 17), started on a serpenoid shape;
-// plant and control step 1 ms.
+// plant and control step 1 ms. The paper's setting, as its scenarios and the atlas run it: no contacts
+// between links (plant.box2d.self_collision false; on, the Box2D step at n = 10 costs 13k instructions more,
+// a third).
 Scenario ScenarioOfSize(int n, PlantType plant, bool ekf) {
   Scenario s;
   s.name = fmt::format("bench_n{}", n);
   s.robot.n = n;
   s.plant.type = plant;
+  s.plant.box2d.self_collision = false;
   s.controller = ControllerKind::kCostDescent;
   s.reference.kind = ReferenceKind::kSine;
   s.initial.theta_1 = M_PI + M_PI / 6.;

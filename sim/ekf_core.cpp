@@ -1,5 +1,9 @@
 #include "sim/ekf_core.h"
 
+#include <cmath>
+
+#include "sim/small_products.h"
+
 namespace snakesim {
 
 void ExtendedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0) {
@@ -21,22 +25,26 @@ void ExtendedKalmanFilter::predict_second_order(const Eigen::VectorXd& x_pred, c
                                                 double h, const Eigen::MatrixXd& Q) {
   const Eigen::Index k = P_.rows() / 2;
   x_ = x_pred;
-  Z_.noalias() = A_b * P_;              // k × 2k
-  W_.noalias() = Z_ * A_b.transpose();  // k × k
+  // Zᵀ = P A_bᵀ (2k × k, into Z_) and W = A_b Zᵀ's lower triangle (k × k) by sim/small_products.h, over A_b's
+  // nonzero columns (those of x_h, y_h are zero: the dynamics do not depend on where the robot is).
+  const auto [f, l] = NonzeroColumnRange(A_b);
+  SymmetricTimesTransposed(P_, A_b, f, l, Z_);
+  LowerProduct(A_b, f, l, Z_, W_);
   // The lower triangle of P⁻ (header), entry by entry, then mirrored: one pass instead of a dozen block
-  // expressions over both triangles.
+  // expressions over both triangles. Z(i, j) = Zt(j, i).
   const double h2 = h * h;
   tmp_.resize(2 * k, 2 * k);
-  const Eigen::MatrixXd &P = P_, &Z = Z_, &W = W_;
+  const Eigen::MatrixXd &P = P_, &Zt = Z_, &W = W_;
   for (Eigen::Index j = 0; j < k; ++j) {
     for (Eigen::Index i = j; i < k; ++i)  // P⁻_11
       tmp_(i, j) = P(i, j) + h * (P(k + i, j) + P(i, k + j)) + h2 * P(k + i, k + j) + Q(i, j);
     for (Eigen::Index i = 0; i < k; ++i)  // P⁻_21 = (P⁻_12)ᵀ, P⁻_12 = P_12 + h (P_22 + Z_1ᵀ) + h² Z_2ᵀ + Q_12
-      tmp_(k + i, j) = P(j, k + i) + h * (P(k + j, k + i) + Z(i, j)) + h2 * Z(i, k + j) + Q(j, k + i);
+      tmp_(k + i, j) = P(j, k + i) + h * (P(k + j, k + i) + Zt(j, i)) + h2 * Zt(k + j, i) + Q(j, k + i);
   }
   for (Eigen::Index j = 0; j < k; ++j)
     for (Eigen::Index i = j; i < k; ++i)  // P⁻_22
-      tmp_(k + i, k + j) = P(k + i, k + j) + h * (Z(i, k + j) + Z(j, k + i)) + h2 * W(i, j) + Q(k + i, k + j);
+      tmp_(k + i, k + j) =
+          P(k + i, k + j) + h * (Zt(k + j, i) + Zt(k + i, j)) + h2 * W(i, j) + Q(k + i, k + j);
   P_.swap(tmp_);
   mirror_lower();
 }
@@ -90,9 +98,9 @@ KalmanUpdateInfo ExtendedKalmanFilter::update_selected(const Eigen::VectorXd& nu
   info.m = m;
   info.nis = nu.dot(Sinv_nu_);
   x_.noalias() += PCt_ * Sinv_nu_;
-  KT_ = PCt_.transpose();  // becomes M
-  S_chol_.solveLowerInPlace(KT_);
-  P_.selfadjointView<Eigen::Lower>().rankUpdate(KT_.transpose(), -1.);
+  // Mᵀ = (P Cᵀ) L⁻ᵀ in place (N-long columns), then P −= Mᵀ M on the lower triangle (sim/small_products.h).
+  SolveLowerTransposedRight(S_chol_.matrixL(), PCt_);
+  SubtractLowerGram(P_, PCt_);
   mirror_lower();
   return info;
 }

@@ -48,7 +48,8 @@ class ExtendedKalmanFilter {
   //   P⁻_11 = P_11 + h (P_21 + P_12) + h² P_22 + Q_11
   //   P⁻_12 = P_12 + h (P_22 + Z_1ᵀ) + h² Z_2ᵀ + Q_12,   P⁻_21 = (P⁻_12)ᵀ
   //   P⁻_22 = P_22 + h (Z_2 + Z_2ᵀ) + h² W + Q_22
-  // (P symmetric: P_21 = P_12ᵀ, P A_bᵀ = Zᵀ): 6k³ multiply-adds instead of 16k³ for the dense F P Fᵀ.
+  // (P symmetric: P_21 = P_12ᵀ, P A_bᵀ = Zᵀ): 6k³ multiply-adds instead of 16k³ for the dense F P Fᵀ, fewer
+  // as A_b's zero columns (x_h, y_h) are skipped and only W's lower triangle is formed.
   void predict_second_order(const Eigen::VectorXd& x_pred, const Eigen::MatrixXd& A_b, double h,
                             const Eigen::MatrixXd& Q);
 
@@ -61,7 +62,8 @@ class ExtendedKalmanFilter {
   // The common case C = rows `rows` of the identity (components of x measured directly): the dense update
   // with that C, to rounding, without forming it (C P and P Cᵀ are rows and columns of P, no products with
   // zeros). In the standard form P⁺ = P⁻ − Mᵀ M with M = L⁻¹ (C P⁻), S = L Lᵀ: the lower triangle only
-  // (symmetric rank-m update), then mirrored; x⁺ = x⁻ + (P⁻ Cᵀ)(S⁻¹ ν) (K never formed).
+  // (symmetric rank-m update), then mirrored; x⁺ = x⁻ + (P⁻ Cᵀ)(S⁻¹ ν) (K never formed). Mᵀ = (P⁻ Cᵀ) L⁻ᵀ
+  // is solved on N-long columns, the downdate by sim/small_products.h.
   KalmanUpdateInfo update_selected(const Eigen::VectorXd& nu, const std::vector<int>& rows,
                                    const Eigen::MatrixXd& R);
 

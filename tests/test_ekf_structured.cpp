@@ -29,7 +29,8 @@ TEST(EkfStructured, SecondOrderPredictEqualsDensePredict) {
     const Eigen::MatrixXd P0 = G * G.transpose() + Eigen::MatrixXd::Identity(N, N);
     const Eigen::MatrixXd Gq = UniformMatrix(N, N, rng);
     const Eigen::MatrixXd Q = 1e-3 * Gq * Gq.transpose();
-    const Eigen::MatrixXd A_b = 50. * UniformMatrix(k, N, rng);
+    Eigen::MatrixXd A_b = 50. * UniformMatrix(k, N, rng);
+    if (k >= 7) A_b.leftCols(2).setZero();  // as the snake's: q̈ does not depend on x_h, y_h
     const Eigen::VectorXd x0 = UniformMatrix(N, 1, rng), x1 = UniformMatrix(N, 1, rng);
     for (double h : {1e-3, 1e-2}) {
       Eigen::MatrixXd F = Eigen::MatrixXd::Identity(N, N);
