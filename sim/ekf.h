@@ -30,11 +30,16 @@
 // `ekf` loop): 215k with jacobian_every = 1 and the RK4 mean, 180k with the Taylor mean, 136k / 115k / 104k
 // with jacobian_every = 2 / 4 / 8. Estimation errors on the three tracking setups of tests/test_ekf.cpp
 // (matched plant, joint 5 passive, Case 3 mismatch) change by at most 1 % at 8 (the test prints them).
+// The covariance products then cost most of the rest (F P Fᵀ 35k, the correction 43k of the 104k: Eigen's
+// general products pack and block 24 × 24 operands); sim/small_products.h does them with register
+// accumulators, AVX2 where the CPU has it: 59.5k instructions per update() in the Simulation's loop at n = 10
+// (callgrind; F P Fᵀ 15.7k, the correction 18.5k).
 //
 // A = ∂(f + Bτ)/∂η is analytic by default (JacobianMethod::kAnalytic, O(n²)); the AutoDiff version through
 // the templated model is kept as the reference that the tests compare it with. Cost of one update()
-// (predict + correct, defaults, thread CPU time on the 2-core dev box under load): ≈ 20 µs at n = 10,
-// ≈ 70 µs at n = 20; kRk4 ≈ 36 / 180 µs; the Joseph form adds ≈ 5 / 27 µs.
+// (predict + correct, defaults, `snakesim bench`'s step_us.ekf, one core of the 2-core dev box under load):
+// ≈ 5.5 µs at n = 10, ≈ 28 µs at n = 20 (before the kept linearisation: 20 / 70 µs, kRk4 36 / 180 µs; the
+// Joseph form added 5 / 27 µs).
 //
 // Time: the first update after reset() only corrects (no period has elapsed); each later one predicts over
 // t − t_prev. Initial estimate: reset(x0) sets η̂ = x0 — the Simulation passes the true initial state, as the

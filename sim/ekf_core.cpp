@@ -91,15 +91,18 @@ KalmanUpdateInfo ExtendedKalmanFilter::update_selected(const Eigen::VectorXd& nu
   // Standard form through the factor S = L Lᵀ (header): x⁺ = x⁻ + (P Cᵀ)(S⁻¹ν), and with M = L⁻¹ (C P)
   // (m × N), K (C P) = (P Cᵀ) S⁻¹ (C P) = Mᵀ M, a symmetric rank-m downdate of which only the lower triangle
   // is computed (half the multiply-adds of (P Cᵀ) Kᵀ), then mirrored.
-  S_chol_.compute(S_);
+  // (S not positive definite: L is NaN, and so are x⁺ and P⁺, which SnakeEkf::failure reports.)
+  CholeskyInPlace(S_);
+  const auto L = S_.triangularView<Eigen::Lower>();
   Sinv_nu_ = nu;
-  S_chol_.solveInPlace(Sinv_nu_);
+  L.solveInPlace(Sinv_nu_);
+  L.adjoint().solveInPlace(Sinv_nu_);
   KalmanUpdateInfo info;
   info.m = m;
   info.nis = nu.dot(Sinv_nu_);
   x_.noalias() += PCt_ * Sinv_nu_;
   // Mᵀ = (P Cᵀ) L⁻ᵀ in place (N-long columns), then P −= Mᵀ M on the lower triangle (sim/small_products.h).
-  SolveLowerTransposedRight(S_chol_.matrixL(), PCt_);
+  SolveLowerTransposedRight(S_, PCt_);
   SubtractLowerGram(P_, PCt_);
   mirror_lower();
   return info;

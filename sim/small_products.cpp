@@ -1,6 +1,8 @@
 #include "sim/small_products.h"
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 // Each operation twice on x86-64, for AVX2 and for the baseline, chosen when the program loads.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SNAKESIM_NO_TARGET_CLONES)
@@ -163,6 +165,24 @@ SNAKESIM_CLONES void SubtractLowerGram(Eigen::MatrixXd& P, const Eigen::MatrixXd
     double* out = P.data() + c * N + r0;
     SmallProductCombine<true>(out, out, N - r0, X.data() + r0, N, m, X.data() + c, N);
   }
+}
+
+SNAKESIM_CLONES bool CholeskyInPlace(Eigen::MatrixXd& S) {
+  const Eigen::Index k = S.rows();
+  double* L = S.data();
+  for (Eigen::Index j = 0; j < k; ++j) {
+    double* lj = L + j * k + j;
+    SmallProductCombine<true>(lj, lj, k - j, L + j, k, j, L + j, k);
+    const double d = lj[0];
+    if (!(d > 0.) || !std::isfinite(d)) {
+      S.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return false;
+    }
+    const double ljj = std::sqrt(d);
+    lj[0] = ljj;
+    for (Eigen::Index i = 1; i < k - j; ++i) lj[i] /= ljj;
+  }
+  return true;
 }
 
 }  // namespace snakesim

@@ -8,6 +8,8 @@
 //   W = A_b Zᵀ      on and below the diagonal: W = A_b P A_bᵀ
 //   Mᵀ ← B L⁻ᵀ      X Lᵀ = B in place, column by column: x_j = (b_j − Σ_{p<j} L_jp x_p) / L_jj
 //   P ← P − Mᵀ M    on and below the diagonal (a symmetric rank-m downdate)
+//   S = L Lᵀ        left-looking Cholesky: l_j = (s_j − Σ_{p<j} L_jp l_p) / √(that sum's first entry), rows ≥
+//   j
 // The lower-triangle ones start each column at the multiple of 4 rows below the diagonal: the few entries
 // above it that they write hold the same sums, and the caller mirrors the lower triangle afterwards.
 //
@@ -41,5 +43,10 @@ void SolveLowerTransposedRight(const Eigen::MatrixXd& L, Eigen::MatrixXd& X);
 
 // P(i, c) −= Σ_p X(i, p) X(c, p) for i ≥ c (X: N × m).
 void SubtractLowerGram(Eigen::MatrixXd& P, const Eigen::MatrixXd& X);
+
+// S ← L (its lower triangle; S symmetric positive definite, only its lower triangle read). false, and L all
+// NaN (so that whatever is computed from it is NaN and a divergence check sees it), if a pivot is not
+// positive and finite: S is not positive definite to working precision.
+bool CholeskyInPlace(Eigen::MatrixXd& S);
 
 }  // namespace snakesim

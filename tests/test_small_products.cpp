@@ -2,6 +2,7 @@
 // 24 rows at a time and a leftover of 1 to 3 rows: N = 5 … 61), with zero leading and trailing columns.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <random>
 
 #include "sim/small_products.h"
@@ -82,6 +83,22 @@ TEST(SmallProducts, TriangularSolveAndDowndateEqualEigens) {
       EXPECT_LT(SmallProductsLowerError(P, P0 - B * B.transpose()), 1e-14) << "N = " << N << ", m = " << m;
     }
   }
+}
+
+TEST(SmallProducts, CholeskyEqualsEigensAndRefusesIndefiniteMatrices) {
+  std::mt19937 rng(24);
+  for (Eigen::Index k : {1, 3, 4, 7, 12, 25, 40}) {
+    const Eigen::MatrixXd G = SmallProductsUniform(k, k, rng);
+    const Eigen::MatrixXd S = G * G.transpose() + 0.5 * Eigen::MatrixXd::Identity(k, k);
+    Eigen::MatrixXd L = S;
+    ASSERT_TRUE(CholeskyInPlace(L)) << "k = " << k;
+    const Eigen::MatrixXd expected = S.llt().matrixL();
+    EXPECT_LT(SmallProductsLowerError(L, expected), 1e-14) << "k = " << k;
+  }
+  Eigen::MatrixXd indefinite = Eigen::MatrixXd::Identity(5, 5);
+  indefinite(3, 3) = -1e-3;
+  EXPECT_FALSE(CholeskyInPlace(indefinite));
+  EXPECT_TRUE(indefinite.array().isNaN().all());
 }
 
 // The results do not depend on anything but the inputs: the same call twice gives the same bits (the clones
