@@ -33,12 +33,13 @@ __attribute__((always_inline)) inline void SmallProductStore(double* p, const Sm
   std::memcpy(p, &v, sizeof v);
 }
 
-// C ≤ 6 chunks of 4 rows (4 C rows) of out = base ± Σ_t c_t a_t, the accumulators in named variables (an
-// array of them stays in memory).
-template <int C, bool Subtract>
+// C ≤ 6 chunks of 4 rows (4 C rows) of out = base + Σ_t c_t a_t, the accumulators in named variables (an
+// array of them stays in memory). (Subtracting adds −c_t: the same bits as s − c_t a_t.)
+template <int C>
 __attribute__((always_inline)) inline void SmallProductPass(double* out, const double* base, const double* A,
                                                             Eigen::Index lda, Eigen::Index T,
-                                                            const double* coef, Eigen::Index cstride) {
+                                                            const double* coef, Eigen::Index cstride,
+                                                            double sign) {
   static_assert(C >= 1 && C <= 6, "1 to 6 chunks");
   using V = SmallProductV4;
   const V zero = {0., 0., 0., 0.};
@@ -49,24 +50,15 @@ __attribute__((always_inline)) inline void SmallProductPass(double* out, const d
   if constexpr (C > 4) s4 = base ? SmallProductLoad(base + 16) : zero;
   if constexpr (C > 5) s5 = base ? SmallProductLoad(base + 20) : zero;
   for (Eigen::Index t = 0; t < T; ++t) {
-    const double cs = coef[t * cstride];
+    const double cs = sign * coef[t * cstride];
     const V c = {cs, cs, cs, cs};
     const double* a = A + t * lda;
-    if constexpr (Subtract) {
-      s0 -= c * SmallProductLoad(a);
-      if constexpr (C > 1) s1 -= c * SmallProductLoad(a + 4);
-      if constexpr (C > 2) s2 -= c * SmallProductLoad(a + 8);
-      if constexpr (C > 3) s3 -= c * SmallProductLoad(a + 12);
-      if constexpr (C > 4) s4 -= c * SmallProductLoad(a + 16);
-      if constexpr (C > 5) s5 -= c * SmallProductLoad(a + 20);
-    } else {
-      s0 += c * SmallProductLoad(a);
-      if constexpr (C > 1) s1 += c * SmallProductLoad(a + 4);
-      if constexpr (C > 2) s2 += c * SmallProductLoad(a + 8);
-      if constexpr (C > 3) s3 += c * SmallProductLoad(a + 12);
-      if constexpr (C > 4) s4 += c * SmallProductLoad(a + 16);
-      if constexpr (C > 5) s5 += c * SmallProductLoad(a + 20);
-    }
+    s0 += c * SmallProductLoad(a);
+    if constexpr (C > 1) s1 += c * SmallProductLoad(a + 4);
+    if constexpr (C > 2) s2 += c * SmallProductLoad(a + 8);
+    if constexpr (C > 3) s3 += c * SmallProductLoad(a + 12);
+    if constexpr (C > 4) s4 += c * SmallProductLoad(a + 16);
+    if constexpr (C > 5) s5 += c * SmallProductLoad(a + 20);
   }
   SmallProductStore(out, s0);
   if constexpr (C > 1) SmallProductStore(out + 4, s1);
@@ -76,45 +68,36 @@ __attribute__((always_inline)) inline void SmallProductPass(double* out, const d
   if constexpr (C > 5) SmallProductStore(out + 20, s5);
 }
 
-// out[0, rows) ← base[0, rows) ± Σ_{t < T} coef[t · cstride] · A[t · lda + (0, rows)); base may be out or
-// null (zero).
-template <bool Subtract>
+// The pass for the largest C ≤ Cmax with 4 C ≤ rows (none if rows < 4).
+template <int Cmax>
+__attribute__((always_inline)) inline void SmallProductTail(double* out, const double* base,
+                                                            Eigen::Index rows, const double* A,
+                                                            Eigen::Index lda, Eigen::Index T,
+                                                            const double* coef, Eigen::Index cstride,
+                                                            double sign) {
+  if constexpr (Cmax >= 1) {
+    if (rows >= 4 * Cmax)
+      SmallProductPass<Cmax>(out, base, A, lda, T, coef, cstride, sign);
+    else
+      SmallProductTail<Cmax - 1>(out, base, rows, A, lda, T, coef, cstride, sign);
+  }
+}
+
+// out[0, rows) ← base[0, rows) + sign Σ_{t < T} coef[t · cstride] · A[t · lda + (0, rows)) (sign ±1); base
+// may be out or null (zero).
 __attribute__((always_inline)) inline void SmallProductCombine(double* out, const double* base,
                                                                Eigen::Index rows, const double* A,
                                                                Eigen::Index lda, Eigen::Index T,
-                                                               const double* coef, Eigen::Index cstride) {
+                                                               const double* coef, Eigen::Index cstride,
+                                                               double sign) {
   Eigen::Index r = 0;
   for (; rows - r >= 24; r += 24)
-    SmallProductPass<6, Subtract>(out + r, base ? base + r : nullptr, A + r, lda, T, coef, cstride);
-  const double* b = base ? base + r : nullptr;
-  switch ((rows - r) / 4) {
-    case 5:
-      SmallProductPass<5, Subtract>(out + r, b, A + r, lda, T, coef, cstride);
-      break;
-    case 4:
-      SmallProductPass<4, Subtract>(out + r, b, A + r, lda, T, coef, cstride);
-      break;
-    case 3:
-      SmallProductPass<3, Subtract>(out + r, b, A + r, lda, T, coef, cstride);
-      break;
-    case 2:
-      SmallProductPass<2, Subtract>(out + r, b, A + r, lda, T, coef, cstride);
-      break;
-    case 1:
-      SmallProductPass<1, Subtract>(out + r, b, A + r, lda, T, coef, cstride);
-      break;
-    default:
-      break;
-  }
+    SmallProductPass<6>(out + r, base ? base + r : nullptr, A + r, lda, T, coef, cstride, sign);
+  SmallProductTail<5>(out + r, base ? base + r : nullptr, rows - r, A + r, lda, T, coef, cstride, sign);
   r += (rows - r) / 4 * 4;
   for (; r < rows; ++r) {
     double acc = base ? base[r] : 0.;
-    for (Eigen::Index t = 0; t < T; ++t) {
-      if constexpr (Subtract)
-        acc -= coef[t * cstride] * A[t * lda + r];
-      else
-        acc += coef[t * cstride] * A[t * lda + r];
-    }
+    for (Eigen::Index t = 0; t < T; ++t) acc += (sign * coef[t * cstride]) * A[t * lda + r];
     out[r] = acc;
   }
 }
@@ -133,8 +116,8 @@ SNAKESIM_CLONES void SymmetricTimesTransposed(const Eigen::MatrixXd& P, const Ei
   const Eigen::Index N = P.rows(), r = A.rows();
   Zt.resize(N, r);
   for (Eigen::Index i = 0; i < r; ++i)
-    SmallProductCombine<false>(Zt.data() + i * N, nullptr, N, P.data() + f * N, N, l - f,
-                               A.data() + f * r + i, r);
+    SmallProductCombine(Zt.data() + i * N, nullptr, N, P.data() + f * N, N, l - f, A.data() + f * r + i, r,
+                        1.);
 }
 
 SNAKESIM_CLONES void LowerProduct(const Eigen::MatrixXd& A, Eigen::Index f, Eigen::Index l,
@@ -143,8 +126,8 @@ SNAKESIM_CLONES void LowerProduct(const Eigen::MatrixXd& A, Eigen::Index f, Eige
   W.resize(r, r);
   for (Eigen::Index j = 0; j < r; ++j) {
     const Eigen::Index r0 = j & ~Eigen::Index{3};
-    SmallProductCombine<false>(W.data() + j * r + r0, nullptr, r - r0, A.data() + f * r + r0, r, l - f,
-                               Zt.data() + j * N + f, 1);
+    SmallProductCombine(W.data() + j * r + r0, nullptr, r - r0, A.data() + f * r + r0, r, l - f,
+                        Zt.data() + j * N + f, 1, 1.);
   }
 }
 
@@ -152,7 +135,7 @@ SNAKESIM_CLONES void SolveLowerTransposedRight(const Eigen::MatrixXd& L, Eigen::
   const Eigen::Index N = X.rows(), m = X.cols();
   for (Eigen::Index j = 0; j < m; ++j) {
     double* xj = X.data() + j * N;
-    SmallProductCombine<true>(xj, xj, N, X.data(), N, j, L.data() + j, L.rows());
+    SmallProductCombine(xj, xj, N, X.data(), N, j, L.data() + j, L.rows(), -1.);
     const double d = L(j, j);
     for (Eigen::Index i = 0; i < N; ++i) xj[i] /= d;
   }
@@ -163,7 +146,7 @@ SNAKESIM_CLONES void SubtractLowerGram(Eigen::MatrixXd& P, const Eigen::MatrixXd
   for (Eigen::Index c = 0; c < N; ++c) {
     const Eigen::Index r0 = c & ~Eigen::Index{3};
     double* out = P.data() + c * N + r0;
-    SmallProductCombine<true>(out, out, N - r0, X.data() + r0, N, m, X.data() + c, N);
+    SmallProductCombine(out, out, N - r0, X.data() + r0, N, m, X.data() + c, N, -1.);
   }
 }
 
@@ -172,7 +155,7 @@ SNAKESIM_CLONES bool CholeskyInPlace(Eigen::MatrixXd& S) {
   double* L = S.data();
   for (Eigen::Index j = 0; j < k; ++j) {
     double* lj = L + j * k + j;
-    SmallProductCombine<true>(lj, lj, k - j, L + j, k, j, L + j, k);
+    SmallProductCombine(lj, lj, k - j, L + j, k, j, L + j, k, -1.);
     const double d = lj[0];
     if (!(d > 0.) || !std::isfinite(d)) {
       S.setConstant(std::numeric_limits<double>::quiet_NaN());
