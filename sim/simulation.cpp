@@ -37,6 +37,7 @@ void Simulation::reset() {
   last_ = TraceRow{};
   kinetic_ = KineticEnergy(scenario_.robot, x_);
   unexplained_ = 0.;
+  reference_energy_ = kinetic_;
   update_failures();
 }
 
@@ -85,18 +86,26 @@ std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau)
 }
 
 std::string Simulation::check_energy(double work) {
+  // The unexplained gain U ← λ U + max(0, T₁ − T₀ − max(W, 0)) against the energy scale before the step,
+  // T_ref ← max(T₀, λ T_ref), both with λ = kEnergyLeak (U and T_ref forget at the same rate, so a gain in U
+  // is always weighed against at least the energy of its own step, decayed alike). Flagged when
+  //   U > c T_ref + n m (0.1 m/s)²,   c = kEnergyTolerance = 0.5.
+  // What it catches (T₀ well above the floor): a single kick of the rates by k gains (k² − 1) T₀, flagged
+  // at that step for k > √(1 + c) ≈ 1.22; steady growth by g per control step (no torque work) brings U /
+  // T_ref to (g² − 1) / (1 − λ / g²), flagged for g > 1.023 (0.74 at g = 1.05). The floor keeps starts from
+  // rest (T_ref = 0) from tripping it: n = 100 from rest gains more than n m (0.03 m/s)² beyond W in its
+  // first step. Healthy margin measured over every shipped scenario: docs/model.md "Long bodies on Box2D".
   const double before = kinetic_;
   kinetic_ = KineticEnergy(scenario_.robot, x_);
-  // What the step gained beyond the torques' work, accumulated with a leak (half-life ~14 control steps) so
-  // that one noisy step does not count but a run of them does; a floor of n m (0.1 m/s)² keeps starts from
-  // rest and tiny energies from tripping it (docs/model.md "Long bodies on Box2D").
-  unexplained_ = 0.95 * unexplained_ + std::max(0., kinetic_ - before - std::max(work, 0.));
+  reference_energy_ = std::max(before, kEnergyLeak * reference_energy_);
+  unexplained_ = kEnergyLeak * unexplained_ + std::max(0., kinetic_ - before - std::max(work, 0.));
   const RobotParams& r = scenario_.robot;
-  const double bound = std::max(before, kinetic_) + r.n * r.m * 0.01;
+  const double bound = kEnergyTolerance * reference_energy_ + r.n * r.m * 0.01;
   if (unexplained_ <= bound) return "";
   std::ostringstream m;
   m << "energy growth no torque explains (kinetic energy " << kinetic_ << " J, " << unexplained_
-    << " J gained beyond the torques' work over the last steps) at t = " << t_ << " s";
+    << " J gained beyond the torques' work over the last steps, bound " << bound << " J) at t = " << t_
+    << " s";
   return m.str();
 }
 

@@ -104,9 +104,10 @@ class Simulation {
   ActuatorCommand cmd_;
   Eigen::VectorXd applied_;
   std::string divergence_;
-  double kinetic_ = 0.;      // T at t (sim/energy.h)
-  double unexplained_ = 0.;  // leaky sum of the energy gained beyond the torques' work [J]
-  std::mt19937_64 rng_;      // both noise streams, from scenario_.seed
+  double kinetic_ = 0.;           // T at t (sim/energy.h)
+  double unexplained_ = 0.;       // leaky sum of the energy gained beyond the torques' work [J]
+  double reference_energy_ = 0.;  // T_ref: leaky running max of T before each step [J]
+  std::mt19937_64 rng_;           // both noise streams, from scenario_.seed
   std::normal_distribution<double> normal_;
 };
 
