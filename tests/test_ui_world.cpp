@@ -1,10 +1,12 @@
 // The world in the window, rendered headless (OSMesa) and compared with screenshots/ (as
 // tests/test_ui_screenshots.cpp; regenerate with SNAKESIM_UPDATE_SCREENSHOTS=1 and
-// --gtest_filter='UiWorld*'): a world scenario (the peg field) with its contacts, and the obstacle tool with
-// a selected obstacle and the drag's spring line.
+// --gtest_filter='UiWorld*'): the world scenarios (the peg field, the wall holding the head, the robot inside
+// the corridor) with their contacts, and the obstacle tool with a selected obstacle and the drag's spring
+// line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "io/scenario_file.h"
@@ -34,6 +36,51 @@ TEST(UiWorldScreenshot, PegFieldAt12s) {
   ASSERT_FALSE(im.empty()) << err;
   EXPECT_GT(s.metrics().get("contact_time"), 0.) << "the pegs were touched by t = 12 s";
   testing::ExpectMatchesReference("world_peg_field_12s", im);
+}
+
+TEST(UiWorldScreenshot, WallAt25sHoldsTheHead) {
+  // The wall's face is at x = 1.5 m; the reference (0.1 m/s along +x) is at 2.5 m by then.
+  Session s(LoadScenario(ResolveScenarioPath("world/wall")));
+  UiState ui;
+  RenderOptions o;
+  o.at = 25.;
+  std::string err;
+  const Image im = RenderSession(s, ui, o, &err);
+  ASSERT_FALSE(im.empty()) << err;
+  EXPECT_GT(s.metrics().get("contact_time"), 5.) << "the head has been at the wall for seconds";
+  const TraceRow& row = s.sim().last_row();
+  EXPECT_GT(row.x.q(0), 1.4) << "the head is at the wall";
+  EXPECT_LT(row.x.q(0), 1.5) << "the head is held in front of the wall";
+  EXPECT_GT(row.ref.w(0) - row.x.q(0), 0.8) << "the reference has moved on";
+  testing::ExpectMatchesReference("world_wall_25s", im);
+}
+
+TEST(UiWorldScreenshot, CorridorAt13sHasTheRobotInsideAgainstAWall) {
+  // The walls' inner faces are at y = ±0.175 m (0.05 m thick boxes at ±0.2 m), from x = −1 m to 4 m; at
+  // t = 13.3 s the body wave presses link 5 against a wall.
+  Session s(LoadScenario(ResolveScenarioPath("world/corridor")));
+  UiState ui;
+  RenderOptions o;
+  o.at = 13.3;
+  std::string err;
+  const Image im = RenderSession(s, ui, o, &err);
+  ASSERT_FALSE(im.empty()) << err;
+  const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
+  const Eigen::VectorXd& contact = s.sim().last_row().contact_force;
+  ASSERT_EQ(contact.size(), static_cast<Eigen::Index>(g.links.size()));
+  int against_a_wall = 0;
+  for (std::size_t i = 0; i < g.links.size(); ++i) {
+    double y = 0.;
+    for (const Eigen::Vector2d& p : {g.links[i].head, g.links[i].tail}) {
+      EXPECT_LT(std::abs(p.y()), 0.175) << "link " << i + 1 << " is inside the corridor";
+      EXPECT_GT(p.x(), -1.) << "link " << i + 1 << " is inside the corridor";
+      y = std::max(y, std::abs(p.y()));
+    }
+    // A link within its half width (and a margin) of a wall's face, with a contact force.
+    if (contact(static_cast<Eigen::Index>(i)) > 0. && y > 0.175 - 0.05) ++against_a_wall;
+  }
+  EXPECT_GE(against_a_wall, 1) << "a link is pressed against a wall at t = 13.3 s";
+  testing::ExpectMatchesReference("world_corridor_13s", im);
 }
 
 TEST(UiWorldScreenshot, ObstacleToolWithASelectedObstacleAndADrag) {
