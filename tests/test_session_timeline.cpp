@@ -293,7 +293,9 @@ TEST(RecordHistory, AnInstantOlderThanTheLiveHistoryIsReadFromTheRecord) {
     EXPECT_EQ(r->ref.w(0), h.xr[i]);
     EXPECT_EQ(r->V, h.V[i]);
     EXPECT_EQ(r->tau(3), h.tau[3][i]);
-    if (i > 0) EXPECT_NEAR(h.t[i] - h.t[i - 1], 0.01, 1e-9);
+    if (i > 0) {
+      EXPECT_NEAR(h.t[i] - h.t[i - 1], 0.01, 1e-9);
+    }
   }
   // The viewport's trail from it: the last 5 s up to the instant shown, not after it.
   SceneOptions so;

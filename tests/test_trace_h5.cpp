@@ -144,7 +144,9 @@ TEST(TraceH5, SessionExportsH5EveryKthStepOrNoTrace) {
   ASSERT_EQ(a.columns, b.columns);
   for (const std::string& c : a.columns)
     for (size_t k = 0; k < b.rows; ++k)
-      if (!std::isnan((*a.column(c))[5 * k])) ASSERT_EQ((*b.column(c))[k], (*a.column(c))[5 * k]) << c << k;
+      if (!std::isnan((*a.column(c))[5 * k])) {
+        ASSERT_EQ((*b.column(c))[k], (*a.column(c))[5 * k]) << c << k;
+      }
   o.write_trace = false;
   q.post(ExportSession{none, /*timestamped=*/false, "session", o});
   EXPECT_NE(ApplyRequests(s, q)[0].find("no trace"), std::string::npos);
