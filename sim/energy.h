@@ -20,7 +20,7 @@ namespace snakesim {
 // scale T_ref before the step both leak by λ per control step (half-life ~14 steps), and the run is flagged
 // when U > c T_ref + n m (0.1 m/s)². c is 5.4x the worst healthy U / T_ref measured (docs/model.md).
 constexpr double kEnergyLeak = 0.95;      // λ
-constexpr double kEnergyTolerance = 0.5;  // c
+constexpr double kEnergyTolerance = 1.0;  // c
 
 inline double KineticEnergy(const RobotParams& r, const State& s) {
   const int n = r.n;

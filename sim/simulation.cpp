@@ -89,12 +89,13 @@ std::string Simulation::check_energy(double work) {
   // The unexplained gain U ← λ U + max(0, T₁ − T₀ − max(W, 0)) against the energy scale before the step,
   // T_ref ← max(T₀, λ T_ref), both with λ = kEnergyLeak (U and T_ref forget at the same rate, so a gain in U
   // is always weighed against at least the energy of its own step, decayed alike). Flagged when
-  //   U > c T_ref + n m (0.1 m/s)²,   c = kEnergyTolerance = 0.5.
+  //   U > c T_ref + n m (0.1 m/s)²,   c = kEnergyTolerance = 1.
   // What it catches (T₀ well above the floor): a single kick of the rates by k gains (k² − 1) T₀, flagged
-  // at that step for k > √(1 + c) ≈ 1.22; steady growth by g per control step (no torque work) brings U /
-  // T_ref to (g² − 1) / (1 − λ / g²), flagged for g > 1.023 (0.74 at g = 1.05). The floor keeps starts from
-  // rest (T_ref = 0) from tripping it: n = 100 from rest gains more than n m (0.03 m/s)² beyond W in its
-  // first step. Healthy margin measured over every shipped scenario: docs/model.md "Long bodies on Box2D".
+  // at that step for k > √(1 + c) ≈ 1.41; steady growth by g per control step (no torque work) brings U /
+  // T_ref to (g² − 1) / (1 − λ / g²), flagged for g > 1.106. c is 1.7× the worst healthy run measured (the
+  // paper's right turn at n = 100 on Box2D, 0.60 in its first 0.2 s). The floor keeps starts from rest
+  // (T_ref = 0) from tripping it: n = 100 from rest gains more than n m (0.03 m/s)² beyond W in its first
+  // step. docs/model.md "Long bodies on Box2D" has the measurements.
   const double before = kinetic_;
   kinetic_ = KineticEnergy(scenario_.robot, x_);
   reference_energy_ = std::max(before, kEnergyLeak * reference_energy_);

@@ -68,13 +68,13 @@ TEST(EnergyCheck, ASingleKickOfTheRatesIsFlaggedAtThatStep) {
 
 TEST(EnergyCheck, GeometricGrowthIsFlaggedWithinAFewStepsBeforeTheVelocityLimit) {
   const Scenario s = EnergyCheckScenario();
-  const EnergyCheckRun r = EnergyCheckRunWithFault(s, 2., s.duration, 1.05);
+  const EnergyCheckRun r = EnergyCheckRunWithFault(s, 2., s.duration, 1.15);
   ASSERT_TRUE(r.diverged);
   EXPECT_NE(r.reason.find("energy growth"), std::string::npos) << r.reason;
   EXPECT_LE(r.faults, 30) << "flagged after " << r.faults << " steps of growth: " << r.reason;
   const double v_max = std::min(1e3, 1. / s.plant.dt);  // check_finite's limit
   EXPECT_LT(r.max_qd, 0.1 * v_max) << r.reason;
-  std::cout << "flagged after " << r.faults << " steps of x1.05 growth, max |qd| " << r.max_qd << ": "
+  std::cout << "flagged after " << r.faults << " steps of x1.15 growth, max |qd| " << r.max_qd << ": "
             << r.reason << "\n";
 }
 

@@ -1,7 +1,8 @@
 // Long bodies on Box2D (issue 14, docs/model.md "Long bodies on Box2D"): the paper's right turn with the true
 // state (case1_right_turn_truth, Table I links, the default K_φ) at n = 50, 100 s, on Box2D with the solver
-// rule against the model plant: no divergence, and max e_x, max e_y and mean e_θ within 20 %. (n = 100 and
-// 200 take minutes per run and are measured in docs/model.md, not here.) Left out of the sanitizer run.
+// rule against the model plant: no divergence, and max e_x, max e_y and mean e_θ within 20 %; n = 100 and 200
+// over the turn's first seconds (their whole 100 s take minutes per run and are measured in docs/model.md).
+// Left out of the sanitizer run.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +17,11 @@
 namespace snakesim {
 namespace {
 
-Metrics LongBodyTurnMetrics(int n, PlantType plant) {
+Metrics LongBodyTurnMetrics(int n, PlantType plant, double duration = 0.) {
   Scenario s =
       LoadScenario(std::string(SNAKESIM_SOURCE_DIR) + "/assets/scenarios/paper/case1_right_turn_truth.json");
   s.robot.n = n;
+  if (duration > 0.) s.duration = duration;
   s.gains.K_phi = Eigen::VectorXd();  // the default diag(10, 20, …, 20) for n − 1 joints
   s.plant.type = plant;
   Simulation sim(s);
@@ -41,6 +43,24 @@ TEST(LongBodies, RightTurnAtFiftyLinksOnBox2dMatchesTheModelPlant) {
   }
   EXPECT_EQ(box2d.get("duration"), 100.);
 }
+
+// n = 100 and 200: the first LongBodyTurnSeconds of the same turn (where the old solver settings diverged,
+// within 0.4 s), with the same 20 % agreement on that stretch; the whole 100 s is measured in docs/model.md.
+void ExpectLongBodyTurnAgrees(int n, double seconds) {
+  const Metrics box2d = LongBodyTurnMetrics(n, PlantType::kBox2d, seconds);
+  const Metrics model = LongBodyTurnMetrics(n, PlantType::kModel, seconds);
+  for (const char* key : {"max_err_x", "max_err_y", "mean_err_theta"}) {
+    const double b = box2d.get(key), m = model.get(key);
+    std::cout << "n = " << n << ", " << seconds << " s, " << key << ": Box2D " << b << ", model plant " << m
+              << " (" << 100. * (b / m - 1.) << " %)\n";
+    EXPECT_LE(std::abs(b - m), 0.2 * m) << "n = " << n << ", " << key;
+  }
+  EXPECT_EQ(box2d.get("duration"), seconds);
+}
+
+TEST(LongBodies, RightTurnAtOneHundredLinksHoldsOnBox2d) { ExpectLongBodyTurnAgrees(100, 20.); }
+
+TEST(LongBodies, RightTurnAtTwoHundredLinksHoldsOnBox2d) { ExpectLongBodyTurnAgrees(200, 5.); }
 
 TEST(LongBodies, SolverRuleGrowsWithTheSquareAboveOneHundredLinks) {
   const Box2dOptions o;
