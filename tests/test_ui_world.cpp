@@ -26,14 +26,21 @@ int WorldDragPixels(const Image& im) {
   return n;
 }
 
-TEST(UiWorldScreenshot, PegFieldAt12s) {
-  Session s(LoadScenario(ResolveScenarioPath("peg_field")));
+// The session rendered headless at `at` seconds (empty, the error reported, if it could not be).
+Image WorldRenderAt(Session& s, double at) {
   UiState ui;
   RenderOptions o;
-  o.at = 12.;
+  o.at = at;
   std::string err;
-  const Image im = RenderSession(s, ui, o, &err);
-  ASSERT_FALSE(im.empty()) << err;
+  Image im = RenderSession(s, ui, o, &err);
+  EXPECT_FALSE(im.empty()) << err;
+  return im;
+}
+
+TEST(UiWorldScreenshot, PegFieldAt12s) {
+  Session s(LoadScenario(ResolveScenarioPath("peg_field")));
+  const Image im = WorldRenderAt(s, 12.);
+  ASSERT_FALSE(im.empty());
   EXPECT_GT(s.metrics().get("contact_time"), 0.) << "the pegs were touched by t = 12 s";
   testing::ExpectMatchesReference("world_peg_field_12s", im);
 }
@@ -41,12 +48,8 @@ TEST(UiWorldScreenshot, PegFieldAt12s) {
 TEST(UiWorldScreenshot, WallAt25sHoldsTheHead) {
   // The wall's face is at x = 1.5 m; the reference (0.1 m/s along +x) is at 2.5 m by then.
   Session s(LoadScenario(ResolveScenarioPath("world/wall")));
-  UiState ui;
-  RenderOptions o;
-  o.at = 25.;
-  std::string err;
-  const Image im = RenderSession(s, ui, o, &err);
-  ASSERT_FALSE(im.empty()) << err;
+  const Image im = WorldRenderAt(s, 25.);
+  ASSERT_FALSE(im.empty());
   EXPECT_GT(s.metrics().get("contact_time"), 5.) << "the head has been at the wall for seconds";
   const TraceRow& row = s.sim().last_row();
   EXPECT_GT(row.x.q(0), 1.4) << "the head is at the wall";
@@ -59,12 +62,8 @@ TEST(UiWorldScreenshot, CorridorAt13sHasTheRobotInsideAgainstAWall) {
   // The walls' inner faces are at y = ±0.175 m (0.05 m thick boxes at ±0.2 m), from x = −1 m to 4 m; at
   // t = 13.3 s the body wave presses link 5 against a wall.
   Session s(LoadScenario(ResolveScenarioPath("world/corridor")));
-  UiState ui;
-  RenderOptions o;
-  o.at = 13.3;
-  std::string err;
-  const Image im = RenderSession(s, ui, o, &err);
-  ASSERT_FALSE(im.empty()) << err;
+  const Image im = WorldRenderAt(s, 13.3);
+  ASSERT_FALSE(im.empty());
   const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
   const Eigen::VectorXd& contact = s.sim().last_row().contact_force;
   ASSERT_EQ(contact.size(), static_cast<Eigen::Index>(g.links.size()));
