@@ -107,14 +107,10 @@ void SnakeEkf::predict_one_step(double T_c) {
     x_pred_.head(k) += (0.5 * h * h) * f_.tail(k);
     x_pred_.tail(k).noalias() += (0.5 * h * h) * (A_b_ * f_);
   } else {  // the RK4 step, as PropagateEtaInto computes it
-    stage_ = x + 0.5 * h * f_;
-    EtaDotInto(robot_, friction_, stage_, u_, propagation_.dynamics, propagation_.qdd, k2_);
-    stage_ = x + 0.5 * h * k2_;
-    EtaDotInto(robot_, friction_, stage_, u_, propagation_.dynamics, propagation_.qdd, k3_);
-    stage_ = x + h * k3_;
-    EtaDotInto(robot_, friction_, stage_, u_, propagation_.dynamics, propagation_.qdd, k4_);
+    Rk4StagesInto(robot_, friction_, x, u_, h, f_, propagation_);
+    const PropagationWorkspace& w = propagation_;
     x_pred_ = x;
-    x_pred_ += (h / 6.) * (f_ + 2. * k2_ + 2. * k3_ + k4_);
+    x_pred_ += (h / 6.) * (f_ + 2. * w.k2 + 2. * w.k3 + w.k4);
   }
   filter_.predict_second_order(x_pred_, A_b_, h, Q_);
 }

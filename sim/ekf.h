@@ -150,7 +150,7 @@ class SnakeEkf : public Estimator {
   // The one-substep Euler path (predict_one_step): A's bottom rows, f, the prior mean, the age of A.
   void predict_one_step(double T_c);
   Eigen::MatrixXd A_b_;
-  Eigen::VectorXd f_, x_pred_, stage_, k2_, k3_, k4_;
+  Eigen::VectorXd f_, x_pred_;
   int linearised_ago_ = -1;  // predictions since A_b_ and Q_ were computed (−1: never)
   double T_linearised_ = 0.;
 };

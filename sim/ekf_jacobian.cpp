@@ -209,6 +209,16 @@ DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& 
   return out;
 }
 
+void Rk4StagesInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& x,
+                   const Eigen::VectorXd& tau, double h, const Eigen::VectorXd& k1, PropagationWorkspace& w) {
+  w.stage = x + 0.5 * h * k1;
+  EtaDotInto(robot, friction, w.stage, tau, w.dynamics, w.qdd, w.k2);
+  w.stage = x + 0.5 * h * w.k2;
+  EtaDotInto(robot, friction, w.stage, tau, w.dynamics, w.qdd, w.k3);
+  w.stage = x + h * w.k3;
+  EtaDotInto(robot, friction, w.stage, tau, w.dynamics, w.qdd, w.k4);
+}
+
 void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
                       const Eigen::VectorXd& tau, double T_c, int substeps, TransitionJacobian kind,
                       JacobianMethod method, PropagationWorkspace& w, DiscreteTransition& out) {
@@ -221,7 +231,7 @@ void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, 
     out.h = 0.;
   }
   EtaDotLinearisation& l1 = w.l1;
-  Eigen::VectorXd &k2 = w.k2, &k3 = w.k3, &k4 = w.k4, &stage = w.stage;
+  Eigen::VectorXd &k2 = w.k2, &k3 = w.k3, &k4 = w.k4;
   Eigen::MatrixXd& Fj = w.Fj;
   for (int j = 0; j < s; ++j) {
     const Eigen::VectorXd& x = out.eta;
@@ -229,12 +239,7 @@ void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, 
     if (j == 0) out.B = l1.B;
     const Eigen::VectorXd& k1 = l1.eta_dot;
     if (kind == TransitionJacobian::kEuler) {
-      stage = x + 0.5 * h * k1;
-      EtaDotInto(robot, friction, stage, tau, w.dynamics, w.qdd, k2);
-      stage = x + 0.5 * h * k2;
-      EtaDotInto(robot, friction, stage, tau, w.dynamics, w.qdd, k3);
-      stage = x + h * k3;
-      EtaDotInto(robot, friction, stage, tau, w.dynamics, w.qdd, k4);
+      Rk4StagesInto(robot, friction, x, tau, h, k1, w);
       Fj.setIdentity(N, N);  // F_j = I + h A
       Fj += h * l1.A;
       if (s == 1) {

@@ -157,6 +157,10 @@ struct PropagationWorkspace {
   Eigen::VectorXd k2, k3, k4, stage, qdd;
   Eigen::MatrixXd Fj, FF;
 };
+// The RK4 stages after k1 = η̇(x): k2 = η̇(x + ½h k1), k3 = η̇(x + ½h k2), k4 = η̇(x + h k3), into w.k2, w.k3,
+// w.k4 (the step is x + h/6 (k1 + 2 k2 + 2 k3 + k4)). x must not be w.stage.
+void Rk4StagesInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& x,
+                   const Eigen::VectorXd& tau, double h, const Eigen::VectorXd& k1, PropagationWorkspace& w);
 // PropagateEta into out with the caller's storage.
 void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
                       const Eigen::VectorXd& tau, double T_c, int substeps, TransitionJacobian kind,
