@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
+# ccache (Debian `ccache`) when it is installed: a rebuild after a pull, or of a second worktree, reuses the
+# objects of files that did not change. -DSNAKESIM_CCACHE=OFF turns it off.
+option(SNAKESIM_CCACHE "Compile through ccache when it is installed" ON)
+find_program(SNAKESIM_CCACHE_PROGRAM ccache)
+if(SNAKESIM_CCACHE AND SNAKESIM_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${SNAKESIM_CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SNAKESIM_CCACHE_PROGRAM})
+endif()
+
 option(SNAKESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SNAKESIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
