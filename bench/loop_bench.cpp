@@ -116,7 +116,7 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
     {
       CostDescentController c(sb.robot, sb.controller_friction, sb.gains);
       const RefSample ref = warm->last_row().ref;
-      const JointMask none(n - 1, false);
+      const KnownFaults none = KnownFaults::FreeJoints(JointMask(n - 1, false));
       double t = warm->time();
       add("controller", n, MedianMicroseconds([&] { c.compute(t += 1e-9, x, ref, none); }, o));
     }
@@ -127,7 +127,7 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
       Measurement y;
       y.q = x.q;
       for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += 1e-2 * std::sin(1. + 7. * i);
-      y.phi_measured.assign(n - 1, true);
+      y.known.sensor_dropped.assign(n - 1, false);
       ekf.reset(x);
       const Eigen::VectorXd tau = cmd.tau;
       long k = 0;

@@ -59,7 +59,7 @@ std::string ResolveScenarioPath(const std::string& name) {
     throw InputError(name + ": " + what);
   const fs::path dir = fs::path(AssetsDir()) / "scenarios";
   for (const fs::path& c : {dir / name, dir / (name + ".json"), dir / "paper" / (name + ".json"),
-                            dir / "world" / (name + ".json")})
+                            dir / "world" / (name + ".json"), dir / "failures" / (name + ".json")})
     if (fs::is_regular_file(c, ec)) return c.string();
   std::string known;
   for (const std::string& k : ListScenarios()) known += (known.empty() ? "" : ", ") + k;

@@ -19,6 +19,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A key whose value names an enum's value, spelt as its table says (sim/enum_table.h).
+template <typename E>
+E Choice(JsonReader& r, const std::string& key, E def, const EnumTable<E>& table) {
+  return *ValueOf(table, r.choice(key, NameOf(table, def), NamesOf(table)));
+}
+
 void ReadFriction(JsonReader& r, FrictionParams& f) {
   const std::string preset = r.choice("preset", "", {"table1", "table2"});
   if (preset == "table1") f = FrictionParams{};
@@ -56,10 +62,8 @@ void ReadRobot(JsonReader& r, RobotParams& p) {
 }
 
 void ReadPlant(JsonReader& r, Scenario& s) {
-  s.plant.type =
-      r.choice("type", "box2d", {"box2d", "model"}) == "model" ? PlantType::kModel : PlantType::kBox2d;
-  s.plant.actuation = r.choice("actuation", "torque", {"torque", "servo"}) == "servo" ? Actuation::kServo
-                                                                                      : Actuation::kTorque;
+  s.plant.type = Choice(r, "type", PlantType::kBox2d, PlantTypes());
+  s.plant.actuation = Choice(r, "actuation", Actuation::kTorque, Actuations());
   s.plant.dt = r.number("dt", s.plant.dt, 1e-6, 0.1);
   if (auto f = r.object("friction")) ReadFriction(*f, s.plant_friction);
   if (auto b = r.object("box2d")) {
@@ -130,12 +134,8 @@ void ReadAdaptive(JsonReader& r, AdaptiveOptions& o) {
 }
 
 void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
-  const std::string type =
-      r.choice("type", "gait", {"gait", "cost_descent", "los_path_following", "cost_descent_adaptive"});
-  s.controller = type == "gait"                    ? ControllerKind::kGait
-                 : type == "los_path_following"    ? ControllerKind::kLosPathFollowing
-                 : type == "cost_descent_adaptive" ? ControllerKind::kCostDescentAdaptive
-                                                   : ControllerKind::kCostDescent;
+  s.controller = Choice(r, "type", ControllerKind::kGait, ControllerKinds());
+  const std::string type = ToString(s.controller);
   s.control_period = r.number("period", s.control_period, 0., 1.);
   if (auto f = r.object("friction")) {
     ReadFriction(*f, s.controller_friction);
@@ -166,12 +166,7 @@ void ReadInitial(JsonReader& r, Scenario& s) {
   i.x_h = r.number("x_h", i.x_h, -1e6, 1e6);
   i.y_h = r.number("y_h", i.y_h, -1e6, 1e6);
   i.theta_1 = r.number("theta_1", i.theta_1, -1e3, 1e3);
-  const std::string shape =
-      r.choice("shape", "straight", {"straight", "serpenoid", "serpenoid_plain", "explicit"});
-  i.shape = shape == "serpenoid"         ? InitialShape::kSerpenoid
-            : shape == "serpenoid_plain" ? InitialShape::kSerpenoidPlain
-            : shape == "explicit"        ? InitialShape::kExplicit
-                                         : InitialShape::kStraight;
+  i.shape = Choice(r, "shape", InitialShape::kStraight, InitialShapes());
   const std::vector<double> phi = r.numbers("phi", -1e3, 1e3);
   if (i.shape == InitialShape::kExplicit) {
     if (static_cast<int>(phi.size()) != s.robot.n - 1)
@@ -186,14 +181,8 @@ void ReadInitial(JsonReader& r, Scenario& s) {
 // Each reference type reads its own keys; any other key is unknown (JsonReader::finish).
 void ReadReference(JsonReader& r, Scenario& s) {
   ReferenceSpec& f = s.reference;
-  const std::string type =
-      r.choice("type", "straight", {"straight", "right_turn", "sine", "sine_sec6", "circle", "operator"});
-  f.kind = type == "right_turn"  ? ReferenceKind::kRightTurn
-           : type == "sine"      ? ReferenceKind::kSine
-           : type == "sine_sec6" ? ReferenceKind::kSineSec6
-           : type == "circle"    ? ReferenceKind::kCircle
-           : type == "operator"  ? ReferenceKind::kOperator
-                                 : ReferenceKind::kStraight;
+  f.kind = Choice(r, "type", ReferenceKind::kStraight, ReferenceKinds());
+  const std::string type = ToString(f.kind);
   if (r.has("origin")) {
     const std::vector<double> o = r.numbers("origin", -1e6, 1e6);
     if (o.size() != 2) r.fail("origin", "must be [x, y] in metres");
@@ -279,6 +268,50 @@ void ReadWorld(JsonReader& r, Scenario& s) {
     r.fail("obstacles", "need plant.type = box2d: the model plant has no contacts");
 }
 
+// The modes a failure key is read with, for the message refusing it on the others ("'locked'").
+std::string ModesOfKey(const char* key) {
+  std::string out;
+  for (const EnumName<FailureMode>& m : FailureModes())
+    if (FailureKeyApplies(m.value, key)) out += std::string(out.empty() ? "'" : " or '") + m.name + "'";
+  return out;
+}
+
+// The keys of failures[k]'s mode (sim/failures.h); the others are refused naming the key and the mode.
+void ReadFailureModeKeys(JsonReader& f, FailureSpec& spec) {
+  for (const char* key : FailureModeKeys())
+    if (f.has(key) && !FailureKeyApplies(spec.mode, key))
+      f.fail(key, "is only read with mode " + ModesOfKey(key) + " (this failure's mode is '" +
+                      ToString(spec.mode) + "')");
+  switch (spec.mode) {
+    case FailureMode::kLocked:
+      spec.angle = f.number("angle", spec.angle, -1e3, 1e3);
+      if (f.has("angle") && spec.at != 0.) {
+        std::ostringstream m;
+        m << "needs at = 0 (the run starts locked at that angle; at = " << spec.at
+          << " would need the joint to jump there): leave 'angle' out to lock the joint where it is at 'at'";
+        f.fail("angle", m.str());
+      }
+      spec.release = f.boolean("release", spec.release);
+      spec.release_after = f.number("release_after", spec.release_after, 0., 1e6, true);
+      if (f.has("release_after") && !spec.release) f.fail("release_after", "is only read with release: true");
+      break;
+    case FailureMode::kWeak:
+      spec.torque_scale = f.number("torque_scale", spec.torque_scale, 0., 1.);
+      spec.torque_limit = f.number("torque_limit", spec.torque_limit, 0., kInf, true);
+      break;
+    case FailureMode::kIntermittent:
+      spec.on = f.number("on", spec.on, 0., 1e6, true);
+      spec.off = f.number("off", spec.off, 0., 1e6, true);
+      break;
+    case FailureMode::kSensorBias:
+      spec.bias = f.number("bias", spec.bias, -M_PI, M_PI);
+      break;
+    case FailureMode::kFree:
+    case FailureMode::kSensorFrozen:
+      break;
+  }
+}
+
 void ReadFailures(JsonReader& top, Scenario& s) {
   for (JsonReader& f : top.objects("failures")) {
     FailureSpec spec;
@@ -287,6 +320,8 @@ void ReadFailures(JsonReader& top, Scenario& s) {
     spec.at = f.number("at", 0., 0., kInf);
     spec.until = f.number("until", kInf, 0., kInf);
     if (!(spec.until > spec.at)) f.fail("until", "must be later than 'at'");
+    spec.mode = Choice(f, "mode", FailureMode::kFree, FailureModes());
+    ReadFailureModeKeys(f, spec);
     f.finish();
     s.failures.push_back(spec);
   }
@@ -295,10 +330,7 @@ void ReadFailures(JsonReader& top, Scenario& s) {
 // estimator: {"type": "truth" | "ekf" | "pseudo_diff", with "ekf" the fields of EkfOptions (sim/ekf.h), with
 // "pseudo_diff" cutoff_hz (sim/pseudo_diff_estimator.h)}.
 void ReadEstimator(JsonReader& r, Scenario& s) {
-  const std::string type = r.choice("type", "truth", {"truth", "ekf", "pseudo_diff"});
-  s.estimator = type == "ekf"           ? EstimatorKind::kEkf
-                : type == "pseudo_diff" ? EstimatorKind::kPseudoDiff
-                                        : EstimatorKind::kTruth;
+  s.estimator = Choice(r, "type", EstimatorKind::kTruth, EstimatorKinds());
   if (s.estimator != EstimatorKind::kPseudoDiff && r.has("cutoff_hz"))
     r.fail("cutoff_hz", "is only read with estimator.type 'pseudo_diff'");
   if (s.estimator == EstimatorKind::kPseudoDiff) {

@@ -25,26 +25,8 @@ void SetFinite(json& j, const char* key, double v) {
   if (std::isfinite(v)) j[key] = v;
 }
 
-const char* ReferenceType(ReferenceKind k) {
-  switch (k) {
-    case ReferenceKind::kStraight:
-      return "straight";
-    case ReferenceKind::kRightTurn:
-      return "right_turn";
-    case ReferenceKind::kSine:
-      return "sine";
-    case ReferenceKind::kSineSec6:
-      return "sine_sec6";
-    case ReferenceKind::kCircle:
-      return "circle";
-    case ReferenceKind::kOperator:
-      return "operator";
-  }
-  return "straight";
-}
-
 json ReferenceJson(const ReferenceSpec& f) {
-  json r{{"type", ReferenceType(f.kind)}};
+  json r{{"type", ToString(f.kind)}};
   if (std::isfinite(f.origin.x()) && std::isfinite(f.origin.y())) r["origin"] = {f.origin.x(), f.origin.y()};
   switch (f.kind) {
     case ReferenceKind::kStraight:
@@ -92,18 +74,31 @@ json EstimatorJson(const Scenario& s) {
   return e;
 }
 
-const char* ShapeName(InitialShape s) {
-  switch (s) {
-    case InitialShape::kStraight:
-      return "straight";
-    case InitialShape::kSerpenoid:
-      return "serpenoid";
-    case InitialShape::kSerpenoidPlain:
-      return "serpenoid_plain";
-    case InitialShape::kExplicit:
-      return "explicit";
+json FailureJson(const FailureSpec& f) {
+  json e{{"joint", f.joint + 1}, {"at", f.at}};
+  SetFinite(e, "until", f.until);
+  e["mode"] = ToString(f.mode);
+  switch (f.mode) {
+    case FailureMode::kLocked:
+      SetFinite(e, "angle", f.angle);
+      e["release"] = f.release;
+      if (f.release) e["release_after"] = f.release_after;
+      break;
+    case FailureMode::kWeak:
+      e["torque_scale"] = f.torque_scale;
+      SetFinite(e, "torque_limit", f.torque_limit);
+      break;
+    case FailureMode::kIntermittent:
+      e["on"] = f.on, e["off"] = f.off;
+      break;
+    case FailureMode::kSensorBias:
+      e["bias"] = f.bias;
+      break;
+    case FailureMode::kFree:
+    case FailureMode::kSensorFrozen:
+      break;
   }
-  return "straight";
+  return e;
 }
 
 }  // namespace
@@ -119,8 +114,8 @@ json ScenarioToJson(const Scenario& s) {
                 {"mass", s.robot.m},
                 {"inertia", s.robot.J},
                 {"com_offset", s.robot.com_offset}};
-  json plant{{"type", s.plant.type == PlantType::kModel ? "model" : "box2d"},
-             {"actuation", s.plant.actuation == Actuation::kServo ? "servo" : "torque"},
+  json plant{{"type", ToString(s.plant.type)},
+             {"actuation", ToString(s.plant.actuation)},
              {"dt", s.plant.dt},
              {"friction", FrictionJson(s.plant_friction)}};
   plant["box2d"] = {{"velocity_iterations", s.plant.box2d.velocity_iterations},
@@ -177,16 +172,12 @@ json ScenarioToJson(const Scenario& s) {
   json init{{"x_h", s.initial.x_h},
             {"y_h", s.initial.y_h},
             {"theta_1", s.initial.theta_1},
-            {"shape", ShapeName(s.initial.shape)}};
+            {"shape", ToString(s.initial.shape)}};
   if (s.initial.shape == InitialShape::kExplicit) init["phi"] = VectorJson(s.initial.phi);
   j["initial"] = init;
   j["reference"] = ReferenceJson(s.reference);
   json failures = json::array();
-  for (const FailureSpec& f : s.failures) {
-    json e{{"joint", f.joint + 1}, {"at", f.at}};
-    SetFinite(e, "until", f.until);
-    failures.push_back(e);
-  }
+  for (const FailureSpec& f : s.failures) failures.push_back(FailureJson(f));
   if (!failures.empty()) j["failures"] = failures;
   j["estimator"] = EstimatorJson(s);
   j["noise"] = {{"torque_sigma", s.noise.torque_sigma}, {"measurement_sigma", s.noise.measurement_sigma}};

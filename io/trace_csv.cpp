@@ -32,6 +32,9 @@ std::vector<std::string> TraceColumns(int n) {
   // The norm of the contact force on each link (obstacles and other links, sim/world.h; 0 on the model
   // plant).
   for (int i = 1; i <= n; ++i) c.push_back(fmt::format("contact_force_{}", i));
+  // The joint angles as the sensors measured them (noise and sensor faults, sim/failures.h): what the
+  // estimator got; empty (NaN) where the angle is lost (a free joint).
+  for (int i = 1; i < n; ++i) c.push_back(fmt::format("y_phi_{}", i));
   return c;
 }
 
@@ -41,7 +44,7 @@ std::string TraceHeader(int n) {
   return s + "\n";
 }
 
-int TraceWidth(int n) { return 1 + 4 * (n + 2) + 3 * (n - 1) + 5 + n; }
+int TraceWidth(int n) { return 1 + 4 * (n + 2) + 4 * (n - 1) + 5 + n; }
 
 void TraceValues(const TraceRow& r, double* out) {
   *out++ = r.t;
@@ -51,12 +54,15 @@ void TraceValues(const TraceRow& r, double* out) {
   for (int i = 0; i < 3; ++i) *out++ = r.ref.w(i);
   *out++ = r.V;
   *out++ = r.tau_norm;
-  for (size_t i = 0; i < r.failed.size(); ++i) *out++ = r.failed[i] ? 1. : 0.;
+  // failed_i: the fault code (0 healthy, 1 free, 2 locked, …: FaultCode, sim/simulation.h).
+  for (size_t i = 0; i < r.failed.size(); ++i)
+    *out++ = i < r.fault.size() ? static_cast<double>(r.fault[i]) : r.failed[i] ? 1. : 0.;
   for (Eigen::Index i = 0; i < r.x.q.size(); ++i) *out++ = i < r.estimate.q.size() ? r.estimate.q(i) : NAN;
   for (Eigen::Index i = 0; i < r.x.qd.size(); ++i) *out++ = i < r.estimate.qd.size() ? r.estimate.qd(i) : NAN;
   for (Eigen::Index i = 0; i < r.tau.size(); ++i) *out++ = i < r.tau_cmd.size() ? r.tau_cmd(i) : NAN;
   const Eigen::Index n = r.x.q.size() - 2;
   for (Eigen::Index i = 0; i < n; ++i) *out++ = i < r.contact_force.size() ? r.contact_force(i) : 0.;
+  for (Eigen::Index i = 0; i < n - 1; ++i) *out++ = i < r.y_phi.size() ? r.y_phi(i) : NAN;
 }
 
 std::string TraceLine(const double* v, int width) {

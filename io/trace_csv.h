@@ -4,7 +4,11 @@
 //   t, x_h, y_h, theta_1, phi_1..phi_{n-1}, dx_h, dy_h, dtheta_1, dphi_1..dphi_{n-1}, tau_1..tau_{n-1},
 //   xr_h, yr_h, thetar_h, V, tau_norm, failed_1..failed_{n-1},
 //   xhat_h, yhat_h, thetahat_1, phihat_1..phihat_{n-1}, dxhat_h, dyhat_h, dthetahat_1,
-//   dphihat_1..dphihat_{n-1}, tau_cmd_1..tau_cmd_{n-1}
+//   dphihat_1..dphihat_{n-1}, tau_cmd_1..tau_cmd_{n-1}, contact_force_1..contact_force_n,
+//   y_phi_1..y_phi_{n-1}
+// failed_i is the joint's fault code: 0 healthy, 1 free (the paper's), 2 locked, 3 weak, 4 intermittent,
+// 5 sensor_frozen, 6 sensor_bias (FaultCode, sim/simulation.h); y_phi_i the angle its sensor reported to the
+// estimator (nan where the angle is lost).
 // tau is the torque actually applied to the plant during the control step that starts at t. Values are
 // printed as the shortest decimal that reads back to the same double (full precision).
 #include <cstddef>
@@ -19,7 +23,7 @@ namespace snakesim {
 std::vector<std::string> TraceColumns(int n);
 std::string TraceHeader(int n);
 std::string TraceLine(const TraceRow& row);
-// One row as numbers in the order of TraceColumns(n) (failed_i as 0 or 1): TraceWidth(n) = 8n + 11 values.
+// One row as numbers in the order of TraceColumns(n) (failed_i as its code): TraceWidth(n) = 9n + 10 values.
 // TraceLine(TraceValues(row)) is TraceLine(row), byte for byte; the Session spools these numbers and formats
 // them when it exports, and the Python module returns them as arrays.
 int TraceWidth(int n);

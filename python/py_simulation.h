@@ -25,7 +25,7 @@ namespace snakesim::pyapi {
 class ExternalTorqueController : public Controller {
  public:
   explicit ExternalTorqueController(std::shared_ptr<const Eigen::VectorXd> tau) : tau_(std::move(tau)) {}
-  const ControlOutput& compute(double, const State&, const RefSample&, const JointMask&) override {
+  const ControlOutput& compute(double, const State&, const RefSample&, const KnownFaults&) override {
     u_.tau = *tau_;
     return u_;
   }

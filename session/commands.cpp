@@ -104,11 +104,11 @@ double JointPickRadius(const ViewTransform& view, double content_scale) {
 }
 
 bool ClickAt(const ViewTransform& view, const Session& s, const Eigen::Vector2d& screen, double content_scale,
-             RequestQueue& q) {
+             RequestQueue& q, const FailureSpec& as) {
   const SnakeGeometry g = SnakeGeometryOf(s.scenario().robot, s.sim().true_state());
   const int j = JointUnderPoint(view, g.joints, screen, JointPickRadius(view, content_scale));
   if (j < 0) return false;
-  q.post(ToggleJoint{j});
+  q.post(ToggleJoint{j, as});
   return true;
 }
 

@@ -21,9 +21,10 @@ int JointUnderPoint(const ViewTransform& view, const std::vector<Eigen::Vector2d
 // Pick radius around a joint's dot [px]: generous at low zoom so that joints stay clickable.
 double JointPickRadius(const ViewTransform& view, double content_scale);
 
-// A click (press and release without a drag) at a screen point: toggles the joint under it, if any.
+// A click (press and release without a drag) at a screen point: toggles the joint under it, if any, failing
+// it as `as` (the joints table's "fail as").
 bool ClickAt(const ViewTransform& view, const Session& s, const Eigen::Vector2d& screen, double content_scale,
-             RequestQueue& q);
+             RequestQueue& q, const FailureSpec& as = {});
 // Drop or drag the steering target at a screen point (switches to the operator reference if needed).
 void TargetAt(const ViewTransform& view, const Eigen::Vector2d& screen, RequestQueue& q);
 

@@ -9,6 +9,7 @@
 
 #include "session/timeline.h"
 #include "session/view_transform.h"
+#include "sim/failures.h"
 
 namespace snakesim {
 
@@ -34,7 +35,9 @@ struct FrontEnd {
   RunState run;
   ViewTransform view;
   double content_scale = 1.;
-  int hovered_joint = -1;                              // 0-based, −1 none
+  int hovered_joint = -1;  // 0-based, −1 none
+  FailureSpec
+      fail_as;  // what a click on a joint, a number key or the joints table fails it as (sim/failures.h)
   ScreenRect controls_rect, plots_rect, toolbar_rect;  // last frame's, to keep the view clear of panels
   TimelineCursor timeline;  // the instant shown: live, or a row of the record (session/timeline.h)
 

@@ -33,18 +33,22 @@ bool SameGains(const ControllerGains& a, const ControllerGains& b) {
 std::string Apply(Session& s, const Request& r) {
   return std::visit(
       Overloaded{
-          [&](const SetJointFailed& q) {
-            s.set_joint_failed(q.joint, q.failed);
-            return std::string();
-          },
+          [&](const SetJointFailed& q) { return s.set_joint_failed(q.joint, q.failed, q.spec); },
           [&](const ToggleJoint& q) {
-            s.toggle_joint(q.joint);
-            return fmt::format("joint {} {}", q.joint + 1, s.joint_failed(q.joint) ? "failed" : "repaired");
+            const std::string err = s.toggle_joint(q.joint, q.spec);
+            if (!err.empty()) return err;
+            return fmt::format("joint {} {}{}", q.joint + 1, s.joint_failed(q.joint) ? "failed" : "repaired",
+                               s.joint_failed(q.joint) && q.spec.mode != FailureMode::kFree
+                                   ? std::string(" (") + LabelOf(q.spec.mode) + ")"
+                                   : std::string());
           },
           [&](const ScheduleFailure& q) {
-            s.schedule().push_back({q.joint, q.at, q.fail, false});
-            return fmt::format("joint {} will be {} at t = {:.2f} s", q.joint + 1,
-                               q.fail ? "failed" : "repaired", q.at);
+            s.schedule().push_back({q.joint, q.at, q.fail, false, q.spec});
+            return fmt::format(
+                "joint {} will be {}{} at t = {:.2f} s", q.joint + 1, q.fail ? "failed" : "repaired",
+                q.fail && q.spec.mode != FailureMode::kFree ? std::string(" (") + LabelOf(q.spec.mode) + ")"
+                                                            : std::string(),
+                q.at);
           },
           [&](const CancelScheduled& q) {
             auto& v = s.schedule();

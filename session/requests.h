@@ -16,17 +16,22 @@ namespace snakesim {
 
 class Session;
 
+// Failing a joint takes a failure mode and its parameters (sim/failures.h; spec.joint, spec.at are set
+// when it is applied: the joint, now); the default is the paper's free joint.
 struct SetJointFailed {
   int joint;  // 0-based
   bool failed;
+  FailureSpec spec = {};
 };
 struct ToggleJoint {
   int joint;
+  FailureSpec spec = {};  // the mode it fails with (the joints table's "fail as")
 };
 struct ScheduleFailure {
   int joint;
   double at;
   bool fail = true;
+  FailureSpec spec = {};
 };
 struct CancelScheduled {
   int index;

@@ -30,7 +30,8 @@ double SnapshotStepTime(const Session& s, long step) {
 struct SnapshotOverride {
   double t;
   int joint;
-  int value;  // 1 fail, 0 repair, −1 toggle
+  int value;         // 1 fail, 0 repair, −1 toggle
+  FailureSpec spec;  // the mode and parameters it fails with
 };
 
 }  // namespace
@@ -58,14 +59,14 @@ std::vector<FailureSpec> SessionFailures(const Session& s) {
       while (k < s.rows() && s.read_record(k, row.data()) && row[0] + 1e-12 < f.at) ++k;
       t = SnapshotStepTime(s, k);
     }
-    fired.push_back({t, {t, f.joint, f.fail ? 1 : 0}});
+    fired.push_back({t, {t, f.joint, f.fail ? 1 : 0, f.spec}});
   }
   for (std::size_t i = 0; i < requests.size(); ++i) {
     const double t = SnapshotStepTime(s, steps[i]);
     if (const auto* q = std::get_if<SetJointFailed>(&requests[i]))
-      ov.push_back({t, q->joint, q->failed ? 1 : 0});
+      ov.push_back({t, q->joint, q->failed ? 1 : 0, q->spec});
     else if (const auto* q = std::get_if<ToggleJoint>(&requests[i]))
-      ov.push_back({t, q->joint, -1});
+      ov.push_back({t, q->joint, -1, q->spec});
   }
   // Merge: at equal times the requests act first.
   std::stable_sort(fired.begin(), fired.end(),
@@ -93,21 +94,37 @@ std::vector<FailureSpec> SessionFailures(const Session& s) {
       return false;
     };
     for (const FailureSpec& f : s.scenario().failures)
-      if (f.joint == j && f.at < first) out.push_back({j, f.at, std::min(f.until, first)});
-    // Then the overrides: a constant state from each to the next.
+      if (f.joint == j && f.at < first) {
+        FailureSpec g = f;
+        g.until = std::min(f.until, first);
+        out.push_back(g);
+      }
+    // Then the overrides: a constant state from each to the next (a live failure starts when it acts, so
+    // a lock jams where the joint was then: its angle stays NaN).
+    const auto entry = [j](const FailureSpec& spec, double from, double to) {
+      FailureSpec g = spec;
+      g.joint = j, g.at = from, g.until = to;
+      g.angle = std::numeric_limits<double>::quiet_NaN();
+      return g;
+    };
     bool failed = false;
     double since = 0.;
     bool started = false;
+    FailureSpec current;
     for (const SnapshotOverride& o : all) {
       if (o.joint != j) continue;
       const bool before = started ? failed : own_failed(o.t);
       const bool now = o.value < 0 ? !before : o.value == 1;
-      if (started && failed && !now && o.t > since) out.push_back({j, since, o.t});
-      if (now && (!started || !failed)) since = o.t;
+      // Failing a failed joint again starts a new failure (Simulation::set_joint_failure), which only
+      // differs from the one before when a mode other than free is involved.
+      const bool again = started && failed && o.value == 1 &&
+                         !(o.spec.mode == FailureMode::kFree && current.mode == FailureMode::kFree);
+      if (started && failed && (!now || again) && o.t > since) out.push_back(entry(current, since, o.t));
+      if (now && (!started || !failed || again)) since = o.t, current = o.spec;
       failed = now;
       started = true;
     }
-    if (started && failed) out.push_back({j, since, inf});
+    if (started && failed) out.push_back(entry(current, since, inf));
   }
   // Drop empty intervals and sort by joint, then time (the file's order).
   out.erase(std::remove_if(out.begin(), out.end(), [](const FailureSpec& f) { return !(f.until > f.at); }),

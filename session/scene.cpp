@@ -68,8 +68,15 @@ Scene DescribeScene(const Session& s, const SceneOptions& o) {
   const State& x = at ? at->x : s.sim().true_state();
   const TraceRow& row = at ? *at : s.sim().last_row();
   sc.body = SnakeGeometryOf(robot, x);
-  for (int j = 0; j < robot.n - 1; ++j)
+  for (int j = 0; j < robot.n - 1; ++j) {
     sc.failed.push_back(at ? j < static_cast<int>(at->failed.size()) && at->failed[j] : s.joint_failed(j));
+    const std::optional<FailureMode> m = s.joint_fault(j);
+    sc.fault.push_back(at  ? (j < static_cast<int>(at->fault.size()) ? at->fault[j]
+                              : sc.failed.back()                     ? 1
+                                                                     : 0)
+                       : m ? FaultCode(*m)
+                           : 0);
+  }
   if (o.ghost && row.estimate.q.size() == x.q.size() && s.scenario().estimator != EstimatorKind::kTruth)
     sc.ghost = SnakeGeometryOf(robot, row.estimate);
   if (o.friction) {

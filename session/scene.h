@@ -63,6 +63,7 @@ struct Scene {
   std::optional<Eigen::Vector2d> target;          // the operator's steering target
   SnakeGeometry body;                             // the true state
   std::vector<bool> failed;                       // per joint, counting requests not yet applied
+  std::vector<int> fault;                         // per joint: 0, or FaultCode of its mode (sim/simulation.h)
   std::optional<SnakeGeometry> ghost;             // the estimate the controller used
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> friction;  // per link: centre, centre + scale F
   std::vector<Obstacle> obstacles;  // the world's static shapes (sim/world.h)

@@ -23,7 +23,7 @@ struct VerbSpec {
 constexpr VerbSpec kVerbs[] = {
     {"key", 1, 1},          {"hold", 2, 2},        {"move", 2, 2},        {"move_world", 2, 2},
     {"click", 2, 3},        {"click_world", 2, 3}, {"click_joint", 1, 1}, {"drag", 3, 5},
-    {"fail", 1, 1},         {"repair", 1, 1},      {"gain", 2, 100},      {"reference", 1, 3},
+    {"fail", 1, 10},        {"repair", 1, 1},      {"gain", 2, 100},      {"reference", 1, 3},
     {"command", 2, 2},      {"target", 2, 2},      {"play", 0, 0},        {"pause", 0, 0},
     {"speed", 1, 1},        {"screenshot", 1, 1},  {"export", 1, 1},      {"end", 0, 0},
     {"click_widget", 1, 1}, {"open", 0, 6},        {"schedule", 2, 3},    {"show", 2, 2},
@@ -59,6 +59,64 @@ int ScriptJoint(const ScriptAction& a, std::size_t i, const std::string& file, c
   if (k < 1 || k > s.scenario().robot.n - 1)
     throw InputError(fmt::format("{}:{}: joint {} (1 … {})", file, a.line, k, s.scenario().robot.n - 1));
   return k - 1;
+}
+
+FailureSpec ScriptFailure(const ScriptAction& a, const std::string& file) {
+  FailureSpec f;
+  if (a.args.size() < 2) return f;  // `fail K`: the paper's free joint
+  const std::optional<FailureMode> mode = ValueOf(FailureModes(), a.args[1]);
+  if (!mode) {
+    std::string best;
+    int dist = 1 << 30;
+    for (const EnumName<FailureMode>& m : FailureModes())
+      if (const int d = EditDistance(a.args[1], m.name); d < dist) dist = d, best = m.name;
+    throw InputError(fmt::format("{}:{}: fail K MODE: unknown mode '{}'{} (modes: {})", file, a.line,
+                                 a.args[1], dist <= 3 ? " (did you mean '" + best + "'?)" : std::string(),
+                                 NameList(FailureModes())));
+  }
+  f.mode = *mode;
+  for (std::size_t i = 2; i < a.args.size(); ++i) {
+    const std::string& w = a.args[i];
+    const std::size_t eq = w.find('=');
+    const std::string key = w.substr(0, eq);
+    const auto known = std::find_if(FailureModeKeys().begin(), FailureModeKeys().end(),
+                                    [&](const char* k) { return key == k; });
+    if (eq == std::string::npos || known == FailureModeKeys().end() ||
+        !FailureKeyApplies(f.mode, key.c_str())) {
+      std::string keys;
+      for (const char* k : FailureModeKeys())
+        if (FailureKeyApplies(f.mode, k)) keys += std::string(keys.empty() ? "" : ", ") + k + "=V";
+      throw InputError(fmt::format(
+          "{}:{}: fail K {}: '{}': {}", file, a.line, a.args[1], w,
+          keys.empty() ? std::string("this mode takes no parameters") : "parameters are " + keys));
+    }
+    ScriptAction one = a;
+    one.args = {w.substr(eq + 1)};
+    if (key == "release") {
+      if (one.args[0] != "true" && one.args[0] != "false")
+        throw InputError(fmt::format("{}:{}: fail K locked release=true|false", file, a.line));
+      f.release = one.args[0] == "true";
+      continue;
+    }
+    const double v = ScriptNumber(one, 0, file);
+    if (key == "angle") f.angle = v;
+    if (key == "release_after") f.release_after = v, f.release = true;
+    if (key == "torque_scale") f.torque_scale = v;
+    if (key == "torque_limit") f.torque_limit = v;
+    if (key == "on") f.on = v;
+    if (key == "off") f.off = v;
+    if (key == "bias") f.bias = v;
+  }
+  if (f.mode == FailureMode::kLocked && !std::isnan(f.angle))
+    throw InputError(
+        fmt::format("{}:{}: fail K locked: a live lock jams the joint where it is (angle= is for a "
+                    "scenario's failure at t = 0)",
+                    file, a.line));
+  FailureSpec check = f;
+  check.joint = 0;
+  if (std::string e = ValidateFailure(check, 3); !e.empty())
+    throw InputError(fmt::format("{}:{}: {}", file, a.line, e.substr(e.find(':', e.find("joint")) + 2)));
+  return f;
 }
 
 bool IsLinkDrag(const ScriptAction& a) {
@@ -108,6 +166,8 @@ Script ParseScript(const std::string& text, const std::string& file) {
       if (key::FromName(name) < 0)
         throw InputError(fmt::format("{}:{}: unknown key '{}'", file, n, a.args[0]));
     }
+    if (a.verb == "fail") (void)ScriptFailure(a, file);
+    if (a.verb == "repair" && a.args.size() > 1) throw InputError(fmt::format("{}:{}: repair K", file, n));
     if (a.verb == "drag" && a.args.size() == 4 && a.args[3] == "for")
       throw InputError(fmt::format("{}:{}: drag K X Y for SECONDS", file, n));
     s.actions.push_back(a);
@@ -152,7 +212,7 @@ bool PlaySessionAction(const ScriptAction& a, const std::string& f, const Sessio
   auto joint = [&](std::size_t i) { return ScriptJoint(a, i, f, s); };
   const std::string& v = a.verb;
   if (v == "fail" || v == "repair") {
-    q.post(SetJointFailed{joint(0), v == "fail"});
+    q.post(SetJointFailed{joint(0), v == "fail", v == "fail" ? ScriptFailure(a, f) : FailureSpec{}});
   } else if (v == "gain") {
     ControllerGains g = s.gains();
     const std::string& name = a.args[0];

@@ -16,7 +16,11 @@
 //   drag K X Y [for S]    pull link K (1-based, 1 = head) by its centre towards world point (X, Y) [m] with
 //                         the drag's spring (sim/perturbation.h; Box2D plant), for S seconds or until
 //   release               lets go (a later `drag K …` moves the target or grabs another link)
-//   fail K / repair K     joint K (1-based) through the joints panel's request
+//   fail K [MODE [KEY=V…]] / repair K   joint K (1-based) through the joints panel's request, failed as
+//                         MODE (sim/failures.h: free (default), locked, weak, intermittent, sensor_frozen,
+//                         sensor_bias) with its parameters: locked release=true release_after=S,
+//                         weak torque_scale=S torque_limit=N, intermittent on=S off=S, sensor_bias bias=R
+//                         (a live lock jams where the joint is: no angle=)
 //   gain NAME V…          K_w1 x y θ | K_w2 x y θ | K_phi v (all) or v_1 … v_{n−1} | alpha | v | T |
 //                         period | torque_limit (inf = none)
 //   reference operator [U W] | reference scripted [INDEX]   switch (restarted at the head)
@@ -67,6 +71,9 @@ Script LoadScript(const std::string& path);
 double ScriptNumber(const ScriptAction& a, std::size_t i, const std::string& file);
 int ScriptButton(const ScriptAction& a, std::size_t i, const std::string& file);
 int ScriptJoint(const ScriptAction& a, std::size_t i, const std::string& file, const Session& s);
+// The failure of a `fail K [MODE [KEY=V…]]` action (sim/failures.h; joint and time are set when it acts):
+// an unknown mode (with "did you mean"), a key of another mode or an impossible value throws InputError.
+FailureSpec ScriptFailure(const ScriptAction& a, const std::string& file);
 // Whether a `drag` action is the robot's (drag K X Y [for S]) rather than the mouse's (drag X0 Y0 X1 Y1 [B]).
 bool IsLinkDrag(const ScriptAction& a);
 

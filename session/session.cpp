@@ -12,7 +12,6 @@
 #include "session/anchored_reference.h"
 #include "session/scene.h"
 #include "session/timeline.h"
-#include "sim/box2d_plant.h"
 #include "sim/factories.h"
 
 namespace snakesim {
@@ -60,6 +59,7 @@ void Session::rebuild(const Scenario& s) {
   op_ = nullptr;
   const int joints = scenario_.robot.n - 1;
   pending_.assign(joints, -1);
+  pending_mode_.assign(joints, FailureMode::kFree);
   for (ScheduledFailure& f : schedule_) f.done = false;
   schedule_.erase(std::remove_if(schedule_.begin(), schedule_.end(),
                                  [joints](const ScheduledFailure& f) { return f.joint >= joints; }),
@@ -107,34 +107,27 @@ void Session::rebuild(const Scenario& s) {
     else if (source_ != 0)
       carried.push_back(UseScripted{source_});
   }
-  for (const ScheduledFailure& f : schedule_) carried.push_back(ScheduleFailure{f.joint, f.at, f.fail});
+  for (const ScheduledFailure& f : schedule_)
+    carried.push_back(ScheduleFailure{f.joint, f.at, f.fail, f.spec});
   log_.restart(scenario_, std::move(carried));
 }
 
 std::string Session::set_drag(const std::optional<Perturbation>& p) {
-  Box2dPlant* plant = dynamic_cast<Box2dPlant*>(&sim_->plant());
-  if (!plant) {
-    if (!p) return "";
-    return "dragging needs the Box2D plant (the model plant of eqs. 1-5 has no external forces)";
-  }
-  std::string err = plant->set_perturbation(p);
+  std::string err = sim_->plant().set_perturbation(p);
   if (err.empty()) drag_ = p;
   return err;
 }
 
 std::string Session::set_obstacles(const std::vector<Obstacle>& obstacles) {
-  Box2dPlant* plant = dynamic_cast<Box2dPlant*>(&sim_->plant());
-  if (!plant) return "obstacles need the Box2D plant (the model plant has no contacts)";
-  std::string err = plant->set_obstacles(obstacles);
+  std::string err = sim_->plant().set_obstacles(obstacles);
   if (err.empty()) scenario_.plant.world.obstacles = obstacles;
   return err;
 }
 
 std::string Session::set_joint_limits(bool on, double limit) {
-  Box2dPlant* plant = dynamic_cast<Box2dPlant*>(&sim_->plant());
-  if (!plant) return "joint stops need the Box2D plant (the model plant has none)";
+  if (!sim_->plant().features().joint_stops) return sim_->plant().set_joint_limits(on, limit);
   if (!(limit > 0. && limit <= M_PI)) return "plant.box2d.joint_limit must be in (0, π] rad";
-  plant->set_joint_limits(on, limit);
+  if (std::string err = sim_->plant().set_joint_limits(on, limit); !err.empty()) return err;
   scenario_.plant.box2d.joint_limits = on;
   scenario_.plant.box2d.joint_limit = limit;
   return "";
@@ -180,7 +173,7 @@ bool Session::read_record(long k, double* values) const {
 void Session::fire_schedule() {
   for (ScheduledFailure& f : schedule_)
     if (!f.done && sim_->time() + 1e-12 >= f.at) {
-      set_joint_failed(f.joint, f.fail);
+      set_joint_failed(f.joint, f.fail, f.spec);
       f.done = true;
     }
 }
@@ -257,10 +250,23 @@ bool Session::joint_failed(int joint) const {
   return joint < static_cast<int>(m.size()) && m[joint];
 }
 
-void Session::set_joint_failed(int joint, bool failed) {
-  if (joint < 0 || joint >= static_cast<int>(pending_.size())) return;
-  sim_->set_joint_failed(joint, failed);
+std::optional<FailureMode> Session::joint_fault(int joint) const {
+  if (joint < 0 || joint >= static_cast<int>(pending_.size())) return std::nullopt;
+  if (pending_[joint] >= 0)
+    return pending_[joint] == 1 ? std::optional<FailureMode>(pending_mode_[joint]) : std::nullopt;
+  return sim_->fault_mode(joint);
+}
+
+std::string Session::set_joint_failed(int joint, bool failed, const FailureSpec& spec) {
+  if (joint < 0 || joint >= static_cast<int>(pending_.size())) return "";
+  if (failed) {
+    if (std::string err = sim_->set_joint_failure(joint, spec); !err.empty()) return err;
+  } else {
+    sim_->set_joint_failed(joint, false);
+  }
   pending_[joint] = failed ? 1 : 0;
+  pending_mode_[joint] = spec.mode;
+  return "";
 }
 
 void Session::set_gains(const ControllerGains& g) {

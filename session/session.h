@@ -36,6 +36,7 @@ struct ScheduledFailure {
   double at = 0.;     // sim time [s]
   bool fail = true;   // fail, or repair
   bool done = false;  // fired (re-armed by reset)
+  FailureSpec spec;   // the mode it fails with (sim/failures.h)
 };
 
 struct AdvanceResult {
@@ -84,10 +85,15 @@ class Session {
   // budget_s of wall time is spent, in which case the backlog is dropped: the run goes slower, not later.
   AdvanceResult advance(double sim_seconds, double budget_s);
 
-  // Joint i (0-based) failed, counting requests not yet applied by a step.
+  // Joint i (0-based) failed (any mode), and its mode, counting requests not yet applied by a step.
   bool joint_failed(int joint) const;
-  void set_joint_failed(int joint, bool failed);
-  void toggle_joint(int joint) { set_joint_failed(joint, !joint_failed(joint)); }
+  std::optional<FailureMode> joint_fault(int joint) const;
+  // Fail joint i with spec's mode and parameters (from the next control step; Simulation::set_joint_failure)
+  // or repair it. "" or why not (an impossible parameter).
+  std::string set_joint_failed(int joint, bool failed, const FailureSpec& spec = {});
+  std::string toggle_joint(int joint, const FailureSpec& spec = {}) {
+    return set_joint_failed(joint, !joint_failed(joint), spec);
+  }
   std::vector<ScheduledFailure>& schedule() { return schedule_; }
   const std::vector<ScheduledFailure>& schedule() const { return schedule_; }
 
@@ -174,7 +180,8 @@ class Session {
   OperatorReference* op_ = nullptr;  // owned by sim_ in operator mode
   OperatorCommand op_cmd_;
   std::function<std::unique_ptr<Reference>()> make_scripted_;  // a fresh copy, for the preview
-  std::vector<int> pending_;  // −1, or the failed state requested since the last step
+  std::vector<int> pending_;               // −1, or the failed state requested since the last step
+  std::vector<FailureMode> pending_mode_;  // its mode
   std::vector<ScheduledFailure> schedule_;
   std::optional<ControllerGains> live_gains_;
   std::optional<double> live_period_;  // [s], as the Simulation snapped it

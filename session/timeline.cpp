@@ -26,6 +26,13 @@ bool ShownJointFailed(const TimelineCursor& c, const Session& s, int joint) {
   return joint >= 0 && joint < static_cast<int>(c.shown->failed.size()) && c.shown->failed[joint];
 }
 
+std::optional<FailureMode> ShownJointFault(const TimelineCursor& c, const Session& s, int joint) {
+  if (c.live()) return s.joint_fault(joint);
+  if (!ShownJointFailed(c, s, joint)) return std::nullopt;
+  const int code = joint < static_cast<int>(c.shown->fault.size()) ? c.shown->fault[joint] : 1;
+  return static_cast<FailureMode>(std::clamp(code - 1, 0, static_cast<int>(FailureModes().size()) - 1));
+}
+
 TraceRow TraceRowFromValues(const double* p, int n) {
   // The columns of io/trace_csv.h, in order.
   auto take = [&p](Eigen::VectorXd& out, int count) {
@@ -43,10 +50,16 @@ TraceRow TraceRowFromValues(const double* p, int n) {
   r.V = *p++;
   r.tau_norm = *p++;
   r.failed.assign(static_cast<std::size_t>(n - 1), false);
-  for (int j = 0; j < n - 1; ++j) r.failed[static_cast<std::size_t>(j)] = *p++ != 0.;
+  r.fault.assign(static_cast<std::size_t>(n - 1), 0);
+  for (int j = 0; j < n - 1; ++j) {
+    r.fault[static_cast<std::size_t>(j)] = static_cast<int>(*p);
+    r.failed[static_cast<std::size_t>(j)] = *p++ != 0.;
+  }
   take(r.estimate.q, n + 2);
   take(r.estimate.qd, n + 2);
   take(r.tau_cmd, n - 1);
+  take(r.contact_force, n);
+  take(r.y_phi, n - 1);
   return r;
 }
 

@@ -30,6 +30,8 @@ const State& ShownState(const TimelineCursor& c, const Session& s);   // the tru
 const TraceRow& ShownRow(const TimelineCursor& c, const Session& s);  // the estimate, τ, w^r (last step's)
 double ShownTime(const TimelineCursor& c, const Session& s);
 bool ShownJointFailed(const TimelineCursor& c, const Session& s, int joint);
+// Its mode (nullopt: healthy): the live fault, or the recorded row's failed_i code.
+std::optional<FailureMode> ShownJointFault(const TimelineCursor& c, const Session& s, int joint);
 
 // Row k of s's record as a TraceRow (ref.wd is not recorded: zero). Empty if k is outside [0, rows()).
 std::optional<TraceRow> RecordedRow(const Session& s, long k);

@@ -38,7 +38,60 @@ Box2dPlant::Box2dPlant(const RobotParams& robot, const FrictionParams& friction,
       applied_(Eigen::VectorXd::Zero(robot.n - 1)),
       contact_(Eigen::VectorXd::Zero(robot.n)),
       impulse_(Eigen::Matrix2Xd::Zero(2, robot.n)) {
+  conditions_.clear(robot.n - 1);
   build(State(robot.n));
+}
+
+PlantFeatures Box2dPlant::features() const {
+  PlantFeatures f;
+  f.contacts = f.obstacles = f.external_forces = f.joint_stops = f.locks = f.servo = true;
+  return f;
+}
+
+void Box2dPlant::make_joint(int i) {
+  if (joints_[i]) world_->DestroyJoint(joints_[i]);
+  if (welds_[i]) world_->DestroyJoint(welds_[i]);
+  joints_[i] = nullptr;
+  welds_[i] = nullptr;
+  const float l = static_cast<float>(robot_.l);
+  if (conditions_.is_locked(i)) {
+    // A rigid weld (stiffness 0) at the joint's anchors, holding θ_B − θ_A at the lock angle.
+    b2WeldJointDef wd;
+    wd.bodyA = links_[i];
+    wd.bodyB = links_[i + 1];
+    wd.localAnchorA = b2Vec2(-l, 0.f);
+    wd.localAnchorB = b2Vec2(l, 0.f);
+    wd.referenceAngle = static_cast<float>(conditions_.lock_angle(i));
+    wd.stiffness = 0.f;
+    wd.damping = 0.f;
+    wd.collideConnected = false;
+    welds_[i] = static_cast<b2WeldJoint*>(world_->CreateJoint(&wd));
+    return;
+  }
+  const Box2dOptions& o = options_.box2d;
+  b2RevoluteJointDef jd;
+  jd.bodyA = links_[i];
+  jd.bodyB = links_[i + 1];
+  jd.localAnchorA = b2Vec2(-l, 0.f);
+  jd.localAnchorB = b2Vec2(l, 0.f);
+  jd.referenceAngle = 0.f;  // φ_i = 0 is straight, whatever the initial shape
+  jd.collideConnected = false;
+  jd.enableLimit = o.joint_limits;
+  jd.lowerAngle = static_cast<float>(-o.joint_limit);
+  jd.upperAngle = static_cast<float>(o.joint_limit);
+  jd.enableMotor = options_.actuation == Actuation::kServo;
+  jd.motorSpeed = 0.f;
+  jd.maxMotorTorque = 0.f;
+  joints_[i] = static_cast<b2RevoluteJoint*>(world_->CreateJoint(&jd));
+}
+
+void Box2dPlant::set_joint_conditions(const JointConditions& c) {
+  const JointConditions before = conditions_;
+  conditions_ = c;
+  for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
+    const bool was = before.is_locked(i), now = c.is_locked(i);
+    if (was != now || (now && before.lock_angle(i) != c.lock_angle(i))) make_joint(i);
+  }
 }
 
 Box2dPlant::~Box2dPlant() = default;  // b2World's destructor frees its bodies and joints
@@ -88,7 +141,7 @@ double Box2dPlant::perturbation_power() const {
 
 void Box2dPlant::build(const State& s) {
   const int n = robot_.n;
-  const double l = robot_.l, d = robot_.com_offset;
+  const double d = robot_.com_offset;
   // New float frame: origin at the head, zero angle at the multiple of 2π nearest θ_1.
   origin_ = s.q.head<2>();
   angle0_ = kTwoPi * std::round(s.q(2) / kTwoPi);
@@ -96,7 +149,6 @@ void Box2dPlant::build(const State& s) {
   world_ = std::make_unique<b2World>(b2Vec2(0.f, 0.f));
   world_->SetAllowSleeping(false);
   links_.clear();
-  joints_.clear();
 
   const SnakeModel model(robot_, friction_);
   const Box2dOptions& o = options_.box2d;
@@ -123,23 +175,9 @@ void Box2dPlant::build(const State& s) {
     links_.push_back(body);
   }
 
-  const bool servo = options_.actuation == Actuation::kServo;
-  for (int i = 0; i + 1 < n; ++i) {
-    b2RevoluteJointDef jd;
-    jd.bodyA = links_[i];
-    jd.bodyB = links_[i + 1];
-    jd.localAnchorA = b2Vec2(static_cast<float>(-l), 0.f);
-    jd.localAnchorB = b2Vec2(static_cast<float>(l), 0.f);
-    jd.referenceAngle = 0.f;  // φ_i = 0 is straight, whatever the initial shape
-    jd.collideConnected = false;
-    jd.enableLimit = o.joint_limits;
-    jd.lowerAngle = static_cast<float>(-o.joint_limit);
-    jd.upperAngle = static_cast<float>(o.joint_limit);
-    jd.enableMotor = servo;
-    jd.motorSpeed = 0.f;
-    jd.maxMotorTorque = 0.f;
-    joints_.push_back(static_cast<b2RevoluteJoint*>(world_->CreateJoint(&jd)));
-  }
+  joints_.assign(n - 1, nullptr);
+  welds_.assign(n - 1, nullptr);
+  for (int i = 0; i + 1 < n; ++i) make_joint(i);  // revolute, or a weld where locked
   build_world_shapes();
 }
 
@@ -172,13 +210,16 @@ std::string Box2dPlant::set_obstacles(const std::vector<Obstacle>& obstacles) {
   return "";
 }
 
-void Box2dPlant::set_joint_limits(bool on, double limit) {
+std::string Box2dPlant::set_joint_limits(bool on, double limit) {
+  if (!(limit > 0. && limit <= M_PI)) return "plant.box2d.joint_limit must be in (0, π] rad";
   options_.box2d.joint_limits = on;
   options_.box2d.joint_limit = limit;
-  for (b2RevoluteJoint* j : joints_) {
-    j->SetLimits(static_cast<float>(-limit), static_cast<float>(limit));
-    j->EnableLimit(on);
-  }
+  for (b2RevoluteJoint* j : joints_)
+    if (j) {
+      j->SetLimits(static_cast<float>(-limit), static_cast<float>(limit));
+      j->EnableLimit(on);
+    }
+  return "";
 }
 
 void Box2dPlant::build_world_shapes() {
@@ -249,12 +290,15 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
   if (torque) {
     assert(cmd.tau.size() == nj);
     applied_ = cmd.tau;
+    for (int i = 0; i < nj; ++i) applied_(i) = conditions_.applied(i, applied_(i));
   } else {
     assert(cmd.servo_speed.size() == nj && cmd.servo_max_torque.size() == nj);
     for (int i = 0; i < nj; ++i) {
-      // The motor drives ω_B − ω_A = φ̇_i towards the command.
+      // The motor drives ω_B − ω_A = φ̇_i towards the command, with the joint's condition on its torque cap.
+      if (!joints_[i]) continue;  // locked: welded
       joints_[i]->SetMotorSpeed(static_cast<float>(cmd.servo_speed(i)));
-      joints_[i]->SetMaxMotorTorque(static_cast<float>(cmd.servo_max_torque(i)));
+      joints_[i]->SetMaxMotorTorque(
+          static_cast<float>(std::abs(conditions_.applied(i, cmd.servo_max_torque(i)))));
     }
     applied_.setZero();
   }
@@ -267,7 +311,7 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
     const double power_before = apply_perturbation();
     if (torque)
       for (int i = 0; i < nj; ++i) {
-        const float tau = static_cast<float>(cmd.tau(i));
+        const float tau = static_cast<float>(applied_(i));
         links_[i]->ApplyTorque(-tau, true);
         links_[i + 1]->ApplyTorque(tau, true);
       }
@@ -276,7 +320,8 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
     if (perturbation_) perturbation_work_ += 0.5 * h * (power_before + perturbation_power());
     if (!torque) {
       const float inv_h = static_cast<float>(1. / h);
-      for (int i = 0; i < nj; ++i) applied_(i) += joints_[i]->GetMotorTorque(inv_h) / solver_.substeps;
+      for (int i = 0; i < nj; ++i)
+        if (joints_[i]) applied_(i) += joints_[i]->GetMotorTorque(inv_h) / solver_.substeps;
     }
   }
   contact_ = impulse_.colwise().norm().transpose() / dt;

@@ -19,6 +19,15 @@
 // the multiple of 2π nearest θ_1, and step() moves the origin to the head (b2World::ShiftOrigin) whenever the
 // head is over 1 m from it; the offsets are kept in double and added back in state(). Body angles are not
 // re-wrapped during a run (the float resolution of an angle of 100 rad is ~1e-5 rad).
+//
+// Joint conditions (sim/plant.h): free and weak joints scale the torque (servo: the motor's cap). A locked
+// joint's revolute joint is replaced by a rigid b2WeldJoint (stiffness 0) at the same anchors with the lock
+// angle as its reference angle; unlocking puts the revolute joint back (with the stops of plant.box2d). Why
+// not the revolute joint's limits closed at the lock angle, lower = upper: Box2D 2.4.1 solves them as two
+// one-sided limits with a speculative term each (b2RevoluteJoint::SolveVelocityConstraints: Cdot +
+// max(C, 0)/dt), so with an angle error e any rate in [−e/dt, 0] satisfies both, and the float angle error
+// of a few 1e-6 rad let φ̇_i reach 4.5e-3 rad/s (measured, tests/test_failure_modes.cpp); the weld solves the
+// point and the angle together with no slack (Cdot = 0 in its 3 × 3 block). Measured drift in docs/model.md.
 #include <box2d/box2d.h>
 
 #include <memory>
@@ -53,21 +62,26 @@ class Box2dPlant : public Plant {
   const RobotParams& robot() const override { return robot_; }
   const FrictionParams& friction() const override { return friction_; }
   std::string name() const override { return "box2d"; }
+  PlantFeatures features() const override;
+  void set_joint_conditions(const JointConditions& c) override;
   // The drag (sim/perturbation.h) from the next step on, until cleared (nullopt) or reset(). Returns "" or
   // what is wrong with it (then nothing changes).
-  std::string set_perturbation(const std::optional<Perturbation>& p);
-  const std::optional<Perturbation>& perturbation() const { return perturbation_; }
-  double perturbation_work() const { return perturbation_work_; }  // its work over the last step [J]
+  std::string set_perturbation(const std::optional<Perturbation>& p) override;
+  const std::optional<Perturbation>& perturbation() const override { return perturbation_; }
+  double perturbation_work() const override { return perturbation_work_; }  // over the last step [J]
   // The world's obstacles from now on (the app's obstacle tool: add, move, delete live): the static bodies
   // are replaced by these (the links get their collision boxes if they had none). Returns "" or what is wrong
   // with them (ValidateWorld, sim/world.h; then nothing changes). A reset() keeps them.
-  std::string set_obstacles(const std::vector<Obstacle>& obstacles);
-  // Joint stops (plant.box2d.joint_limits, joint_limit) from now on, on every revolute joint; a reset()
-  // keeps them.
-  void set_joint_limits(bool on, double limit);
+  std::string set_obstacles(const std::vector<Obstacle>& obstacles) override;
+  // Joint stops (plant.box2d.joint_limits, joint_limit) from now on, on every revolute joint that is not
+  // locked; a reset() keeps them. "" or why not (limit outside (0, π]).
+  std::string set_joint_limits(bool on, double limit) override;
 
  private:
   void build(const State& s);
+  // Joint i as its condition says: a revolute joint (with the stops of plant.box2d, and its motor in servo
+  // mode), or a rigid weld at the lock angle when locked (replacing whichever it had).
+  void make_joint(int i);
   void apply_friction();
   // The drag's spring force at its point (plant.h), for the coming world step; returns F · ṗ now [W].
   double apply_perturbation();
@@ -82,8 +96,9 @@ class Box2dPlant : public Plant {
   PlantOptions options_;
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> links_;
-  std::vector<b2RevoluteJoint*> joints_;
-  std::vector<b2Body*> obstacles_;  // the static bodies of options_.world.obstacles, in order
+  std::vector<b2RevoluteJoint*> joints_;  // null where welded
+  std::vector<b2WeldJoint*> welds_;       // the locked joints' welds, null elsewhere
+  std::vector<b2Body*> obstacles_;        // the static bodies of options_.world.obstacles, in order
   Eigen::VectorXd applied_;
   Eigen::VectorXd contact_;   // ‖contact force‖ per link over the last step [N]
   Eigen::Matrix2Xd impulse_;  // Σ contact impulses per link over the last step [N s]

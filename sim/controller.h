@@ -1,20 +1,20 @@
 #pragma once
-// The controller interface: from the time, the state estimate, the head reference and the failed-joint mask
-// to a joint-torque command for the next control period.
+// The controller interface: from the time, the state estimate, the head reference and what it is told of the
+// joints' faults (sim/known_faults.h) to a joint-torque command for the next control period.
 #include <Eigen/Core>
 #include <limits>
 #include <optional>
 #include <string>
 
 #include "sim/controller_gains.h"
-#include "sim/joint_mask.h"
+#include "sim/known_faults.h"
 #include "sim/reference.h"
 #include "sim/state.h"
 
 namespace snakesim {
 
 struct ControlOutput {
-  Eigen::VectorXd tau;                                  // commanded joint torques [N m], n−1; failed ones 0
+  Eigen::VectorXd tau;  // commanded joint torques [N m], n−1; 0 on joints known to be free or locked
   double V = std::numeric_limits<double>::quiet_NaN();  // cost V (paper eq. 9), NaN where not defined
 };
 
@@ -24,7 +24,7 @@ class Controller {
   // The command for the next control period: the controller's own storage, valid until the next call
   // (returned by reference so that the per-step path allocates nothing).
   virtual const ControlOutput& compute(double t, const State& x, const RefSample& ref,
-                                       const JointMask& failed) = 0;
+                                       const KnownFaults& known) = 0;
   virtual std::string name() const = 0;
   // The gains in use, or nullopt for a controller without gains (the gait): what the Session asks.
   virtual std::optional<ControllerGains> gains() const { return std::nullopt; }

@@ -42,7 +42,12 @@ ControllerGains CostDescentAdaptiveController::AdaptedGains(const JointMask& fai
 }
 
 const ControlOutput& CostDescentAdaptiveController::compute(double t, const State& x, const RefSample& ref,
-                                                            const JointMask& failed) {
+                                                            const KnownFaults& known) {
+  // Its "failed" joints: those it cannot drive (free or locked).
+  failed_.resize(known.free.size());
+  for (std::size_t j = 0; j < failed_.size(); ++j)
+    failed_[j] = known.is_free(static_cast<int>(j)) || known.is_locked(static_cast<int>(j));
+  const JointMask& failed = failed_;
   if (stale_ || failed != last_failed_) {
     // (Only when the failures or the base gains change: the per-step path allocates nothing.)
     last_failed_ = failed;
@@ -50,7 +55,7 @@ const ControlOutput& CostDescentAdaptiveController::compute(double t, const Stat
     inner_.set_gains(active_);
     stale_ = false;
   }
-  return inner_.compute(t, x, ref, failed);
+  return inner_.compute(t, x, ref, known);
 }
 
 }  // namespace snakesim

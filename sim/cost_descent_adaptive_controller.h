@@ -9,6 +9,7 @@
 //   α̃ = α ((n − 1) / (n − 1 − f))^p   with f failed joints (p = amplitude_exponent)   (eq. 14's α)
 //   τ̃ = −B̃†(∂Ṽ/∂η)ᵀ − B̃† f                                                         (paper eq. 13)
 //
+// A failed joint is one the controller is told is free or locked (sim/known_faults.h).
 // With no failed joint K̃_φ = K_φ and α̃ = α: the controller is the paper's bit for bit (the same object
 // computes τ with the same gains; tests/test_adaptive_controller.cpp). The gains are recomputed only when
 // the set of failed joints changes (set_gains() sets the base gains, as for the paper's controller).
@@ -36,7 +37,7 @@ class CostDescentAdaptiveController : public Controller {
                                 const AdaptiveOptions& options = {});
 
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
-                               const JointMask& failed) override;
+                               const KnownFaults& known) override;
   std::string name() const override { return "cost_descent_adaptive"; }
   void set_gains(const ControllerGains& g) override;
   std::optional<ControllerGains> gains() const override { return base_; }
@@ -51,6 +52,7 @@ class CostDescentAdaptiveController : public Controller {
   AdaptiveOptions options_;
   ControllerGains base_, active_;
   JointMask last_failed_;  // the mask active_ was made for
+  JointMask failed_;       // compute()'s: the joints known free or locked
   bool stale_ = true;
   CostDescentController inner_;
 };

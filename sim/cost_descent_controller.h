@@ -27,6 +27,19 @@
 //   failed, against 1e-13 here (long-double reference).
 // The optional per-joint torque limit clamps each τ_i to [−limit, limit] after the least-squares solve
 // (the clamped τ is no longer the minimiser). A failed joint's τ_i is exactly 0.
+//
+// Locked joints (KnownFaults::locked, docs/model.md eqs. L1-L7). The controller's model is then the
+// constrained one: φ_L = φ_L*, φ̇_L = 0, q̈ = M_c (E τ − h) with M_c = S_R H_RR⁻¹ S_Rᵀ (R the other
+// coordinates), so f_c = [q̇; −M_c h] and B_c = [0; M_c E]; τ_L moves nothing (its column of B_c is 0) and is
+// no decision variable. B_c's rows of q̈_L are zero and so are f_c's, so in ‖B_c τ + (∂V/∂η)ᵀ + f_c‖ they are
+// the constant −∂V/∂φ̇_L and drop out: τ minimises ‖H_RR⁻¹ E_RA τ − r_R‖, r_R = H_RR⁻¹ h_R + g_R, which is
+// the computation above with H, h and g restricted to R (eq. L7): τ = [H_RR (I − P_U) r_R]_A. H and h are
+// evaluated at the estimate with φ_L := lock_angle and φ̇_L := 0 (the constrained model's state). It is one
+// code path: with no joint locked R is every coordinate, nothing is copied, and the arithmetic is the paper's
+// operation for operation (tests/test_locked_controller.cpp compares it bit for bit with the computation
+// written out before locks existed, and the reproduction goldens are unchanged).
+// A joint told to be weak (KnownFaults::torque_scale s_j < 1; the oracle never tells) applies s_j times the
+// command: min over the applied torques is the same problem, so the command is τ_j / s_j (before the limit).
 #include <Eigen/Dense>
 #include <vector>
 
@@ -43,7 +56,7 @@ class CostDescentController : public Controller {
                         const ControllerGains& gains = ControllerGains::Paper());
 
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
-                               const JointMask& failed) override;
+                               const KnownFaults& known) override;
   std::string name() const override { return "cost_descent"; }
   void set_gains(const ControllerGains& g) override;
   std::optional<ControllerGains> gains() const override { return gains_; }
@@ -54,6 +67,8 @@ class CostDescentController : public Controller {
   const SnakeModel& model() const { return model_; }
 
  private:
+  // U's columns of H projected out of r (CGS2, header), then tau = H r.
+  void project_out(const Eigen::MatrixXd& H, Eigen::VectorXd& r, Eigen::VectorXd& tau);
   // s = ė_w + K_w1 e_w and δ = φ̇ʳ − φ̇ into s_, dphi_.
   void errors(double t, const State& x, const RefSample& ref, Eigen::Vector3d& s,
               Eigen::VectorXd& dphi) const;
@@ -68,6 +83,10 @@ class CostDescentController : public Controller {
   ControlOutput out_;  // compute()'s answer
   Eigen::MatrixXd H_, Q_;
   std::vector<int> unactuated_;
+  // Locked joints: R (the coordinates kept), H_RR, r_R and the constrained state.
+  std::vector<int> kept_;
+  Eigen::MatrixXd H_RR_;
+  Eigen::VectorXd r_R_, q_c_, qd_c_;
   SmallCholesky chol_;  // H = L Lᵀ
 };
 

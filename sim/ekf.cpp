@@ -9,7 +9,11 @@
 namespace snakesim {
 
 SnakeEkf::SnakeEkf(const RobotParams& robot, const FrictionParams& friction, const EkfOptions& options)
-    : robot_(robot), friction_(friction), options_(options), filter_(options.covariance_update) {
+    : robot_(robot),
+      friction_(friction),
+      options_(options),
+      filter_(options.covariance_update),
+      lock_model_(robot, friction) {
   reset(State(robot.n));
 }
 
@@ -122,8 +126,7 @@ KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
   rows_.push_back(1);
   rows_.push_back(2);
   for (int i = 0; i < joints; ++i) {
-    const bool measured = i >= static_cast<int>(y.phi_measured.size()) || y.phi_measured[i];
-    if (measured) rows_.push_back(3 + i);
+    if (y.measured(i)) rows_.push_back(3 + i);
   }
   const int m = static_cast<int>(rows_.size());
   nu_.resize(m);
@@ -138,7 +141,18 @@ KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
 }
 
 const State& SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State&) {
-  if (have_time_) predict(tau_prev, t - t_prev_);
+  if (have_time_) {
+    if (y.known.any_locked()) {
+      // The filter's model has no constraint: it is told the locks' reaction as their joints' torque at
+      // the mean (SnakeModel::LockReactionInto, docs/model.md eq. L2), so that its q̈_L = 0 there.
+      const Eigen::Index k = filter_.x().size() / 2;
+      tau_locked_ = tau_prev;
+      lock_model_.LockReactionInto(filter_.x().head(k), filter_.x().tail(k), y.known.locked, tau_locked_);
+      predict(tau_locked_, t - t_prev_);
+    } else {
+      predict(tau_prev, t - t_prev_);
+    }
+  }
   have_time_ = true;
   t_prev_ = t;
   correct(y);

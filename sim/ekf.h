@@ -10,7 +10,11 @@
 //     to leading order moves q̇ by T_c M w and q by ½ T_c² M w (B = [0; M]). The diagonal random-walk terms
 //     (process_noise_*) stand for what the model gets wrong (paper Case 3: the plant's friction is not the
 //     controller's) and keep the filter from trusting the model absolutely.
-// Correct with y = C η + v: C selects x_h, y_h, θ_1 and the φ_i flagged in Measurement::phi_measured
+// Locked joints (Measurement::known.locked): the model has no constraint, so the torque it is told on a
+//   locked joint is the lock's reaction at the mean, τ_L = (CᵀH⁻¹C)⁻¹CᵀH⁻¹(h − E τ_A) (docs/model.md eq. L2),
+//   under which its q̈_L = 0; the joint's angle is still measured.
+// Correct with y = C η + v: C selects x_h, y_h, θ_1 and the φ_i not flagged in
+// Measurement::known.sensor_dropped
 //   (a failed joint's angle is lost, paper Sec. V: the measurement vector shrinks and the filter goes on),
 //   R = σ_y² I (paper Sec. V: σ_y = 1e-2 m or rad). Angle innovations are wrapped to (−π, π].
 //
@@ -53,6 +57,7 @@
 #include "sim/estimator.h"
 #include "sim/robot.h"
 #include "sim/small_cholesky.h"
+#include "sim/snake_model.h"
 
 namespace snakesim {
 
@@ -144,6 +149,8 @@ class SnakeEkf : public Estimator {
   Eigen::MatrixXd R_;
   // predict()'s storage, so that an update allocates nothing once it is sized.
   Eigen::VectorXd u_;
+  SnakeModel lock_model_;       // the model, for the locked joints' reaction (update())
+  Eigen::VectorXd tau_locked_;  // the torque with it
   PropagationWorkspace propagation_;
   DiscreteTransition transition_;
   Eigen::MatrixXd MMt_, Q_;

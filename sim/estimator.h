@@ -4,14 +4,18 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "sim/joint_mask.h"
+#include "sim/known_faults.h"
 #include "sim/state.h"
 
 namespace snakesim {
 
 struct Measurement {
-  Eigen::VectorXd q;       // measured q (noisy); entries of unmeasured joints are meaningless
-  JointMask phi_measured;  // φ_i measured? (a failed joint's angle is lost, paper Sec. IV)
+  Eigen::VectorXd q;  // measured q (noisy, and as a faulty sensor reads it: sim/failures.h)
+  // What the estimator is told of the joints (sim/known_faults.h): known.sensor_dropped, the φ_i not to be
+  // used (a free joint's angle is lost, paper Sec. IV; a locked joint's is still measured), and the locks,
+  // whose reaction the EKF's model adds (sim/ekf.h). Empty masks: nothing dropped, nothing locked.
+  KnownFaults known;
+  bool measured(int joint) const { return !known.is_dropped(joint); }
 };
 
 class Estimator {

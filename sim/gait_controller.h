@@ -19,7 +19,7 @@ class GaitController : public Controller {
  public:
   GaitController(int n, GaitOptions options) : n_(n), options_(options) {}
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
-                               const JointMask& failed) override;
+                               const KnownFaults& known) override;
   std::string name() const override { return "gait"; }
 
  private:

@@ -14,7 +14,7 @@ LosPathFollowingController::LosPathFollowingController(const RobotParams& robot,
 }
 
 const ControlOutput& LosPathFollowingController::compute(double t, const State& x, const RefSample& ref,
-                                                         const JointMask& failed) {
+                                                         const KnownFaults& known) {
   const int n = robot_.n, nj = n - 1;
   const double l = robot_.l;
   const LosOptions& o = options_;
@@ -50,7 +50,7 @@ const ControlOutput& LosPathFollowingController::compute(double t, const State& 
   ControlOutput& out = out_;
   out.tau.resize(nj);
   for (int j = 0; j < nj; ++j) {
-    const bool dead = j < static_cast<int>(failed.size()) && failed[j];
+    const bool dead = known.is_free(j) || known.is_locked(j);
     if (dead) {
       out.tau(j) = 0.;
       continue;

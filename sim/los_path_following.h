@@ -63,7 +63,7 @@ class LosPathFollowingController : public Controller {
   LosPathFollowingController(const RobotParams& robot, const LosOptions& options = {});
 
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
-                               const JointMask& failed) override;
+                               const KnownFaults& known) override;
   std::string name() const override { return "los_path_following"; }
 
   // What the last compute() used, for tests and traces.

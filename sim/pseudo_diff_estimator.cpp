@@ -20,7 +20,7 @@ const State& PseudoDiffEstimator::update(double t, const Eigen::VectorXd&, const
   // Component i of q is measured unless it is the angle of a joint flagged unmeasured (q = [x, y, θ_1, φ]).
   auto measured = [&](Eigen::Index i) {
     const Eigen::Index j = i - 3;
-    return j < 0 || j >= static_cast<Eigen::Index>(y.phi_measured.size()) || y.phi_measured[j];
+    return j < 0 || y.measured(static_cast<int>(j));
   };
   if (!started_) {
     // First sample: no period has elapsed; take the measured positions and keep the initial rates.

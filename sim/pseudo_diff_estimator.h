@@ -12,9 +12,9 @@
 // No model: it works without knowing friction or inertia, at the price of a lag (≈ T) and of passing
 // measurement noise into q̂̇ with a gain of up to 1/T (at the Nyquist frequency: |G| = 1/T there).
 //
-// A failed joint's angle is not measured (Measurement::phi_measured): its φ̂_i is held at the last measured
-// value and φ̂̇_i decays to 0 (the filter is fed the held value). The controller then works with a stale
-// angle; the EKF is the estimator that reconstructs an unmeasured joint.
+// A failed joint's angle is not measured (Measurement::known.sensor_dropped): its φ̂_i is held at the last
+// measured value and φ̂̇_i decays to 0 (the filter is fed the held value). The controller then works with a
+// stale angle; the EKF is the estimator that reconstructs an unmeasured joint.
 #include <Eigen/Core>
 
 #include "sim/estimator.h"

@@ -7,31 +7,51 @@
 
 namespace snakesim {
 
-const char* ToString(EstimatorKind k) {
-  switch (k) {
-    case EstimatorKind::kEkf:
-      return "ekf";
-    case EstimatorKind::kPseudoDiff:
-      return "pseudo_diff";
-    case EstimatorKind::kTruth:
-      break;
-  }
-  return "truth";
+const EnumTable<EstimatorKind>& EstimatorKinds() {
+  static const EnumTable<EstimatorKind> table = {
+      {EstimatorKind::kTruth, "truth", "the controller sees the true state"},
+      {EstimatorKind::kEkf, "ekf", "the extended Kalman filter of paper Sec. V, from the measured q"},
+      {EstimatorKind::kPseudoDiff, "pseudo_diff", "measured q, q̇ by the pseudo-differentiator of Sec. VI"},
+  };
+  return table;
 }
 
-const char* ToString(ControllerKind k) {
-  switch (k) {
-    case ControllerKind::kCostDescent:
-      return "cost_descent";
-    case ControllerKind::kLosPathFollowing:
-      return "los_path_following";
-    case ControllerKind::kCostDescentAdaptive:
-      return "cost_descent_adaptive";
-    case ControllerKind::kGait:
-      break;
-  }
-  return "gait";
+const EnumTable<ControllerKind>& ControllerKinds() {
+  static const EnumTable<ControllerKind> table = {
+      {ControllerKind::kGait, "gait", "a PD serpenoid gait, no head tracking"},
+      {ControllerKind::kCostDescent, "cost_descent", "the paper's controller (eqs. 7, 9, 13)"},
+      {ControllerKind::kLosPathFollowing, "los_path_following", "the LOS path-following baseline"},
+      {ControllerKind::kCostDescentAdaptive, "cost_descent_adaptive", "the failure-aware cost descent"},
+  };
+  return table;
 }
+
+const EnumTable<ReferenceKind>& ReferenceKinds() {
+  static const EnumTable<ReferenceKind> table = {
+      {ReferenceKind::kStraight, "straight", "a straight line at reference.speed"},
+      {ReferenceKind::kRightTurn, "right_turn", "two straight lines with a right turn (eq. 16)"},
+      {ReferenceKind::kSine, "sine", "the sine curve of eq. 17"},
+      {ReferenceKind::kSineSec6, "sine_sec6", "Section VI's sine curve (eq. 21)"},
+      {ReferenceKind::kCircle, "circle", "a circle of reference.radius"},
+      {ReferenceKind::kOperator, "operator", "the operator's speed and turn-rate commands"},
+  };
+  return table;
+}
+
+const EnumTable<InitialShape>& InitialShapes() {
+  static const EnumTable<InitialShape> table = {
+      {InitialShape::kStraight, "straight", "φ = 0"},
+      {InitialShape::kSerpenoid, "serpenoid", "eq. 14 integrated at t = 0"},
+      {InitialShape::kSerpenoidPlain, "serpenoid_plain", "φ_i = α sin(−2πT i/n)"},
+      {InitialShape::kExplicit, "explicit", "initial.phi"},
+  };
+  return table;
+}
+
+const char* ToString(EstimatorKind k) { return NameOf(EstimatorKinds(), k); }
+const char* ToString(ControllerKind k) { return NameOf(ControllerKinds(), k); }
+const char* ToString(ReferenceKind k) { return NameOf(ReferenceKinds(), k); }
+const char* ToString(InitialShape s) { return NameOf(InitialShapes(), s); }
 
 State InitialStateOf(const Scenario& s) {
   const int n = s.robot.n;
@@ -57,6 +77,10 @@ State InitialStateOf(const Scenario& s) {
         break;
     }
   }
+  for (const FailureSpec& f : s.failures)
+    if (f.mode == FailureMode::kLocked && !std::isnan(f.angle) && f.at == 0. && f.joint >= 0 &&
+        f.joint < n - 1)
+      x.q(3 + f.joint) = f.angle;
   return x;
 }
 
@@ -125,10 +149,7 @@ std::string ValidateScenario(const Scenario& s) {
     e << "reference.radius = " << rf.radius << ": must be > 0";
   for (const FailureSpec& f : s.failures) {
     if (!e.str().empty()) break;
-    if (f.joint < 0 || f.joint >= r.n - 1)
-      e << "failures: joint " << f.joint + 1 << " does not exist (joints are 1.." << r.n - 1 << ")";
-    else if (!(f.until > f.at))
-      e << "failures: joint " << f.joint + 1 << ": until must be later than at";
+    e << ValidateFailure(f, r.n);
   }
   const NoiseSpec& nz = s.noise;
   if (!e.str().empty()) {

@@ -12,6 +12,8 @@
 #include "sim/controller_gains.h"
 #include "sim/cost_descent_adaptive_controller.h"
 #include "sim/ekf.h"
+#include "sim/enum_table.h"
+#include "sim/failures.h"
 #include "sim/gait_controller.h"
 #include "sim/los_path_following.h"
 #include "sim/plant.h"
@@ -26,6 +28,8 @@ enum class InitialShape {
   kSerpenoidPlain,  // φ_i(0) = α sin(−2πT i/n)
   kExplicit,        // φ given
 };
+const EnumTable<InitialShape>& InitialShapes();  // "straight", "serpenoid", "serpenoid_plain", "explicit"
+const char* ToString(InitialShape s);
 
 struct InitialState {
   double x_h = 0., y_h = 0.;  // head position [m]
@@ -40,10 +44,13 @@ struct InitialState {
 // controller.serpenoid (the LOS controller uses only their serpenoid and torque_limit), so that one scenario
 // file runs under each of them (`table --set controller.type=...`).
 enum class ControllerKind { kGait, kCostDescent, kLosPathFollowing, kCostDescentAdaptive };
-const char* ToString(ControllerKind k);  // the scenario file's names
+const EnumTable<ControllerKind>& ControllerKinds();  // the scenario file's names, in this order
+const char* ToString(ControllerKind k);
 
 // The head reference w^r(t) (sim/reference.h, sim/references.h, sim/operator_reference.h).
 enum class ReferenceKind { kStraight, kRightTurn, kSine, kSineSec6, kCircle, kOperator };
+const EnumTable<ReferenceKind>& ReferenceKinds();  // "straight", "right_turn", "sine", "sine_sec6", …
+const char* ToString(ReferenceKind k);
 
 struct ReferenceSpec {
   ReferenceKind kind = ReferenceKind::kStraight;
@@ -61,16 +68,12 @@ struct ReferenceSpec {
   double turn_rate = 0.;                                // operator: initial turn-rate command ω [rad/s]
 };
 
-struct FailureSpec {
-  int joint = 0;  // 0-based (joint 5 of the paper is 4)
-  double at = 0.;
-  double until = std::numeric_limits<double>::infinity();
-};
-
 // What the controller sees: the true state (kTruth), the EKF's estimate from noisy q (kEkf, paper Sec. V) or
 // the measured q with a pseudo-differentiated q̇ (kPseudoDiff, paper Sec. VI).
 enum class EstimatorKind { kTruth, kEkf, kPseudoDiff };
-const char* ToString(EstimatorKind k);  // "truth", "ekf", "pseudo_diff" (the scenario file's names)
+const EnumTable<EstimatorKind>&
+EstimatorKinds();  // "truth", "ekf", "pseudo_diff" (the scenario file's names)
+const char* ToString(EstimatorKind k);
 
 // Noise of the world and the sensors (paper Sec. V: σ_τ = 1e-3 N m, σ_y = 1e-2 m or rad), independent of the
 // estimator: the plant receives τ + w, w ~ N(0, torque_sigma² I) drawn once per control step and held over
@@ -97,10 +100,10 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kGait;
   GaitOptions gait;       // kGait
   ControllerGains gains;  // kCostDescent, kCostDescentAdaptive (paper eqs. 9, 14, 15); serpenoid for LOS too
-  LosOptions los;          // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
+  LosOptions los;         // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
   AdaptiveOptions adaptive;  // kCostDescentAdaptive
   ReferenceSpec reference;
-  std::vector<FailureSpec> failures;
+  std::vector<FailureSpec> failures;  // sim/failures.h
   EstimatorKind estimator = EstimatorKind::kTruth;
   EkfOptions ekf;                 // kEkf; the filter's model uses controller_friction
   PseudoDiffOptions pseudo_diff;  // kPseudoDiff
@@ -122,7 +125,7 @@ struct Scenario {
   }
 };
 
-// q(0) of the scenario (q̇(0) = 0).
+// q(0) of the scenario (q̇(0) = 0). A joint locked from t = 0 at a given `angle` starts at that angle.
 State InitialStateOf(const Scenario& s);
 
 // Bounds on the robot that keep both plants meaningful: Box2D holds bodies in float and asserts on a

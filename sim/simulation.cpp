@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
-#include "sim/box2d_plant.h"
 #include "sim/energy.h"
 #include "sim/factories.h"
 #include "sim/snake_model.h"
@@ -31,6 +31,16 @@ void Simulation::reset() {
   tau_prev_ = Eigen::VectorXd::Zero(joints);
   failed_.assign(joints, false);
   override_.assign(joints, -1);
+  override_spec_.assign(joints, FailureSpec{});
+  active_.assign(joints, nullptr);
+  now_.assign(joints, JointFaultNow{});
+  locked_by_.assign(joints, nullptr);
+  frozen_by_.assign(joints, nullptr);
+  frozen_.setZero(joints);
+  conditions_.clear(joints);
+  next_conditions_.clear(joints);
+  known_.clear(joints);
+  plant_->set_joint_conditions(conditions_);
   divergence_.clear();
   rng_.seed(scenario_.seed);
   normal_.reset();
@@ -46,15 +56,104 @@ void Simulation::set_control_period(double period) {
 }
 
 void Simulation::set_joint_failed(int joint, bool failed) {
-  if (joint >= 0 && joint < static_cast<int>(override_.size())) override_[joint] = failed ? 1 : 0;
+  if (joint < 0 || joint >= static_cast<int>(override_.size())) return;
+  if (!failed) {
+    override_[joint] = 0;
+    return;
+  }
+  set_joint_failure(joint, FailureSpec{});
+}
+
+std::string Simulation::set_joint_failure(int joint, FailureSpec f) {
+  if (joint < 0 || joint >= static_cast<int>(override_.size()))
+    return "joint " + std::to_string(joint + 1) + " does not exist (joints are 1.." +
+           std::to_string(override_.size()) + ")";
+  f.joint = joint;
+  f.at = t_;
+  if (!(f.until > f.at)) f.until = std::numeric_limits<double>::infinity();
+  if (f.mode == FailureMode::kLocked && !std::isnan(f.angle) && f.at == 0.) {
+    // A lock at a given angle only at the start (sim/failures.h); the plant is already where it starts.
+    f.angle = std::numeric_limits<double>::quiet_NaN();
+  }
+  if (std::string e = ValidateFailure(f, scenario_.robot.n); !e.empty()) return e;
+  override_[joint] = 1;
+  override_spec_[joint] = f;
+  locked_by_[joint] = frozen_by_[joint] = nullptr;  // a new fault: capture its angle and reading afresh
+  return "";
+}
+
+std::optional<FailureMode> Simulation::fault_mode(int joint) const {
+  if (joint < 0 || joint >= static_cast<int>(active_.size()) || !active_[joint]) return std::nullopt;
+  return active_[joint]->mode;
 }
 
 void Simulation::update_failures() {
-  std::fill(failed_.begin(), failed_.end(), false);
+  const int joints = static_cast<int>(failed_.size());
+  std::fill(active_.begin(), active_.end(), nullptr);
   for (const FailureSpec& f : scenario_.failures)
-    if (t_ >= f.at && t_ < f.until) failed_[f.joint] = true;
-  for (size_t i = 0; i < override_.size(); ++i)
-    if (override_[i] >= 0) failed_[i] = override_[i] == 1;
+    if (f.active_at(t_)) active_[f.joint] = &f;  // the last active entry of a joint holds
+  for (int j = 0; j < joints; ++j) {
+    if (override_[j] == 0) active_[j] = nullptr;
+    if (override_[j] == 1) active_[j] = override_spec_[j].active_at(t_) ? &override_spec_[j] : nullptr;
+  }
+  JointConditions& c = next_conditions_;  // compared with the plant's below (no allocation once sized)
+  c = conditions_;
+  for (int j = 0; j < joints; ++j) {
+    const FailureSpec* f = active_[j];
+    now_[j] = FaultNow(f, t_);
+    failed_[j] = f != nullptr;
+    const ActuatorState a = now_[j].actuator;
+    c.free[j] = a == ActuatorState::kFree;
+    c.locked[j] = a == ActuatorState::kLocked;
+    if (a == ActuatorState::kLocked && locked_by_[j] != f) {
+      // The jam holds the joint where it is now (or at the entry's angle, which the run starts at).
+      c.lock_angle(j) = std::isnan(f->angle) ? x_.q(3 + j) : f->angle;
+      locked_by_[j] = f;
+    }
+    if (a != ActuatorState::kLocked) locked_by_[j] = nullptr;
+    c.torque_scale(j) = a == ActuatorState::kWeak ? f->torque_scale : 1.;
+    c.torque_limit(j) = a == ActuatorState::kWeak ? f->torque_limit : std::numeric_limits<double>::infinity();
+  }
+  if (c != conditions_) {
+    conditions_ = c;
+    plant_->set_joint_conditions(conditions_);
+  }
+  known_faults_at(known_);
+}
+
+void Simulation::known_faults_at(KnownFaults& k) const {
+  // The oracle (told at `at`, with the true mode). A fault detector replaces this function.
+  const int joints = static_cast<int>(now_.size());
+  if (static_cast<int>(k.free.size()) != joints) k.clear(joints);
+  for (int j = 0; j < joints; ++j) {
+    const JointFaultNow& f = now_[j];
+    k.free[j] = f.actuator == ActuatorState::kFree;
+    k.locked[j] = f.actuator == ActuatorState::kLocked;
+    k.lock_angle(j) = k.locked[j] ? conditions_.lock_angle(j) : 0.;
+    k.torque_scale(j) = 1.;  // a weak joint is not known to be weak
+    k.sensor_dropped[j] = f.sensor_lost;
+  }
+}
+
+void Simulation::measure() {
+  Measurement& y = y_;
+  y.q = x_.q;
+  for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += gaussian(scenario_.noise.measurement_sigma);
+  const int joints = static_cast<int>(now_.size());
+  for (int j = 0; j < joints; ++j) {
+    const JointFaultNow& f = now_[j];
+    if (f.sensor_frozen) {
+      if (frozen_by_[j] != active_[j]) {
+        frozen_(j) = y.q(3 + j);  // the reading at the failure time, noise and all
+        frozen_by_[j] = active_[j];
+      }
+      y.q(3 + j) = frozen_(j);
+    } else {
+      frozen_by_[j] = nullptr;
+    }
+    y.q(3 + j) += f.sensor_bias;
+  }
+  y.known = known_;
 }
 
 std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau) const {
@@ -118,11 +217,8 @@ bool Simulation::step() {
   // reference → estimate → control
   // (Every vector below is a member, sized by the first step: a step allocates nothing after it.)
   const RefSample ref = reference_->sample(t_);
-  Measurement& y = y_;
-  y.q = x_.q;
-  for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += gaussian(scenario_.noise.measurement_sigma);
-  y.phi_measured.resize(failed_.size());
-  for (size_t i = 0; i < failed_.size(); ++i) y.phi_measured[i] = !failed_[i];
+  measure();
+  const Measurement& y = y_;
   xhat_ = estimator_->update(t_, tau_prev_, y, x_);
   const State& xhat = xhat_;
   divergence_ = estimator_->failure();
@@ -134,20 +230,21 @@ bool Simulation::step() {
     divergence_ = m.str();
     return false;
   }
-  u_ = controller_->compute(t_, xhat, ref, failed_);
+  u_ = controller_->compute(t_, xhat, ref, known_);
   ControlOutput& u = u_;
-  for (size_t i = 0; i < failed_.size(); ++i)
-    if (failed_[i]) u.tau(i) = 0.;  // a failed joint is passive, whatever the controller says
+  for (int i = 0; i < static_cast<int>(u.tau.size()); ++i)
+    if (known_.is_free(i) || known_.is_locked(i))
+      u.tau(i) = 0.;  // not commanded, whatever the controller says
   divergence_ = check_finite(x_, u.tau);
   if (!divergence_.empty()) return false;
   // plant
   ActuatorCommand& cmd = cmd_;
   cmd.tau = u.tau;
-  // Torque noise, one draw per joint and control step (failed joints draw too, so that failing a joint does
+  // Torque noise, one draw per joint and control step (free joints draw too, so that failing a joint does
   // not shift the other joints' noise, but stay at exactly 0).
   for (Eigen::Index i = 0; i < cmd.tau.size(); ++i) {
     const double w = gaussian(scenario_.noise.torque_sigma);
-    if (!failed_[i]) cmd.tau(i) += w;
+    if (!conditions_.is_free(static_cast<int>(i))) cmd.tau(i) += w;
   }
   if (scenario_.plant.actuation == Actuation::kServo) {
     // Velocity servos (paper Sec. VI): each motor tracks the joint velocity that the controller's model
@@ -163,12 +260,12 @@ bool Simulation::step() {
   Eigen::VectorXd& contact = last_.contact_force;
   contact.setZero(x_.links());
   const double dt = scenario_.plant.dt;
-  // A drag's work (sim/perturbation.h; Box2D plant only), for the energy check below.
+  // A drag's work (sim/perturbation.h; plants with external forces), for the energy check below.
   double external_work = 0.;
-  const Box2dPlant* box2d = dynamic_cast<const Box2dPlant*>(plant_.get());
+  const bool external = plant_->features().external_forces;
   for (int k = 0; k < substeps_; ++k) {
     plant_->step(cmd, dt);
-    if (box2d) external_work += box2d->perturbation_work();
+    if (external) external_work += plant_->perturbation_work();
     applied += plant_->applied_torque();
     contact += plant_->contact_force();
   }
@@ -184,6 +281,13 @@ bool Simulation::step() {
   last_.V = u.V;
   last_.tau_norm = applied.norm();
   last_.failed = failed_;
+  last_.fault.resize(failed_.size());
+  last_.y_phi.resize(static_cast<Eigen::Index>(failed_.size()));
+  for (std::size_t j = 0; j < failed_.size(); ++j) {
+    last_.fault[j] = active_[j] ? FaultCode(active_[j]->mode) : 0;
+    last_.y_phi(static_cast<Eigen::Index>(j)) = now_[j].sensor_lost ? std::numeric_limits<double>::quiet_NaN()
+                                                                    : y.q(3 + static_cast<Eigen::Index>(j));
+  }
   // measure
   plant_->state_into(x_);
   tau_prev_ = u.tau;

@@ -8,13 +8,16 @@
 // noise w after the control, from one generator seeded with Scenario::seed (recreated by reset()); the plant
 // receives τ + w held over the control period, the estimator is told the commanded τ.
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "sim/controller.h"
 #include "sim/estimator.h"
+#include "sim/failures.h"
 #include "sim/joint_mask.h"
+#include "sim/known_faults.h"
 #include "sim/plant.h"
 #include "sim/reference.h"
 #include "sim/scenario.h"
@@ -32,9 +35,15 @@ struct TraceRow {
   Eigen::VectorXd tau_cmd;  // commanded joint torque
   double V = 0.;            // cost (paper eq. 9); NaN for controllers without one
   double tau_norm = 0.;     // ‖τ‖ of the applied torque
-  JointMask failed;
+  JointMask failed;         // joints with an active failure (any mode) at t
+  std::vector<int> fault;   // per joint: 0 healthy, else FaultCode (1 + FailureMode): the trace's failed_i
+  Eigen::VectorXd y_phi;    // the measured joint angles y_i the estimator got (NaN where dropped)
   Eigen::VectorXd contact_force;  // n: mean over [t, t + T_c) of ‖contact force‖ on each link [N] (world.h)
 };
+
+// A joint's fault as a number (the trace's failed_i): 0 healthy, 1 free (the paper's, so that a free-only
+// run's trace is unchanged), 2 locked, 3 weak, 4 intermittent, 5 sensor_frozen, 6 sensor_bias.
+inline int FaultCode(FailureMode m) { return 1 + static_cast<int>(m); }
 
 class Simulation {
  public:
@@ -53,11 +62,19 @@ class Simulation {
   const TraceRow& last_row() const { return last_; }
   bool diverged() const { return !divergence_.empty(); }
   const std::string& divergence_message() const { return divergence_; }
+  // Joints with an active failure of any mode (the truth), and the mode of joint j's (nullopt: healthy).
   const JointMask& failed() const { return failed_; }
+  std::optional<FailureMode> fault_mode(int joint) const;
+  // What the plant does at each joint now, and what the controller and the estimator were told.
+  const JointConditions& joint_conditions() const { return conditions_; }
+  const KnownFaults& known_faults() const { return known_; }
 
-  // Requests, applied at the next control step: force joint i (0-based) failed or active, overriding the
-  // scenario's failure schedule from now on.
+  // Requests, applied at the next control step: force joint i (0-based) failed (free) or active, overriding
+  // the scenario's failure schedule from now on.
   void set_joint_failed(int joint, bool failed);
+  // Fail joint i with a mode from the next control step on (f.joint and f.at are set here: now; f.until is
+  // kept), overriding the scenario's schedule. "" or what is wrong with f (ValidateFailure).
+  std::string set_joint_failure(int joint, FailureSpec f);
   // The control period, owned here: Scenario::control_period at reset(), or a live change from the next
   // control step on, snapped to a whole number of plant steps (ControlSubsteps, sim/scenario.h; <= 0: the
   // plant step). reset() goes back to the scenario's.
@@ -74,7 +91,16 @@ class Simulation {
   void set_controller(std::unique_ptr<Controller> c) { controller_ = std::move(c); }
 
  private:
+  // The faults at t_: the active entry of each joint, the plant's joint conditions (with the lock angles and
+  // frozen readings captured when a fault starts), and what the controller is told (known_faults_at).
   void update_failures();
+  // What the controller and the estimator are told at t_, from the faults now (the one seam a fault detector
+  // replaces): today an oracle, told at `at` with the true mode. free → free; locked → locked at its angle;
+  // weak → nothing (the controller does not know the scale); intermittent → free in its free phase; sensor
+  // faults → nothing (the estimator uses the reading as given).
+  void known_faults_at(KnownFaults& known) const;
+  // The measurement y of q at t_ (noise and the sensor faults), into y_.
+  void measure();
   std::string check_finite(const State& x, const Eigen::VectorXd& tau) const;
   // "" or the divergence message when the last step gained more kinetic energy than its torques did work
   // (sim/energy.h).
@@ -94,7 +120,17 @@ class Simulation {
   State x_;
   Eigen::VectorXd tau_prev_;
   JointMask failed_;
-  std::vector<int> override_;  // −1: follow the schedule, 0: active, 1: failed
+  // Per joint: −1 follow the schedule, 0 healthy, 1 failed as override_spec_[j].
+  std::vector<int> override_;
+  std::vector<FailureSpec> override_spec_;
+  std::vector<const FailureSpec*> active_;     // per joint: the active entry now, or null
+  std::vector<JointFaultNow> now_;             // per joint: what it does now
+  JointConditions conditions_;                 // the plant's, now
+  JointConditions next_conditions_;            // update_failures()' storage
+  KnownFaults known_;                          // the controller's and the estimator's, now
+  std::vector<const FailureSpec*> locked_by_;  // the entry whose lock angle lock_angle_ holds (or null)
+  std::vector<const FailureSpec*> frozen_by_;  // the entry whose frozen reading frozen_ holds (or null)
+  Eigen::VectorXd frozen_;                     // a frozen sensor's reading [rad]
   TraceRow last_;
   // step()'s storage, kept so that a step allocates nothing once sized (measurement, estimate, control
   // output, actuator command, applied torque).

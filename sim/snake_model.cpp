@@ -40,6 +40,34 @@ void SnakeModel::eta_dot_into(const Eigen::VectorXd& eta, const Eigen::VectorXd&
   out.tail(k) = qdd_;
 }
 
+void SnakeModel::LockReactionInto(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  const JointMask& locked, Eigen::VectorXd& tau) const {
+  const int k = dof(), nj = robot_.n - 1;
+  std::vector<int> L;
+  for (int j = 0; j < nj && j < static_cast<int>(locked.size()); ++j)
+    if (locked[j]) L.push_back(j);
+  if (L.empty()) return;
+  Eigen::MatrixXd H(k, k);
+  Eigen::VectorXd b(k);
+  H_and_h(q, qd, H, b);  // b = h
+  for (int j = 0; j < nj; ++j)
+    if (!(j < static_cast<int>(locked.size()) && locked[j])) b(3 + j) -= tau(j);  // b = h − E τ_A
+  const Eigen::LLT<Eigen::MatrixXd> llt(H);
+  const Eigen::VectorXd z = llt.solve(b);
+  const int m = static_cast<int>(L.size());
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(k, m);
+  for (int c = 0; c < m; ++c) C(3 + L[c], c) = 1.;
+  const Eigen::MatrixXd HiC = llt.solve(C);
+  Eigen::MatrixXd S(m, m);
+  Eigen::VectorXd zL(m);
+  for (int a = 0; a < m; ++a) {
+    zL(a) = z(3 + L[a]);
+    for (int c = 0; c < m; ++c) S(a, c) = HiC(3 + L[a], c);
+  }
+  const Eigen::VectorXd tau_L = S.llt().solve(zL);
+  for (int c = 0; c < m; ++c) tau(L[c]) = tau_L(c);
+}
+
 std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
   const int n = robot_.n;
   const double l = robot_.l;

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "sim/joint_mask.h"
 #include "sim/robot.h"
 #include "sim/snake_dynamics.h"
 #include "sim/state.h"
@@ -56,6 +57,13 @@ class SnakeModel {
   Eigen::VectorXd eta_dot(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau) const;
   // The same into out (no allocation once out and the model's workspace are sized).
   void eta_dot_into(const Eigen::VectorXd& eta, const Eigen::VectorXd& tau, Eigen::VectorXd& out) const;
+
+  // The torques that locked joints L carry (docs/model.md eq. L2's reaction λ), given the others' torques:
+  //   τ_L = (CᵀH⁻¹C)⁻¹ CᵀH⁻¹ (h − E τ_A),
+  // which makes this model's q̈_L = 0 at (q, q̇): tau's L entries are replaced (the estimator's model, which
+  // has no constraint, is told the lock's reaction as the joint's torque).
+  void LockReactionInto(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const JointMask& locked,
+                        Eigen::VectorXd& tau) const;
 
   std::vector<LinkPose> links(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
   std::vector<LinkPose> links(const State& s) const { return links(s.q, s.qd); }

@@ -57,8 +57,8 @@ TEST(AdaptiveController, EqualsThePapersControllerBitForBitWithoutFailures) {
     ref.wd = Eigen::Vector3d(0.1 * g(rng), 0.1 * g(rng), 0.);
     const JointMask mask = trial % 2 ? JointMask(rp.n - 1, false) : JointMask{};
     const double t = 0.37 * trial;
-    const Eigen::VectorXd a = paper.compute(t, x, ref, mask).tau;
-    const Eigen::VectorXd b = adaptive.compute(t, x, ref, mask).tau;
+    const Eigen::VectorXd a = paper.compute(t, x, ref, KnownFaults::FreeJoints(mask)).tau;
+    const Eigen::VectorXd b = adaptive.compute(t, x, ref, KnownFaults::FreeJoints(mask)).tau;
     EXPECT_EQ(a, b) << "trial " << trial;
   }
 }
@@ -83,13 +83,13 @@ TEST(AdaptiveController, ReweightsOnceAJointHasFailedAndBackWhenRepaired) {
   // compute() switches to them, and back to the base gains without failures.
   State x(rp.n);
   x.q(3) = 0.2;
-  c.compute(0., x, RefSample{}, failed);
+  c.compute(0., x, RefSample{}, KnownFaults::FreeJoints(failed));
   EXPECT_EQ(c.active_gains().K_phi, g.K_phi);
-  c.compute(0.001, x, RefSample{}, JointMask(rp.n - 1, false));
+  c.compute(0.001, x, RefSample{}, KnownFaults::FreeJoints(JointMask(rp.n - 1, false)));
   EXPECT_EQ(c.active_gains().K_phi.size(), 0);
   EXPECT_EQ(c.active_gains().serpenoid.alpha, M_PI / 6.);
   // The failed joint's torque is zero.
-  EXPECT_EQ(c.compute(0.002, x, RefSample{}, failed).tau(4), 0.);
+  EXPECT_EQ(c.compute(0.002, x, RefSample{}, KnownFaults::FreeJoints(failed)).tau(4), 0.);
 }
 
 TEST(AdaptiveController, TracksCase2WithJoint5Failed) {

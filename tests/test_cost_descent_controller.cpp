@@ -88,7 +88,7 @@ TEST(CostDescentController, TorqueIsThePseudoInverseSolution) {
         for (int j = 0, c = 0; j < n - 1; ++j)
           if (!failed[j]) expected(j) = tau_t(c++);
 
-        const ControlOutput u = ctl.compute(t, x, ref, failed);
+        const ControlOutput u = ctl.compute(t, x, ref, KnownFaults::FreeJoints(failed));
         EXPECT_LT((u.tau - expected).norm(), 1e-9 * (1. + expected.norm()))
             << "n = " << n << ", trial " << trial;
         for (int j = 0; j < n - 1; ++j)
@@ -159,7 +159,7 @@ TEST(CostDescentController, VdotOfEq8MatchesFiniteDifferenceWithHeldReference) {
       const State x = RandomControlState(n, rng);
       const RefSample ref = RandomRef(x, rng);
       const double t = 1.3 * trial;
-      const Eigen::VectorXd tau = ctl.compute(t, x, ref, failed).tau;
+      const Eigen::VectorXd tau = ctl.compute(t, x, ref, KnownFaults::FreeJoints(failed)).tau;
       const Eigen::VectorXd grad = ctl.cost_gradient(t, x, ref);
       const double predicted = VdotEq8(ctl.model(), grad, x.eta(), failed);
       // With wʳ, ẇʳ and t (so φ̇ʳ) held, V depends on η only and eq. 8 is its exact derivative.
@@ -187,7 +187,7 @@ TEST(CostDescentController, VdotOfEq8PlusReferenceTermMatchesFiniteDifferenceAlo
     State x = RandomControlState(n, rng);
     x.q.head<3>() = ref.w + Eigen::Vector3d(0.1, -0.05, 0.3);
     const JointMask none(n - 1, false);
-    const Eigen::VectorXd tau = ctl.compute(t, x, ref, none).tau;
+    const Eigen::VectorXd tau = ctl.compute(t, x, ref, KnownFaults::FreeJoints(none)).tau;
     const Eigen::VectorXd grad = ctl.cost_gradient(t, x, ref);
     // ∂V/∂t = 2 sᵀK_w2 (ẅʳ + K_w1 ẇʳ) + 2 δᵀK_φ φ̈ʳ, with eq. 17's second derivative and eq. 14's derivative.
     const double a = 2. * vx * t, c = std::cos(a), s = std::sin(a);
@@ -224,9 +224,9 @@ TEST(CostDescentController, HeadingErrorIsWrapped) {
   const State x = RandomControlState(n, rng);
   RefSample ref = RandomRef(x, rng);
   const JointMask none(n - 1, false);
-  const ControlOutput u0 = ctl.compute(1., x, ref, none);
+  const ControlOutput u0 = ctl.compute(1., x, ref, KnownFaults::FreeJoints(none));
   ref.w(2) += 6. * M_PI;  // the same heading, three turns on
-  const ControlOutput u1 = ctl.compute(1., x, ref, none);
+  const ControlOutput u1 = ctl.compute(1., x, ref, KnownFaults::FreeJoints(none));
   EXPECT_NEAR(u0.V, u1.V, 1e-9 * u0.V);
   EXPECT_LT((u0.tau - u1.tau).norm(), 1e-9 * u0.tau.norm());
 }
@@ -241,8 +241,8 @@ TEST(CostDescentController, TorqueLimitClampsEachJoint) {
   const State x = RandomControlState(n, rng);
   const RefSample ref = RandomRef(x, rng);
   const JointMask none(n - 1, false);
-  const Eigen::VectorXd t0 = free_ctl.compute(0.5, x, ref, none).tau;
-  const Eigen::VectorXd t1 = capped.compute(0.5, x, ref, none).tau;
+  const Eigen::VectorXd t0 = free_ctl.compute(0.5, x, ref, KnownFaults::FreeJoints(none)).tau;
+  const Eigen::VectorXd t1 = capped.compute(0.5, x, ref, KnownFaults::FreeJoints(none)).tau;
   ASSERT_GT(t0.cwiseAbs().maxCoeff(), 0.05);
   for (int j = 0; j < n - 1; ++j) EXPECT_EQ(t1(j), std::clamp(t0(j), -0.05, 0.05));
   EXPECT_EQ(capped.gains()->torque_limit, 0.05);

@@ -62,8 +62,8 @@ TrackingResult RunOnModelPlant(const TrackingSetup& s) {
   ekf.reset(xhat0);
 
   Measurement y;
-  y.phi_measured.assign(joints, true);
-  if (s.free_joint >= 0) y.phi_measured[s.free_joint] = false;
+  y.known.sensor_dropped.assign(joints, false);
+  if (s.free_joint >= 0) y.known.sensor_dropped[s.free_joint] = true;
   const double amp = 0.6, omega = 2., lag = 2. * M_PI * 1.5 / s.n, kp = 0.5, kd = 0.05;
 
   TrackingResult out;
@@ -85,7 +85,7 @@ TrackingResult RunOnModelPlant(const TrackingSetup& s) {
     sum_pos += e.head(2).squaredNorm();
     sum_meas += (y.q - x.q).head(2).squaredNorm();
     for (int i = 2; i < k; ++i) {
-      if (i >= 3 && !y.phi_measured[i - 3]) continue;
+      if (i >= 3 && y.known.sensor_dropped[i - 3]) continue;
       sum_ang += e(i) * e(i);
       ++n_ang;
     }
@@ -270,8 +270,8 @@ TEST(SnakeEkf, MeasurementBookkeeping) {
   ekf.reset(x0);
   Measurement y;
   y.q = x0.q;
-  y.phi_measured.assign(n - 1, true);
-  y.phi_measured[2] = false;
+  y.known.sensor_dropped.assign(n - 1, false);
+  y.known.sensor_dropped[2] = true;
   y.q(3 + 2) = 1e3;  // garbage in the unmeasured slot must not be read
   y.q(2) += 2. * M_PI;
   const State xhat = ekf.update(0., Eigen::VectorXd::Zero(n - 1), y, x0);

@@ -94,7 +94,7 @@ TEST(LosController, FailedJointsGetExactlyZeroTorque) {
   JointMask failed(rp.n - 1, false);
   failed[2] = failed[4] = true;
   for (double t : {0., 0.37, 1.9}) {
-    const ControlOutput& u = c.compute(t, x, ref, failed);
+    const ControlOutput& u = c.compute(t, x, ref, KnownFaults::FreeJoints(failed));
     for (int j = 0; j < rp.n - 1; ++j) {
       if (failed[j])
         EXPECT_EQ(u.tau(j), 0.) << "joint " << j + 1;

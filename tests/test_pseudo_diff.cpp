@@ -15,7 +15,7 @@ namespace {
 Measurement AllEqual(double v) {
   Measurement m;
   m.q = Eigen::VectorXd::Constant(4, v);
-  m.phi_measured = {true};
+  m.known.sensor_dropped = {false};
   return m;
 }
 
@@ -65,7 +65,7 @@ TEST(PseudoDiff, HoldsAnUnmeasuredJointAndItsRateDecays) {
   const double Ts = 0.01;
   for (int k = 0; k <= 50; ++k) est.update(k * Ts, Eigen::VectorXd(), AllEqual(0.5 * k * Ts), State());
   Measurement lost = AllEqual(99.);  // the φ_1 entry is meaningless once unmeasured
-  lost.phi_measured = {false};
+  lost.known.sensor_dropped = {true};
   State s;
   for (int k = 51; k <= 150; ++k) s = est.update(k * Ts, Eigen::VectorXd(), lost, State());
   EXPECT_NEAR(s.q(3), 0.5 * 50 * Ts, 1e-12);  // φ̂_1 held at its last measurement

@@ -92,7 +92,7 @@ inline nlohmann::json Diverging(const std::string& plant = "model", double k = 3
 // A controller that records the gains it computed with; with nan set, its first torque is NaN.
 class RecordingController : public Controller {
  public:
-  const ControlOutput& compute(double, const State& x, const RefSample&, const JointMask&) override {
+  const ControlOutput& compute(double, const State& x, const RefSample&, const KnownFaults&) override {
     used = g_;
     o_.tau = Eigen::VectorXd::Zero(x.links() - 1);
     if (nan) o_.tau(0) = std::numeric_limits<double>::quiet_NaN();

@@ -116,6 +116,53 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
   shown_values();
 }
 
+// "fail as": the mode (and its parameters) a click on a joint, a number key or the table's checkbox fails
+// it with (sim/failures.h; the same names as the scenario file and the scripts' `fail K MODE`). On the line
+// of "repair all", as small as its button (no vertical frame padding), so the panel keeps its layout.
+void FailAsChooser(UiState& ui) {
+  FailureSpec& f = ui.fail_as;
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(ImGui::GetStyle().FramePadding.x, 0.f));
+  ImGui::SameLine();
+  ImGui::TextUnformatted("  fail as");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.f);
+  if (ImGui::BeginCombo("##fail_as", LabelOf(f.mode))) {
+    for (const EnumName<FailureMode>& m : FailureModes()) {
+      if (ImGui::Selectable(LabelOf(m.value), m.value == f.mode)) f.mode = m.value;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", m.description);
+    }
+    ImGui::EndCombo();
+  }
+  RememberWidget(ui, "joints.fail_as");
+  const float w = ImGui::GetFontSize() * 4.5f;
+  auto field = [&](const char* label, double& v, double lo, double hi) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(w);
+    if (ImGui::InputDouble(label, &v, 0., 0., "%.2f")) v = std::clamp(v, lo, hi);
+  };
+  switch (f.mode) {
+    case FailureMode::kLocked:
+      ImGui::SameLine();
+      ImGui::Checkbox("release##fa", &f.release);
+      if (f.release) field("s after##fa", f.release_after, 1e-3, 1e6);
+      break;
+    case FailureMode::kWeak:
+      field("scale##fa", f.torque_scale, 0., 1.);
+      break;
+    case FailureMode::kIntermittent:
+      field("s on##fa", f.on, 1e-3, 1e6);
+      field("s off##fa", f.off, 1e-3, 1e6);
+      break;
+    case FailureMode::kSensorBias:
+      field("rad##fa", f.bias, -M_PI, M_PI);
+      break;
+    case FailureMode::kFree:
+    case FailureMode::kSensorFrozen:
+      break;
+  }
+  ImGui::PopStyleVar();
+}
+
 void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
   const int joints = s.scenario().robot.n - 1;
   const State& x = ShownState(ui.timeline, s);  // a past instant while the timeline is scrubbed
@@ -141,7 +188,12 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
       ImGui::Text("%d", j + 1);
       ImGui::TableNextColumn();
       bool f = failed;
-      if (ImGui::Checkbox("##failed", &f)) q.post(SetJointFailed{j, f});
+      if (ImGui::Checkbox("##failed", &f)) q.post(SetJointFailed{j, f, ui.fail_as});
+      if (const std::optional<FailureMode> m = ShownJointFault(ui.timeline, s, j);
+          m && *m != FailureMode::kFree) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("%s", LabelOf(*m));
+      }
       ImGui::TableNextColumn();
       if (failed)
         ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%+7.1f", x.q(3 + j) * 180. / M_PI);
@@ -156,6 +208,7 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
   if (ImGui::SmallButton("repair all"))
     for (int j = 0; j < joints; ++j) q.post(SetJointFailed{j, false});
   RememberWidget(ui, "joints.repair_all");
+  FailAsChooser(ui);
   ImGui::Separator();
   ImGui::TextDisabled("schedule");
   ui.schedule_joint = std::clamp(ui.schedule_joint, 0, std::max(0, joints - 1));
@@ -169,19 +222,23 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::Checkbox("fail", &ui.schedule_fail);
   ImGui::SameLine();
   if (ImGui::Button("add"))
-    q.post(ScheduleFailure{ui.schedule_joint, std::max(0., ui.schedule_at), ui.schedule_fail});
+    q.post(ScheduleFailure{ui.schedule_joint, std::max(0., ui.schedule_at), ui.schedule_fail, ui.fail_as});
   RememberWidget(ui, "joints.schedule_add");
   const auto& sch = s.schedule();
   for (int i = 0; i < static_cast<int>(sch.size()); ++i) {
     ImGui::PushID(1000 + i);
-    ImGui::BulletText("%s joint %d at %.2f s%s", sch[i].fail ? "fail" : "repair", sch[i].joint + 1, sch[i].at,
-                      sch[i].done ? "  (done)" : "");
+    ImGui::BulletText("%s joint %d%s at %.2f s%s", sch[i].fail ? "fail" : "repair", sch[i].joint + 1,
+                      sch[i].fail && sch[i].spec.mode != FailureMode::kFree
+                          ? (std::string(" as ") + LabelOf(sch[i].spec.mode)).c_str()
+                          : "",
+                      sch[i].at, sch[i].done ? "  (done)" : "");
     ImGui::SameLine();
     if (ImGui::SmallButton("x")) q.post(CancelScheduled{i});
     ImGui::PopID();
   }
   for (const FailureSpec& f : s.scenario().failures)
-    ImGui::TextDisabled("scenario: joint %d failed from %.1f s", f.joint + 1, f.at);
+    ImGui::TextDisabled("scenario: joint %d %s from %.1f s", f.joint + 1,
+                        f.mode == FailureMode::kFree ? "failed" : LabelOf(f.mode), f.at);
 }
 
 }  // namespace snakesim::ui

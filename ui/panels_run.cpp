@@ -95,7 +95,7 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   }
   const int joints = s.scenario().robot.n - 1;
   for (int k = key::k1; k <= key::k9; ++k)
-    if (Pressed(k) && k - key::k1 < joints) q.post(ToggleJoint{k - key::k1});
+    if (Pressed(k) && k - key::k1 < joints) q.post(ToggleJoint{k - key::k1, ui.fail_as});
   if (pad.start && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
   SteerKeys keys;
   keys.forward = Down(key::kW) || Down(key::kUp);

@@ -8,6 +8,7 @@
 #include "session/commands.h"
 #include "session/scene.h"
 #include "ui/draw_util.h"
+#include "ui/fault_marks.h"
 #include "ui/view_update.h"
 #include "ui/viewport.h"
 
@@ -26,7 +27,6 @@ constexpr ImU32 kLink = IM_COL32(90, 160, 210, 255);
 constexpr ImU32 kHeadLink = IM_COL32(70, 200, 170, 255);
 constexpr ImU32 kLinkOutline = IM_COL32(15, 25, 35, 255);
 constexpr ImU32 kJoint = IM_COL32(225, 232, 240, 255);
-constexpr ImU32 kFailed = IM_COL32(235, 50, 50, 255);
 constexpr ImU32 kHover = IM_COL32(255, 255, 120, 255);
 constexpr ImU32 kGhost = IM_COL32(255, 255, 255, 70);
 constexpr ImU32 kFriction = IM_COL32(130, 230, 120, 220);
@@ -116,9 +116,8 @@ void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obs
   for (const Obstacle& o : obstacles) DrawObstacle(dl, v, o, col::kObstacle, col::kObstacleEdge, 1.5f);
 }
 
-void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
-               const std::vector<bool>& failed, int hovered_joint, bool ghost,
-               const std::vector<bool>& in_contact = {}) {
+void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, const std::vector<int>& fault,
+               int hovered_joint, bool ghost, const std::vector<bool>& in_contact = {}) {
   const float r = std::max(3.f, static_cast<float>(v.to_pixels(0.014)));
   for (std::size_t i = g.links.size(); i-- > 0;) {
     const LinkSegment& L = g.links[i];
@@ -142,12 +141,10 @@ void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
   for (std::size_t j = 0; j < g.joints.size(); ++j) {
     const ImVec2 p = ToIm(v.to_screen(g.joints[j]));
     const bool hovered = static_cast<int>(j) == hovered_joint;
-    if (j < failed.size() && failed[j]) {
-      const float fr = std::max(6.f, 1.25f * r), c = 0.75f * fr;
-      dl->AddCircleFilled(p, fr, col::kFailed);
-      dl->AddLine(ImVec2(p.x - c, p.y - c), ImVec2(p.x + c, p.y + c), IM_COL32(255, 255, 255, 255), 2.5f);
-      dl->AddLine(ImVec2(p.x - c, p.y + c), ImVec2(p.x + c, p.y - c), IM_COL32(255, 255, 255, 255), 2.5f);
-      dl->AddCircle(p, fr + 2.f, IM_COL32(120, 0, 0, 255), 0, 1.5f);
+    if (j < fault.size() && fault[j] > 0) {
+      // Each mode its own mark (ui/fault_marks.h), oriented along link j (screen y points down).
+      const double th = j < g.links.size() ? g.links[j].theta : g.heading;
+      DrawFaultMark(dl, p, r, fault[j], Eigen::Vector2d(std::cos(th), -std::sin(th)));
     } else {
       dl->AddCircleFilled(p, jr, col::kJoint);
       dl->AddCircle(p, jr, col::kLinkOutline, 0, 1.f);
@@ -233,9 +230,9 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
     dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
   }
-  DrawSnake(dl, v, scene.body, scene.failed, ui.hovered_joint, false, scene.in_contact);
+  DrawSnake(dl, v, scene.body, scene.fault, ui.hovered_joint, false, scene.in_contact);
   // The estimate over the truth, translucent: where they differ the ghost stands out.
-  if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.failed, ui.hovered_joint, true);
+  if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.fault, ui.hovered_joint, true);
   if (scene.drag) {  // the drag's spring: grabbed point → cursor
     const ImVec2 a = ToIm(v.to_screen(scene.drag->first)), b = ToIm(v.to_screen(scene.drag->second));
     dl->AddLine(a, b, col::kDrag, 2.f * sc);
@@ -254,6 +251,12 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   }
   Eigen::Vector2d lo, hi;
   ViewArea(ui, &lo, &hi);
+  // The legend of the failure marks, once a mode beyond the paper's free joint is in view (the free joint's
+  // red cross is the one every earlier picture shows).
+  if (std::any_of(scene.fault.begin(), scene.fault.end(), [](int c) { return c > 1; }))
+    DrawFaultLegend(dl,
+                    ImVec2(static_cast<float>(lo.x()) + 12.f * sc, static_cast<float>(lo.y()) + 12.f * sc),
+                    scene.fault, sc);
   DrawScaleBar(dl, v, ImVec2(static_cast<float>(lo.x()) + 20.f * sc, static_cast<float>(hi.y()) - 22.f * sc),
                sc);
 }

@@ -101,7 +101,7 @@ void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
   if (ui.drag == DragKind::kMoveObstacle && mouse_valid && d.squaredNorm() > 0. && ui.selected_obstacle >= 0)
     q.post(MoveObstacle{ui.selected_obstacle, mw + ui.obstacle_anchor});
   if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) {
-    if (ui.drag == DragKind::kJoint) q.post(ToggleJoint{ui.drag_joint});
+    if (ui.drag == DragKind::kJoint) q.post(ToggleJoint{ui.drag_joint, ui.fail_as});
     if (ui.drag == DragKind::kLink) ReleaseDragAt(q);
     if (ui.drag == DragKind::kNewObstacle) {
       const Obstacle o = ObstacleFromDrag(
