@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/angles.h"
+
 namespace snakesim::figure {
 
 namespace {
@@ -51,7 +53,7 @@ Figure TraceFigure(const TraceData& d, const std::string& title) {
   if (x && y && th && xr && yr && thr)
     for (std::size_t i = 0; i < d.rows; ++i) {
       ep[i] = std::hypot((*xr)[i] - (*x)[i], (*yr)[i] - (*y)[i]);
-      eth[i] = std::remainder((*thr)[i] - (*th)[i], 2. * M_PI);
+      eth[i] = WrapAngle((*thr)[i] - (*th)[i]);
     }
   Axes path;
   path.title = "head path", path.x_label = "x [m]", path.y_label = "y [m]";
@@ -91,7 +93,6 @@ Figure SerpenoidDifferenceFigure(const TraceData& d, const SerpenoidParams& sp,
   const std::vector<double>& t = *d.column("t");
   int n = 1;
   while (d.column(fmt::format("phi_{}", n))) ++n;  // n links: phi_1 .. phi_{n-1}
-  const double k = 2. * M_PI * sp.T / n;
   if (max_diff) max_diff->clear();
   for (int j : joints) {
     const std::vector<double>* phi = d.column(fmt::format("phi_{}", j));
@@ -99,9 +100,10 @@ Figure SerpenoidDifferenceFigure(const TraceData& d, const SerpenoidParams& sp,
     double m = NAN;
     if (phi && j >= 1 && j < n && d.rows > 0) {
       m = 0.;
-      // ∫₀ᵗ (2πT/n) α v cos(v s − k j) ds = (2πT/n) α (sin(v t − k j) − sin(−k j)).
+      // φ_j(0) + ∫₀ᵗ φ̇ʳ_j (paper eq. 14).
+      const double start = SerpenoidAngle(sp, n, j, 0., SerpenoidRate::kPaperEq14);
       for (std::size_t r = 0; r < d.rows; ++r) {
-        const double ref = (*phi)[0] + k * sp.alpha * (std::sin(sp.v * t[r] - k * j) - std::sin(-k * j));
+        const double ref = (*phi)[0] + SerpenoidAngle(sp, n, j, t[r], SerpenoidRate::kPaperEq14) - start;
         e[r] = (*phi)[r] - ref;
         m = std::max(m, std::abs(e[r]));
       }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/angles.h"
+
 namespace snakesim {
 
 void History::clear(int joints) {
@@ -26,7 +28,7 @@ void History::add(const TraceRow& row) {
   yr.push_back(row.ref.w(1));
   thetar.push_back(row.ref.w(2));
   e_pos.push_back(std::hypot(row.ref.w(0) - x, row.ref.w(1) - y));
-  e_theta.push_back(std::remainder(row.ref.w(2) - th, 2. * M_PI));
+  e_theta.push_back(WrapAngle(row.ref.w(2) - th));
   V.push_back(row.V);
   tau_norm.push_back(row.tau_norm);
   for (std::size_t j = 0; j < tau.size(); ++j)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/angles.h"
 #include "sim/small_cholesky.h"
 
 namespace snakesim {
@@ -107,10 +108,9 @@ void SnakeEkf::predict_one_step(double T_c) {
     x_pred_.head(k) += (0.5 * h * h) * f_.tail(k);
     x_pred_.tail(k).noalias() += (0.5 * h * h) * (A_b_ * f_);
   } else {  // the RK4 step, as PropagateEtaInto computes it
-    Rk4StagesInto(robot_, friction_, x, u_, h, f_, propagation_);
-    const PropagationWorkspace& w = propagation_;
+    EtaDotRk4StagesInto(robot_, friction_, x, u_, h, f_, propagation_);
     x_pred_ = x;
-    x_pred_ += (h / 6.) * (f_ + 2. * w.k2 + 2. * w.k3 + w.k4);
+    Rk4Advance(x_pred_, h, f_, propagation_.rk4);
   }
   filter_.predict_second_order(x_pred_, A_b_, h, Q_);
 }
@@ -129,7 +129,7 @@ KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
   nu_.resize(m);
   for (int j = 0; j < m; ++j) {
     double v = y.q(rows_[j]) - filter_.x()(rows_[j]);
-    if (options_.wrap_angle_innovation && rows_[j] >= 2) v = std::remainder(v, 2. * M_PI);
+    if (options_.wrap_angle_innovation && rows_[j] >= 2) v = WrapAngle(v);
     nu_(j) = v;
   }
   if (R_.rows() != m) R_ = Eigen::MatrixXd::Identity(m, m) * (options_.sigma_meas * options_.sigma_meas);

@@ -209,14 +209,12 @@ DiscreteTransition PropagateEta(const RobotParams& robot, const FrictionParams& 
   return out;
 }
 
-void Rk4StagesInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& x,
-                   const Eigen::VectorXd& tau, double h, const Eigen::VectorXd& k1, PropagationWorkspace& w) {
-  w.stage = x + 0.5 * h * k1;
-  EtaDotInto(robot, friction, w.stage, tau, w.dynamics, w.qdd, w.k2);
-  w.stage = x + 0.5 * h * w.k2;
-  EtaDotInto(robot, friction, w.stage, tau, w.dynamics, w.qdd, w.k3);
-  w.stage = x + h * w.k3;
-  EtaDotInto(robot, friction, w.stage, tau, w.dynamics, w.qdd, w.k4);
+void EtaDotRk4StagesInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& x,
+                         const Eigen::VectorXd& tau, double h, const Eigen::VectorXd& k1,
+                         PropagationWorkspace& w) {
+  Rk4StagesInto([&](const Eigen::VectorXd& at,
+                    Eigen::VectorXd& k) { EtaDotInto(robot, friction, at, tau, w.dynamics, w.qdd, k); },
+                x, h, k1, w.rk4);
 }
 
 void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
@@ -231,7 +229,6 @@ void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, 
     out.h = 0.;
   }
   EtaDotLinearisation& l1 = w.l1;
-  Eigen::VectorXd &k2 = w.k2, &k3 = w.k3, &k4 = w.k4;
   Eigen::MatrixXd& Fj = w.Fj;
   for (int j = 0; j < s; ++j) {
     const Eigen::VectorXd& x = out.eta;
@@ -239,7 +236,7 @@ void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, 
     if (j == 0) out.B = l1.B;
     const Eigen::VectorXd& k1 = l1.eta_dot;
     if (kind == TransitionJacobian::kEuler) {
-      Rk4StagesInto(robot, friction, x, tau, h, k1, w);
+      EtaDotRk4StagesInto(robot, friction, x, tau, h, k1, w);
       Fj.setIdentity(N, N);  // F_j = I + h A
       Fj += h * l1.A;
       if (s == 1) {
@@ -248,19 +245,23 @@ void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, 
       }
     } else {
       const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(N, N);
-      const EtaDotLinearisation l2 = LineariseEtaDot(robot, friction, x + 0.5 * h * k1, tau, false, method);
-      k2 = l2.eta_dot;
-      const EtaDotLinearisation l3 = LineariseEtaDot(robot, friction, x + 0.5 * h * k2, tau, false, method);
-      k3 = l3.eta_dot;
-      const EtaDotLinearisation l4 = LineariseEtaDot(robot, friction, x + h * k3, tau, false, method);
-      k4 = l4.eta_dot;
+      // The stages with their linearisations: K_s = ∂k_s/∂x by the chain rule through the stage points.
+      EtaDotLinearisation ls[3];
+      int stage = 0;
+      Rk4StagesInto(
+          [&](const Eigen::VectorXd& at, Eigen::VectorXd& k) {
+            ls[stage] = LineariseEtaDot(robot, friction, at, tau, false, method);
+            k = ls[stage++].eta_dot;
+          },
+          x, h, k1, w.rk4);
+      const EtaDotLinearisation &l2 = ls[0], &l3 = ls[1], &l4 = ls[2];
       const Eigen::MatrixXd& K1 = l1.A;
       const Eigen::MatrixXd K2 = l2.A + 0.5 * h * TimesA(l2.A, K1);
       const Eigen::MatrixXd K3 = l3.A + 0.5 * h * TimesA(l3.A, K2);
       const Eigen::MatrixXd K4 = l4.A + h * TimesA(l4.A, K3);
       Fj = I + (h / 6.) * (K1 + 2. * K2 + 2. * K3 + K4);
     }
-    out.eta += (h / 6.) * (k1 + 2. * k2 + 2. * k3 + k4);
+    Rk4Advance(out.eta, h, k1, w.rk4);
     if (j == 0) {
       out.F = Fj;
     } else {

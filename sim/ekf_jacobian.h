@@ -37,6 +37,7 @@
 //            F_j = I + h/6 (K1 + 2K2 + 2K3 + K4)                   (four A per substep)
 #include <Eigen/Core>
 
+#include "sim/rk4.h"
 #include "sim/robot.h"
 #include "sim/small_cholesky.h"
 #include "sim/snake_dynamics.h"
@@ -154,13 +155,14 @@ struct PropagationWorkspace {
   EtaDotLinearisation l1;
   LinearisationWorkspace linearisation;
   DynamicsWorkspace dynamics;  // shared by the RK4 stages
-  Eigen::VectorXd k2, k3, k4, stage, qdd;
+  Rk4Stages rk4;               // the RK4 stages (sim/rk4.h)
+  Eigen::VectorXd qdd;
   Eigen::MatrixXd Fj, FF;
 };
-// The RK4 stages after k1 = η̇(x): k2 = η̇(x + ½h k1), k3 = η̇(x + ½h k2), k4 = η̇(x + h k3), into w.k2, w.k3,
-// w.k4 (the step is x + h/6 (k1 + 2 k2 + 2 k3 + k4)). x must not be w.stage.
-void Rk4StagesInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& x,
-                   const Eigen::VectorXd& tau, double h, const Eigen::VectorXd& k1, PropagationWorkspace& w);
+// The RK4 stages of η̇ (sim/rk4.h) after k1 = η̇(x), into w.rk4. x must not be w.rk4.stage.
+void EtaDotRk4StagesInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& x,
+                         const Eigen::VectorXd& tau, double h, const Eigen::VectorXd& k1,
+                         PropagationWorkspace& w);
 // PropagateEta into out with the caller's storage.
 void PropagateEtaInto(const RobotParams& robot, const FrictionParams& friction, const Eigen::VectorXd& eta,
                       const Eigen::VectorXd& tau, double T_c, int substeps, TransitionJacobian kind,

@@ -3,15 +3,16 @@
 // (sim/simulation.cpp).
 //
 //   T = Σ_i ½ m ‖v_i + ω_i d ê(θ_i)‖² + ½ J ω_i²,
-// with v_i the velocity of link i's geometric centre (model.md: v_1 = ṗ_h − l θ̇_1 ê(θ_1), v_{i+1} = v_i −
-// l θ̇_i ê(θ_i) − l θ̇_{i+1} ê(θ_{i+1})), ω_i = θ̇_i, θ_{i+1} = θ_i + φ_i, d the centre-of-mass offset and J the
-// inertia about the centre of mass. Ground friction and inelastic contacts only take energy out, so over a
-// control step of length T_c with the torque τ held
+// with v_i the velocity of link i's geometric centre (the chain's walk, ChainVelocity in
+// sim/snake_dynamics.h), ω_i = θ̇_i, θ_{i+1} = θ_i + φ_i, d the centre-of-mass offset and J the inertia about
+// the centre of mass. Ground friction and inelastic contacts only take energy out, so over a control step of
+// length T_c with the torque τ held
 //   T(t + T_c) − T(t) ≤ W = T_c τᵀ (φ̇(t) + φ̇(t + T_c)) / 2     (the trapezoid rule for ∫ τᵀφ̇ dt),
 // up to the integrator's error; a step that gains much more is a numerical explosion, not physics.
 #include <cmath>
 
 #include "sim/robot.h"
+#include "sim/snake_dynamics.h"
 #include "sim/state.h"
 
 namespace snakesim {
@@ -25,19 +26,19 @@ constexpr double kEnergyTolerance = 1.0;  // c
 inline double KineticEnergy(const RobotParams& r, const State& s) {
   const int n = r.n;
   double theta = s.q(2), omega = s.qd(2);
-  double vx = s.qd(0), vy = s.qd(1);  // the head end of link i
+  ChainVelocity<double> chain{s.qd(0), s.qd(1)};
   double T = 0.;
   for (int i = 0; i < n; ++i) {
     if (i > 0) {
       theta += s.q(2 + i);
       omega += s.qd(2 + i);
     }
-    const double ex = -std::sin(theta), ey = std::cos(theta);             // ê(θ_i)
-    const double cx = vx - r.l * omega * ex, cy = vy - r.l * omega * ey;  // centre
-    const double mx = cx + omega * r.com_offset * ex, my = cy + omega * r.com_offset * ey;
+    const double c = std::cos(theta), sn = std::sin(theta);
+    double cx, cy;  // the geometric centre, then the centre of mass d ahead of it along e: + ω d ê
+    chain.centre(c, sn, omega, r.l, cx, cy);
+    const double mx = cx - omega * r.com_offset * sn, my = cy + omega * r.com_offset * c;
     T += 0.5 * r.m * (mx * mx + my * my) + 0.5 * r.J * omega * omega;
-    vx = cx - r.l * omega * ex;
-    vy = cy - r.l * omega * ey;
+    chain.advance(c, sn, omega, r.l);
   }
   return T;
 }

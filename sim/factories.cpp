@@ -27,7 +27,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s) {
     LosOptions o = s.los;
     o.alpha = s.gains.serpenoid.alpha;
     o.omega = s.gains.serpenoid.v;
-    o.delta = 2. * M_PI * s.gains.serpenoid.T / s.robot.n;
+    o.delta = SerpenoidJointPhaseStep(s.gains.serpenoid, s.robot.n);
     o.torque_limit = s.gains.torque_limit;
     return std::make_unique<LosPathFollowingController>(s.robot, o);
   }

@@ -15,14 +15,9 @@ void ModelPlant::reset(const State& s) {
 
 void ModelPlant::step(const ActuatorCommand& cmd, double dt) {
   tau_ = cmd.tau;
-  model_.eta_dot_into(eta_, tau_, k1_);
-  stage_ = eta_ + 0.5 * dt * k1_;
-  model_.eta_dot_into(stage_, tau_, k2_);
-  stage_ = eta_ + 0.5 * dt * k2_;
-  model_.eta_dot_into(stage_, tau_, k3_);
-  stage_ = eta_ + dt * k3_;
-  model_.eta_dot_into(stage_, tau_, k4_);
-  eta_ += (dt / 6.) * (k1_ + 2. * k2_ + 2. * k3_ + k4_);
+  Rk4StepInPlace(
+      [this](const Eigen::VectorXd& at, Eigen::VectorXd& out) { model_.eta_dot_into(at, tau_, out); }, eta_,
+      dt, k1_, rk4_);
 }
 
 void ModelPlant::state_into(State& s) const {

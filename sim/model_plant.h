@@ -1,9 +1,8 @@
 #pragma once
-// The analytic model as a plant: η̇ = f(η) + B(η)τ (paper eq. 4) integrated with classic RK4,
-//   k1 = F(η), k2 = F(η + dt/2 k1), k3 = F(η + dt/2 k2), k4 = F(η + dt k3),
-//   η⁺ = η + dt/6 (k1 + 2k2 + 2k3 + k4),
+// The analytic model as a plant: η̇ = f(η) + B(η)τ (paper eq. 4) integrated with classic RK4 (sim/rk4.h)
 // with τ held constant over the step. Torque actuation only (the servo mode is the Box2D plant's).
 #include "sim/plant.h"
+#include "sim/rk4.h"
 #include "sim/snake_model.h"
 
 namespace snakesim {
@@ -24,8 +23,9 @@ class ModelPlant : public Plant {
   SnakeModel model_;
   Eigen::VectorXd eta_;
   Eigen::VectorXd tau_;
-  Eigen::VectorXd no_contact_;                 // n zeros
-  Eigen::VectorXd k1_, k2_, k3_, k4_, stage_;  // RK4 workspaces (no allocation per step)
+  Eigen::VectorXd no_contact_;  // n zeros
+  Eigen::VectorXd k1_;          // RK4 workspaces (sim/rk4.h; no allocation per step)
+  Rk4Stages rk4_;
 };
 
 }  // namespace snakesim

@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-namespace snakesim {
+#include "sim/angles.h"
 
-namespace {
-double Wrap(double a) { return std::remainder(a, 2. * M_PI); }
-}  // namespace
+namespace snakesim {
 
 void OperatorReference::update_target_command() {
   const Eigen::Vector2d d = target_ - w_.head<2>();
   const double dist = d.norm();
-  const double err = dist > 1e-9 ? Wrap(std::atan2(d.y(), d.x()) - w_(2)) : 0.;
+  const double err = dist > 1e-9 ? WrapAngle(std::atan2(d.y(), d.x()) - w_(2)) : 0.;
   cmd_.turn_rate = gains_.k_theta * err;
   cmd_.speed = std::min(gains_.max_speed, gains_.k_p * dist) * std::max(0., std::cos(err));
 }

@@ -41,16 +41,15 @@ State InitialStateOf(const Scenario& s) {
   x.q(2) = s.initial.theta_1;
   const SerpenoidParams& sp = s.serpenoid();
   for (int i = 1; i < n; ++i) {
-    const double phase = -2. * M_PI * sp.T * i / n;
     switch (s.initial.shape) {
       case InitialShape::kStraight:
         x.q(2 + i) = 0.;
         break;
       case InitialShape::kSerpenoid:
-        x.q(2 + i) = (2. * M_PI * sp.T / n) * sp.alpha * std::sin(phase);
+        x.q(2 + i) = SerpenoidAngle(sp, n, i, 0., SerpenoidRate::kPaperEq14);
         break;
       case InitialShape::kSerpenoidPlain:
-        x.q(2 + i) = sp.alpha * std::sin(phase);
+        x.q(2 + i) = SerpenoidAngle(sp, n, i, 0., SerpenoidRate::kAngleDerivative);
         break;
       case InitialShape::kExplicit:
         x.q(2 + i) = s.initial.phi(i - 1);

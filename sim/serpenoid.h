@@ -16,23 +16,34 @@ struct SerpenoidParams {
   double T = 1.5;            // spatial frequency: periods along the body (paper Sec. V)
 };
 
-// φ^r_i = α sin(v t − 2πT i/n), i = 1..n−1, into phi (resized to n − 1: no allocation once it has that size).
-inline void SerpenoidAnglesInto(const SerpenoidParams& s, int n, double t, Eigen::VectorXd& phi) {
-  phi.resize(n - 1);
-  for (int i = 1; i < n; ++i) phi(i - 1) = s.alpha * std::sin(s.v * t - 2. * M_PI * s.T * i / n);
-}
-
 // Which serpenoid rate (header): the paper's eq. 14 as printed, or the time derivative of φ^r.
 enum class SerpenoidRate {
   kPaperEq14,  // φ̇ʳ_i = (2πT/n) α v cos(v t − 2πT i/n): the cost-descent controller's reference
   kAngleDerivative,  // dφʳ_i/dt = α v cos(v t − 2πT i/n): the gait's PD reference
 };
 
+// 2πT/n: the phase step between neighbouring joints (the LOS gait's δ, sim/los_path_following.h).
+inline double SerpenoidJointPhaseStep(const SerpenoidParams& s, int n) { return 2. * M_PI * s.T / n; }
+
+// The serpenoid angle of joint i (1..n−1) at time t whose rate is `which`: α sin(v t − 2πT i/n) for
+// kAngleDerivative (the shape), (2πT/n) α sin(v t − 2πT i/n) for kPaperEq14 (an antiderivative of eq. 14:
+// the initial shape `serpenoid`, sim/scenario.h, and the reference of the paper's Fig. 3).
+inline double SerpenoidAngle(const SerpenoidParams& s, int n, int i, double t, SerpenoidRate which) {
+  const double amplitude = which == SerpenoidRate::kPaperEq14 ? (2. * M_PI * s.T / n) * s.alpha : s.alpha;
+  return amplitude * std::sin(s.v * t - 2. * M_PI * s.T * i / n);
+}
+
+// φ^r_i = α sin(v t − 2πT i/n), i = 1..n−1, into phi (resized to n − 1: no allocation once it has that size).
+inline void SerpenoidAnglesInto(const SerpenoidParams& s, int n, double t, Eigen::VectorXd& phi) {
+  phi.resize(n - 1);
+  for (int i = 1; i < n; ++i) phi(i - 1) = SerpenoidAngle(s, n, i, t, SerpenoidRate::kAngleDerivative);
+}
+
 // The serpenoid rate `which` at time t into phid (resized to n − 1: no allocation once it has that size).
 inline void SerpenoidRatesInto(const SerpenoidParams& s, int n, double t, SerpenoidRate which,
                                Eigen::VectorXd& phid) {
   phid.resize(n - 1);
-  const double k = 2. * M_PI * s.T / n;
+  const double k = SerpenoidJointPhaseStep(s, n);
   const double amplitude = (which == SerpenoidRate::kPaperEq14 ? k * s.alpha : s.alpha) * s.v;
   for (int i = 1; i < n; ++i) phid(i - 1) = amplitude * std::cos(s.v * t - k * i);
 }

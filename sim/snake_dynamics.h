@@ -83,6 +83,26 @@ LinkTrig<T> LinkTrigOf(const VecX<T>& q) {
   return tr;
 }
 
+// The chain's velocity walk, front to back (model.md "Equations of motion"): with v the velocity of the head
+// end of link i and ê = [−sin θ_i, cos θ_i],
+//   ṗ_i = v − l θ̇_i ê(θ_i)   (its centre),        v ← v − 2l θ̇_i ê(θ_i)   (the head end of link i+1).
+// The one home of the link velocities: the friction (LinkFriction, BiasForcesInto), the kinetic energy
+// (sim/energy.h) and SnakeModel::links walk the chain with it.
+template <typename T>
+struct ChainVelocity {
+  T vx, vy;  // the head end of the current link
+  // ṗ_i of the current link (cos θ_i = c, sin θ_i = s, θ̇_i = thd).
+  void centre(const T& c, const T& s, const T& thd, double l, T& px, T& py) const {
+    px = vx + l * s * thd;
+    py = vy - l * c * thd;
+  }
+  // On to the head end of the next link.
+  void advance(const T& c, const T& s, const T& thd, double l) {
+    vx += 2. * l * s * thd;
+    vy -= 2. * l * c * thd;
+  }
+};
+
 // H(q) (paper eq. 1) into H, O(n²): H̄ from the closed form above, then Sᵀ H̄ S as suffix sums over the
 // columns and the rows of its θ blocks. Plain loops (no block expressions): at n = 10 Eigen's per-block
 // overhead cost more than the arithmetic.
@@ -169,14 +189,15 @@ LinkFrictionT<T> LinkFriction(const RobotParams& rp, const FrictionParams& fp, c
   out.F.resize(2, n);
   out.torque.resize(n);
   // ṗ_i = ṗ_h − 2l Σ_{k<i} ê_k θ̇_k − l ê_i θ̇_i, accumulated front to back.
-  T vx = qd(0), vy = qd(1);
+  ChainVelocity<T> chain{qd(0), qd(1)};
   const double mg = rp.m * fp.g;
   for (int i = 0; i < n; ++i) {
     const T &ci = tr.c(i), &si = tr.s(i);
-    LinkForce<T>(fp, mg, ci, si, vx + l * si * thd(i), vy - l * ci * thd(i), out.F(0, i), out.F(1, i));
+    T px, py;
+    chain.centre(ci, si, thd(i), l, px, py);
+    LinkForce<T>(fp, mg, ci, si, px, py, out.F(0, i), out.F(1, i));
     out.torque(i) = -fp.c_theta * thd(i);
-    vx += 2. * l * si * thd(i);
-    vy -= 2. * l * ci * thd(i);
+    chain.advance(ci, si, thd(i), l);
   }
   return out;
 }
@@ -208,14 +229,14 @@ void BiasForcesInto(const RobotParams& rp, const FrictionParams& fp, const LinkT
   Eigen::Matrix<T, 2, Eigen::Dynamic>& g = w.g;
   // Zeros are written as 0·c(0) so that AutoDiff scalars get derivatives of the right size.
   const T zero = 0. * tr.c(0);
-  T ax = zero, ay = zero;    // 2l Σ_{k<i} e_k θ̇_k²
-  T vx = qd(0), vy = qd(1);  // ṗ at the head end of link i
+  T ax = zero, ay = zero;                // 2l Σ_{k<i} e_k θ̇_k²
+  ChainVelocity<T> chain{qd(0), qd(1)};  // ṗ at the head end of link i
   for (int i = 0; i < n; ++i) {
     const T &ci = tr.c(i), &si = tr.s(i);
-    T Fx, Fy;
-    LinkForce<T>(fp, mg, ci, si, vx + l * si * thd(i), vy - l * ci * thd(i), Fx, Fy);
-    vx += 2. * l * si * thd(i);
-    vy -= 2. * l * ci * thd(i);
+    T Fx, Fy, px, py;
+    chain.centre(ci, si, thd(i), l, px, py);
+    LinkForce<T>(fp, mg, ci, si, px, py, Fx, Fy);
+    chain.advance(ci, si, thd(i), l);
     const T w2 = thd(i) * thd(i);
     g(0, i) = m * (ax + l * ci * w2) - Fx;
     g(1, i) = m * (ay + l * si * w2) - Fy;

@@ -45,15 +45,16 @@ std::vector<LinkPose> SnakeModel::links(const Eigen::VectorXd& q, const Eigen::V
   const double l = robot_.l;
   const Eigen::VectorXd th = LinkAngles<double>(q), thd = LinkAngleRates<double>(qd);
   std::vector<LinkPose> out(n);
-  Eigen::Vector2d p(q(0), q(1)), v(qd(0), qd(1));  // running head end of link i and its velocity
+  Eigen::Vector2d p(q(0), q(1));              // running head end of link i
+  ChainVelocity<double> chain{qd(0), qd(1)};  // and its velocity
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d e(std::cos(th(i)), std::sin(th(i))), en(-e.y(), e.x());
+    const Eigen::Vector2d e(std::cos(th(i)), std::sin(th(i)));
     out[i].p = p - l * e;
-    out[i].v = v - l * en * thd(i);
+    chain.centre(e.x(), e.y(), thd(i), l, out[i].v.x(), out[i].v.y());
     out[i].theta = th(i);
     out[i].omega = thd(i);
     p -= 2. * l * e;
-    v -= 2. * l * en * thd(i);
+    chain.advance(e.x(), e.y(), thd(i), l);
   }
   return out;
 }

@@ -7,10 +7,13 @@
 
 #include <algorithm>
 #include <iostream>
+#include <random>
 #include <string>
 
 #include "io/scenario_file.h"
+#include "sim/energy.h"
 #include "sim/simulation.h"
+#include "sim/snake_dynamics.h"
 
 namespace snakesim {
 namespace {
@@ -54,6 +57,27 @@ EnergyCheckRun EnergyCheckRunWithFault(const Scenario& s, double from, double un
   r.diverged = sim.diverged();
   r.reason = sim.divergence_message();
   return r;
+}
+
+// The check's T (the chain's velocity walk, sim/energy.h) is the model's kinetic energy ½ q̇ᵀ H(q) q̇
+// (paper eq. 1's H, built by the closed form of sim/snake_dynamics.h) at random states and sizes.
+TEST(EnergyCheck, KineticEnergyIsHalfQdotHQdot) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2., 2.);
+  for (int n : {2, 3, 10, 25}) {
+    RobotParams r;
+    r.n = n;
+    for (int trial = 0; trial < 5; ++trial) {
+      State x(n);
+      for (Eigen::Index i = 0; i < x.q.size(); ++i) {
+        x.q(i) = u(rng);
+        x.qd(i) = u(rng);
+      }
+      const Eigen::MatrixXd H = InertiaMatrix<double>(r, x.q);
+      const double expected = 0.5 * x.qd.dot(H * x.qd);
+      EXPECT_NEAR(KineticEnergy(r, x), expected, 1e-12 * std::max(1., expected)) << "n = " << n;
+    }
+  }
 }
 
 TEST(EnergyCheck, ASingleKickOfTheRatesIsFlaggedAtThatStep) {

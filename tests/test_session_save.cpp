@@ -119,7 +119,8 @@ TEST(SessionSave, AnObstacleAddedMidRunBeforeTheBodyGetsThereReplaysToo) {
   o.r = 0.04;
   SaveApply(s, AddObstacle{o});
   SaveStepTo(s, 10.0);
-  std::printf("[ save       ] contact_time %.3f s\n", s.metrics().get("contact_time"));
+  // The body reaches the peg after it was added (else the test would say nothing about obstacles).
+  EXPECT_GT(s.metrics().get("contact_time"), 0.1);
   SaveExpectReplay(s, test::TempDir("session_save_mid"));
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/angles.h"
 #include "ui/panels.h"
 
 namespace snakesim::ui {
@@ -74,7 +75,7 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
   auto shown_values = [&]() {
     ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
     ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
-                std::remainder(ref.w(2) - q_shown(2), 2. * M_PI));
+                WrapAngle(ref.w(2) - q_shown(2)));
   };
   // A replay has nothing to steer: the controls stay in place (the panel keeps its layout), disabled.
   ImGui::BeginDisabled(ui.timeline.replay);
