@@ -77,14 +77,8 @@ void ModelPlant::derivative(const Eigen::VectorXd& eta, Eigen::VectorXd& out) {
 void ModelPlant::step(const ActuatorCommand& cmd, double dt) {
   tau_ = cmd.tau;
   for (Eigen::Index j = 0; j < tau_.size(); ++j) tau_(j) = conditions_.applied(static_cast<int>(j), tau_(j));
-  derivative(eta_, k1_);
-  stage_ = eta_ + 0.5 * dt * k1_;
-  derivative(stage_, k2_);
-  stage_ = eta_ + 0.5 * dt * k2_;
-  derivative(stage_, k3_);
-  stage_ = eta_ + dt * k3_;
-  derivative(stage_, k4_);
-  eta_ += (dt / 6.) * (k1_ + 2. * k2_ + 2. * k3_ + k4_);
+  Rk4StepInPlace([this](const Eigen::VectorXd& at, Eigen::VectorXd& out) { derivative(at, out); }, eta_, dt, k1_,
+                 rk4_);
 }
 
 void ModelPlant::state_into(State& s) const {
