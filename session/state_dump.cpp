@@ -35,6 +35,12 @@ std::string StateJson(const FrontEnd& ui, const Session& s) {
   for (int k = 0; k < s.scenario().robot.n - 1; ++k) failed.push_back(s.joint_failed(k));
   for (const Eigen::Vector2d& p : JointScreenPositions(ui.view, s)) screen.push_back({p.x(), p.y()});
   j["failed"] = failed;
+  nlohmann::json fault = nlohmann::json::array();  // each joint's failure mode (sim/failures.h), or null
+  for (int k = 0; k < s.scenario().robot.n - 1; ++k) {
+    const std::optional<FailureMode> m = s.joint_fault(k);
+    fault.push_back(m ? nlohmann::json(ToString(*m)) : nlohmann::json());
+  }
+  j["fault"] = fault;
   j["joints_screen"] = screen;
   j["hovered_joint"] = ui.hovered_joint;
   j["rows"] = s.rows();
@@ -81,6 +87,11 @@ std::string StateText(const FrontEnd& ui, const Session& s) {
                      c.turn_rate);
   out += "failed";
   for (int k = 0; k < s.scenario().robot.n - 1; ++k) out += s.joint_failed(k) ? " 1" : " 0";
+  out += "\nfault";  // each joint's failure mode, - when healthy
+  for (int k = 0; k < s.scenario().robot.n - 1; ++k) {
+    const std::optional<FailureMode> m = s.joint_fault(k);
+    out += std::string(" ") + (m ? ToString(*m) : "-");
+  }
   out += fmt::format("\nhovered_joint {}\n", ui.hovered_joint + 1);
   const std::vector<Eigen::Vector2d> joints = JointScreenPositions(ui.view, s);
   for (std::size_t k = 0; k < joints.size(); ++k)

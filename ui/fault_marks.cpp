@@ -108,12 +108,13 @@ float DrawFaultLegend(ImDrawList* dl, ImVec2 at, const std::vector<int>& codes, 
   for (int c : shown)
     width = std::max(width, ImGui::CalcTextSize(LabelOf(static_cast<FailureMode>(c - 1))).x);
   const float h = pad * 2.f + row * static_cast<float>(shown.size());
-  dl->AddRectFilled(at, ImVec2(at.x + 3.f * row + width + pad, at.y + h), IM_COL32(0, 0, 0, 130), 4.f);
+  dl->AddRectFilled(at, ImVec2(at.x + 2.4f * row + width + 2.f * pad, at.y + h), IM_COL32(0, 0, 0, 130), 4.f);
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const float y = at.y + pad + row * (static_cast<float>(k) + 0.5f);
-    DrawFaultMark(dl, ImVec2(at.x + pad + 0.9f * row, y), 5.f * scale, shown[k], Eigen::Vector2d(1., 0.));
+    // Along −y on screen, so that a sensor mark's eye sits to the right of its ring, in the icon column.
+    DrawFaultMark(dl, ImVec2(at.x + pad + 0.6f * row, y), 5.f * scale, shown[k], Eigen::Vector2d(0., -1.));
     const char* label = LabelOf(static_cast<FailureMode>(shown[k] - 1));
-    AddTextShadowed(dl, ImVec2(at.x + 2.2f * row, y - 0.5f * ImGui::GetTextLineHeight()),
+    AddTextShadowed(dl, ImVec2(at.x + 2.4f * row, y - 0.5f * ImGui::GetTextLineHeight()),
                     IM_COL32(220, 225, 232, 255), label);
   }
   return h;
