@@ -112,12 +112,13 @@ TEST(Estimation, FixedSeedRepeatsTheTraceByteForByteAndAnotherSeedChangesIt) {
 
 TEST(Estimation, TraceHasTheEstimateBesideTheTruth) {
   const std::vector<std::string> cols = TraceColumns(3);
-  // The estimate and the command follow the failed flags; the contact forces (one per link) come last.
-  const std::vector<std::string> tail(cols.end() - 15, cols.end());
-  EXPECT_EQ(tail,
-            (std::vector<std::string>{"xhat_h", "yhat_h", "thetahat_1", "phihat_1", "phihat_2", "dxhat_h",
-                                      "dyhat_h", "dthetahat_1", "dphihat_1", "dphihat_2", "tau_cmd_1",
-                                      "tau_cmd_2", "contact_force_1", "contact_force_2", "contact_force_3"}));
+  // The estimate and the command follow the failed flags, then the contact forces (one per link) and the
+  // measured joint angles (one per joint).
+  const std::vector<std::string> tail(cols.end() - 17, cols.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"xhat_h", "yhat_h", "thetahat_1", "phihat_1", "phihat_2",
+                                            "dxhat_h", "dyhat_h", "dthetahat_1", "dphihat_1", "dphihat_2",
+                                            "tau_cmd_1", "tau_cmd_2", "contact_force_1", "contact_force_2",
+                                            "contact_force_3", "y_phi_1", "y_phi_2"}));
   Scenario s = Paper("case2_right_turn");
   s.duration = 0.5;
   Simulation sim(s);
