@@ -1,6 +1,7 @@
 #pragma once
-// Requests the UI posts while it draws; the loop applies them between control steps (style.md: the UI never
-// reaches into the simulation mid-step). Each is a plain struct; ApplyRequests runs them in order.
+// Requests the UI posts while it draws; the loop applies them between control steps (docs/architecture.md,
+// "Requests between steps": the UI never reaches into the simulation mid-step). Each is a plain struct;
+// ApplyRequests runs them in order.
 #include <Eigen/Core>
 #include <string>
 #include <variant>

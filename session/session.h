@@ -4,8 +4,8 @@
 // set live, the decimated history the plots draw, and the full trace (spooled to a temporary file) with
 // its metrics for export. Plain C++: no ImGui, no GL, so tests drive it directly.
 //
-// Everything here runs between control steps: the UI posts requests (ui/requests.h), the loop applies
-// them, then calls advance() (MuJoCo simulate's discipline, style.md).
+// Everything here runs between control steps: the UI posts requests (session/requests.h), the loop applies
+// them, then calls advance() (MuJoCo simulate's discipline: docs/architecture.md, "Requests between steps").
 #include <Eigen/Core>
 #include <cstdio>
 #include <functional>

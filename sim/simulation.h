@@ -1,5 +1,5 @@
 #pragma once
-// The run loop. One control step, in a fixed order (style.md):
+// The run loop. One control step, in a fixed order (docs/architecture.md, "One control step"):
 //   reference w^r(t) → estimate η̂ → control τ → plant (control_period / dt plant steps) → measure → log.
 // The row logged for a control step holds the true state at its start time t, the estimate and the
 // reference used, and the torque actually applied during [t, t + T_c) (mean over the plant steps).

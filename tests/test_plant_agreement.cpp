@@ -1,5 +1,6 @@
 // The analytic model plant (reference, RK4) and the Box2D plant, driven by the same joint torques, must
-// agree (style.md). Torques come from a closed-loop serpenoid gait run on the model plant:
+// agree (docs/architecture.md, "Tests"). Torques come from a closed-loop serpenoid gait run on the model
+// plant:
 //   τ_i = k_p (φʳ_i − φ_i) + k_d (φ̇ʳ_i − φ̇_i),  φʳ_i(t) = α sin(v t − 2πT i/n),  i = 1..n−1,
 // α = π/6, v = 2 rad/s, T = 1.5 (paper Sec. V), n = 10, Table I, dt = 1 ms, 10 s. Each 1 s window resets both
 // plants to the recorded state at its start and replays the recorded torques open loop.
