@@ -41,7 +41,7 @@ VideoWriter::VideoWriter(const VideoOptions& o) : o_(o) {
   if (ffmpeg.empty())
     throw InputError(
         fmt::format("--video {}: the ffmpeg program is not on PATH (install the Debian package "
-                    "'ffmpeg'; scripts/setup.sh does)",
+                    "'ffmpeg': apt-get install ffmpeg, or bash scripts/setup.sh)",
                     o.path));
   if (o.width < 2 || o.height < 2 || !(o.fps > 0.))
     throw InputError(

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "tests/golden.h"
 #include "ui/headless/image.h"
 
 namespace snakesim::ui::testing {
@@ -15,28 +16,24 @@ namespace snakesim::ui::testing {
 constexpr int kThreshold = 24;          // per-channel difference that makes a pixel differ (of 255)
 constexpr double kMaxFraction = 0.005;  // differing pixels allowed
 
-inline bool UpdatingReferences() {
-  const char* u = std::getenv("SNAKESIM_UPDATE_SCREENSHOTS");
-  return u && *u && std::string(u) != "0";
-}
-
 // Compares im with screenshots/NAME.png; prints the difference; on failure writes BUILD/screenshots/
-// NAME.new.png and NAME.diff.png. With SNAKESIM_UPDATE_SCREENSHOTS=1 it writes the reference instead.
+// NAME.new.png and NAME.diff.png. With SNAKESIM_UPDATE_GOLDEN=1 it writes the reference instead and skips
+// (tests/golden.h).
 inline void ExpectMatchesReference(const std::string& name, const Image& im) {
+  test::RefuseOldUpdateVariable();
   ASSERT_FALSE(im.empty()) << name << ": nothing rendered";
   const std::string ref_path = std::string(SNAKESIM_SOURCE_DIR) + "/screenshots/" + name + ".png";
   const std::string out_dir = std::string(SNAKESIM_BINARY_DIR) + "/screenshots";
   std::filesystem::create_directories(out_dir);
-  if (UpdatingReferences()) {
+  if (test::UpdatingGolden()) {
     ASSERT_EQ(SavePng(ref_path, im), "");
-    std::cout << "[ screenshot ] wrote the reference " << ref_path << "\n";
-    return;
+    GTEST_SKIP() << "rewrote " << ref_path;
   }
   const Image ref = LoadPng(ref_path);
   if (ref.empty()) {
     SavePng(out_dir + "/" + name + ".new.png", im);
     FAIL() << "no reference " << ref_path << " (the new image is " << out_dir << "/" << name
-           << ".new.png; SNAKESIM_UPDATE_SCREENSHOTS=1 writes the references)";
+           << ".new.png; SNAKESIM_UPDATE_GOLDEN=1 writes the references)";
   }
   const ImageDiff d = CompareImages(ref, im, kThreshold);
   ASSERT_TRUE(d.same_size) << name << ": reference " << ref.width << "x" << ref.height << ", rendered "

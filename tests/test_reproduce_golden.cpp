@@ -3,8 +3,8 @@
 // fixtures between them take every branch of the generator (quick mode, missing figures with and without a
 // reason, estimators, divergence, cases with and without notes, seed, shape and J = 0.22 variants, a sweep
 // with outliers, both inertia verdicts, no data at all), so a change of one byte in any part of the report
-// fails here. SNAKESIM_UPDATE_GOLDEN=1 rewrites the files instead (only for a deliberate change of the
-// report's text; review the diff).
+// fails here. SNAKESIM_UPDATE_GOLDEN=1 rewrites the files instead and skips (tests/golden.h; only for a
+// deliberate change of the report's text; review the diff).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -14,6 +14,7 @@
 #include <string>
 
 #include "batch/reproduce_report.h"
+#include "tests/golden.h"
 #include "tests/test_support.h"
 
 namespace snakesim {
@@ -26,7 +27,7 @@ std::string GoldenPath(const std::string& file) {
 // Compares text with the golden file, or rewrites the file under SNAKESIM_UPDATE_GOLDEN=1.
 void ExpectGolden(const std::string& text, const std::string& file) {
   const std::string path = GoldenPath(file);
-  if (const char* u = std::getenv("SNAKESIM_UPDATE_GOLDEN"); u && std::string(u) == "1") {
+  if (test::UpdatingGolden()) {
     std::ofstream(path, std::ios::binary) << text;
     GTEST_SKIP() << "rewrote " << path;
   }

@@ -4,10 +4,10 @@
 //   kMaxFraction of the pixels differ. The measured difference is printed either way; on failure the new
 //   image and a diff image (differing pixels red) are written to BUILD/screenshots/.
 // Regenerate the references deliberately (after a change that is meant to change the pictures) with
-//   SNAKESIM_UPDATE_SCREENSHOTS=1 ./build/tests/snakesim_tests
+//   SNAKESIM_UPDATE_GOLDEN=1 ./build/tests/snakesim_tests
 //   --gtest_filter='UiScreenshot*:UiScript*:UiFigure*'
 // and look at them before committing. Rendering is deterministic for one Mesa build; another driver
-// (softpipe) differs by a few % of pixels (stack.md).
+// (softpipe) differs by a few % of pixels (docs/architecture.md, "The graphics stack on Debian 12").
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // The world in the window, rendered headless (OSMesa) and compared with screenshots/ (as
-// tests/test_ui_screenshots.cpp; regenerate with SNAKESIM_UPDATE_SCREENSHOTS=1 and
+// tests/test_ui_screenshots.cpp; regenerate with SNAKESIM_UPDATE_GOLDEN=1 and
 // --gtest_filter='UiWorld*'): the world scenarios (the peg field, the wall holding the head, the robot inside
 // the corridor) with their contacts, and the obstacle tool with a selected obstacle and the drag's spring
 // line.

@@ -23,6 +23,8 @@ if [[ $# -lt 2 ]]; then
   exit 2
 fi
 [[ -n $exe ]] || { echo "$0: no snakesim on PATH: give -e /path/to/snakesim" >&2; exit 2; }
+command -v sbatch > /dev/null ||
+  { echo "$0: no sbatch on PATH: run this on a Slurm login node (Debian: apt-get install slurm-client)" >&2; exit 2; }
 scenario=$1 out=$2
 shift 2
 mkdir -p "$out"

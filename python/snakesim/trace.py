@@ -9,7 +9,9 @@ def _dataframe(columns):
     try:
         import pandas
     except ImportError as e:
-        raise ImportError("as_dataframe=True needs pandas (Debian: python3-pandas)") from e
+        raise ImportError(
+            "as_dataframe=True needs pandas: install the Debian package python3-pandas (apt-get install python3-pandas)"
+        ) from e
     return pandas.DataFrame(columns)
 
 
@@ -17,7 +19,10 @@ def _read_h5(path):
     try:
         import h5py
     except ImportError as e:
-        raise ImportError(f"{path}: reading an .h5 trace needs h5py (Debian: python3-h5py)") from e
+        raise ImportError(
+            f"{path}: reading an .h5 trace needs h5py: install the Debian package python3-h5py "
+            "(apt-get install python3-h5py)"
+        ) from e
     import numpy
 
     with h5py.File(path, "r") as f:

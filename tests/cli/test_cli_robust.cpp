@@ -23,6 +23,7 @@
 #include "io/assets.h"
 #include "io/trace_csv.h"
 #include "tests/cli/cli_runner.h"
+#include "tests/missing_package.h"
 #include "tests/test_support.h"
 
 extern char** environ;
@@ -244,7 +245,8 @@ TEST(CliRobust, ProgressOnlyOnATerminal) {
                             cli.dir + "/s";
   ASSERT_EQ(std::system((sweep + " > " + cli.dir + "/log 2>&1").c_str()), 0) << cli.log();
   EXPECT_EQ(cli.log().find("runs done"), std::string::npos) << cli.log();  // not a terminal: quiet
-  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1) for a terminal";
+  SNAKESIM_REQUIRE_PACKAGE(std::system("command -v script > /dev/null 2>&1") == 0,
+                           "script(1), for a terminal", "bsdutils");
   // script(1) runs the command on a pseudo-terminal.
   const int st =
       std::system(("script -qec '" + sweep + "' /dev/null > " + cli.dir + "/tty.log 2>&1").c_str());

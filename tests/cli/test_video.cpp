@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tests/cli/cli_runner.h"
+#include "tests/missing_package.h"
 
 namespace snakesim {
 namespace {
@@ -33,8 +34,7 @@ bool VideoHaveFfmpeg() {
 }
 
 TEST(CliVideo, RenderVideoWritesTheExpectedFrameCount) {
-  if (!VideoHaveFfmpeg())
-    GTEST_FAIL() << "ffmpeg/ffprobe missing: scripts/setup.sh installs the package 'ffmpeg'";
+  SNAKESIM_REQUIRE_PACKAGE(VideoHaveFfmpeg(), "ffmpeg/ffprobe", "ffmpeg");
   const test::Cli cli = test::MakeCli("cli_video_render");
   const std::string out = cli.dir + "/clip.mp4";
   ASSERT_EQ(cli("render default --video " + out + " --from 1 --to 3 --fps 15 --size 320x200"), 0)
@@ -50,8 +50,7 @@ TEST(CliVideo, RenderVideoWritesTheExpectedFrameCount) {
 }
 
 TEST(CliVideo, ScriptVideoHasOneFramePerTwoScriptFrames) {
-  if (!VideoHaveFfmpeg())
-    GTEST_FAIL() << "ffmpeg/ffprobe missing: scripts/setup.sh installs the package 'ffmpeg'";
+  SNAKESIM_REQUIRE_PACKAGE(VideoHaveFfmpeg(), "ffmpeg/ffprobe", "ffmpeg");
   const test::Cli cli = test::MakeCli("cli_video_script");
   const std::string script = cli.dir + "/s.txt";
   std::FILE* f = std::fopen(script.c_str(), "w");
@@ -92,7 +91,7 @@ TEST(CliVideo, AMissingOrFailingFfmpegIsAClearError) {
     EXPECT_EQ(WEXITSTATUS(st), 2);
     EXPECT_NE(cli.log().find("ffmpeg program is not on PATH"), std::string::npos) << cli.log();
   }
-  if (!VideoHaveFfmpeg()) return;
+  SNAKESIM_REQUIRE_PACKAGE(VideoHaveFfmpeg(), "ffmpeg/ffprobe", "ffmpeg");
   // ffmpeg fails: a container it does not know.
   EXPECT_EQ(cli("render default --video " + cli.dir + "/clip.nosuchformat --to 0.5 --size 160x100"), 2)
       << cli.log();

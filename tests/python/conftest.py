@@ -1,10 +1,27 @@
 """Shared fixtures of the snakesim Python tests (run by ctest: tests/CMakeLists.txt sets SNAKESIM_EXE, the
 `snakesim` executable, and PYTHONPATH to build/python)."""
+import importlib
 import json
 import os
 import subprocess
 
 import pytest
+
+# The Debian package of each optional module the tests use (scripts/setup.sh installs them all).
+DEBIAN_PACKAGE = {"pandas": "python3-pandas", "h5py": "python3-h5py", "matplotlib": "python3-matplotlib"}
+
+
+def require(module):
+    """Imports an optional module the test needs. Missing, the test fails naming the Debian package; it skips
+    only when SNAKESIM_ALLOW_MISSING_PACKAGES=1 is set (an explicit opt-out: CI never sets it)."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        pkg = DEBIAN_PACKAGE.get(module, "python3-" + module)
+        msg = f"{module} is missing: install the Debian package {pkg} (apt-get install {pkg}, or bash scripts/setup.sh)"
+        if os.environ.get("SNAKESIM_ALLOW_MISSING_PACKAGES") == "1":
+            pytest.skip(msg + "; skipped because SNAKESIM_ALLOW_MISSING_PACKAGES=1")
+        pytest.fail(msg + " (SNAKESIM_ALLOW_MISSING_PACKAGES=1 skips instead)")
 
 
 @pytest.fixture(scope="session")

@@ -5,6 +5,7 @@ import numpy
 import pytest
 
 import snakesim
+from conftest import require
 
 
 def test_atlas_equals_the_cli_atlas(cli, tmp_path):
@@ -25,6 +26,6 @@ def test_atlas_equals_the_cli_atlas(cli, tmp_path):
     assert (tmp_path / "module" / "atlas.csv").is_file()
     with pytest.raises(snakesim.InputError, match="joint 12 does not exist"):
         snakesim.atlas("case1_right_turn_truth", joints=[12], duration=1)
-    pandas = pytest.importorskip("pandas")
+    pandas = require("pandas")
     df = snakesim.atlas("case1_right_turn_truth", joints=[3], times=[0], duration=0.5, as_dataframe=True)
     assert isinstance(df, pandas.DataFrame) and list(df["joints"]) == ["", "3"]

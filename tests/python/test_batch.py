@@ -3,6 +3,7 @@ import numpy
 import pytest
 
 import snakesim
+from conftest import require
 
 
 def test_run_function_returns_metrics_json_keys(tmp_path):
@@ -37,7 +38,7 @@ def test_sweep_equals_the_cli_sweep(cli, tmp_path):
     # values= gives the same runs as start/stop/step; as_dataframe a DataFrame of the same columns.
     again = snakesim.sweep("case1_sine_truth", "reference.vx", [0.04, 0.05, 0.06], duration=0.5, jobs=1)
     numpy.testing.assert_array_equal(again["mean_err_pos"], got["mean_err_pos"])
-    pandas = pytest.importorskip("pandas")
+    pandas = require("pandas")
     df = snakesim.sweep("case1_sine_truth", "reference.vx", [0.05], duration=0.2, as_dataframe=True)
     assert isinstance(df, pandas.DataFrame) and len(df) == 1 and list(df.columns) == list(got)
 

@@ -3,7 +3,7 @@ import os
 import subprocess
 import sys
 
-import pytest
+from conftest import require
 
 EXAMPLES = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python")
 
@@ -14,7 +14,7 @@ def run_example(name, *args):
 
 
 def test_case1_figure(tmp_path):
-    pytest.importorskip("matplotlib")
+    require("matplotlib")
     out = tmp_path / "case1.png"
     p = run_example("case1_figure.py", "--duration", 2, "--fail-at", 1, "--joint", 5, "--out", out)
     assert f"wrote {out}" in p.stdout and "failed joints [5]" in p.stdout, p.stdout + p.stderr
@@ -24,7 +24,7 @@ def test_case1_figure(tmp_path):
 
 
 def test_sweep_pandas(tmp_path):
-    pandas = pytest.importorskip("pandas")
+    pandas = require("pandas")
     csv = tmp_path / "fig11.csv"
     p = run_example("sweep_pandas.py", "--duration", 1, "--start", 0.05, "--stop", 0.07, "--step", 0.01, "--csv", csv)
     assert "smallest e_p" in p.stdout and "0 of 3 runs diverged" in p.stdout, p.stdout + p.stderr

@@ -5,7 +5,7 @@ import numpy
 import pytest
 
 import snakesim
-from conftest import read_csv_columns
+from conftest import read_csv_columns, require
 
 
 def test_read_trace_csv_equals_the_file(cli, tmp_path):
@@ -21,7 +21,7 @@ def test_read_trace_csv_equals_the_file(cli, tmp_path):
 
 
 def test_read_trace_as_dataframe(tmp_path):
-    pandas = pytest.importorskip("pandas")
+    pandas = require("pandas")
     snakesim.run("case1_sine_truth", tmp_path, duration=0.2)
     df = snakesim.read_trace(tmp_path / "trace.csv", as_dataframe=True)
     assert isinstance(df, pandas.DataFrame) and df.shape == (200, len(snakesim.trace_columns(10)))
@@ -41,7 +41,7 @@ def test_bad_traces_name_the_file(tmp_path):
 
 def test_read_trace_h5(cli, tmp_path):
     assert "--trace-format" in cli("run", "--help").stdout
-    h5py = pytest.importorskip("h5py")
+    h5py = require("h5py")
     cli("run", "case1_sine_truth", "--duration", 0.3, "--out", tmp_path / "csv")
     cli("run", "case1_sine_truth", "--duration", 0.3, "--out", tmp_path / "h5", "--trace-format", "h5")
     assert os.path.isfile(tmp_path / "h5" / "trace.h5") and h5py
@@ -55,7 +55,7 @@ def test_read_trace_h5(cli, tmp_path):
 
 def test_trace_h5_layout_for_h5py_pandas_and_matlab(cli, tmp_path):
     """trace.h5: plain 1-D float64 datasets named as the csv columns, units and the scenario as attributes."""
-    h5py = pytest.importorskip("h5py")
+    h5py = require("h5py")
     cli("run", "case2_right_turn", "--duration", 0.25, "--out", tmp_path / "csv")
     cli("run", "case2_right_turn", "--duration", 0.25, "--trace-format", "h5", "--set", "seed=3",
         "--out", tmp_path / "h5")
@@ -80,7 +80,7 @@ def test_trace_h5_layout_for_h5py_pandas_and_matlab(cli, tmp_path):
     got = snakesim.read_trace(tmp_path / "h5b" / "trace.h5")
     for c in want:
         numpy.testing.assert_array_equal(got[c], want[c])
-    pandas = pytest.importorskip("pandas")
+    pandas = require("pandas")
     with h5py.File(tmp_path / "h5b" / "trace.h5", "r") as f:
         df = pandas.DataFrame({c: f[c][()] for c in f.attrs["columns"].decode().split(",")})
     assert df.shape == (250, len(want)) and list(df.columns) == list(want)

@@ -3,12 +3,18 @@
 # temporary directory; no systemd), an atlas submitted through examples/slurm/submit_atlas.sh as a 4-task
 # job array and its dependent merge, compared with the same atlas run unsharded.
 #   tests/slurm/test_slurm.sh SNAKESIM_EXE SOURCE_DIR
-# Exit 77 (ctest SKIP_RETURN_CODE) only when the Slurm or MUNGE binaries are missing; a daemon that does not
-# start is a failure, with its log.
+# Missing Slurm or MUNGE binaries fail the test with the package names, unless SNAKESIM_ALLOW_MISSING_PACKAGES=1
+# (an explicit opt-out CI never sets), which skips it (exit 77, ctest SKIP_RETURN_CODE); so does running as a
+# user other than root. A daemon that does not start is a failure, with its log.
 set -uo pipefail
 exe=$(readlink -f "$1") src=$(readlink -f "$2")
 for b in munged slurmctld slurmd sbatch sinfo scontrol squeue; do
-  command -v "$b" >/dev/null || { echo "SKIP: $b not installed (Debian: slurm-wlm, munge)"; exit 77; }
+  if ! command -v "$b" >/dev/null; then
+    msg="$b is missing: install the Debian packages 'slurm-wlm' and 'munge' (apt-get install slurm-wlm munge)"
+    [[ ${SNAKESIM_ALLOW_MISSING_PACKAGES:-} == 1 ]] && { echo "SKIP: $msg (SNAKESIM_ALLOW_MISSING_PACKAGES=1)"; exit 77; }
+    echo "FAIL: $msg (SNAKESIM_ALLOW_MISSING_PACKAGES=1 skips instead)"
+    exit 1
+  fi
 done
 if [[ $(id -u) -ne 0 ]]; then echo "SKIP: the daemons run as root here (SlurmUser=root)"; exit 77; fi
 
