@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
-project(snakesim LANGUAGES C CXX)
+# The version (io/version.h; CHANGELOG.md): bumped with each release, `git describe` added at build time.
+project(snakesim VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,7 +39,6 @@ snakesim_require_package(nlohmann_json nlohmann-json3-dev)
 snakesim_require_package(CLI11 libcli11-dev)
 snakesim_require_package(fmt libfmt-dev)
 snakesim_require_package(glfw3 libglfw3-dev)
-snakesim_require_package(GTest libgtest-dev)
 snakesim_require_package(Threads libc6-dev)
 snakesim_require_package(HDF5 libhdf5-dev COMPONENTS C)  # trace.h5 (io/trace_h5.h)
 find_package(PkgConfig QUIET)
@@ -80,13 +80,34 @@ add_subdirectory(io)
 add_subdirectory(session)
 add_subdirectory(batch)
 add_subdirectory(figure)
-# The Python module `snakesim` (python/CMakeLists.txt). Off by default under the sanitizers: an ASan-built
-# extension cannot be loaded by a python3 that is not.
+# The optional parts, each AUTO, ON or OFF: AUTO (the default) builds the part when its Debian packages are
+# installed and otherwise says which packages would add it; ON requires them (scripts/test.sh and CI); OFF
+# leaves the part out. scripts/run.sh needs neither: it builds the executable alone.
+#   SNAKESIM_PYTHON: the Python module `snakesim` (python/CMakeLists.txt). OFF by default under the
+#     sanitizers: an ASan-built extension cannot be loaded by a python3 that is not.
+#   SNAKESIM_TESTS: the test binaries and the ctest tests (tests/CMakeLists.txt).
 if(SNAKESIM_SANITIZE)
-  option(SNAKESIM_PYTHON "Build the Python module snakesim (pybind11, numpy)" OFF)
+  set(SNAKESIM_PYTHON OFF CACHE STRING "Build the Python module snakesim (pybind11, numpy): AUTO, ON or OFF")
 else()
-  option(SNAKESIM_PYTHON "Build the Python module snakesim (pybind11, numpy)" ON)
+  set(SNAKESIM_PYTHON AUTO CACHE STRING "Build the Python module snakesim (pybind11, numpy): AUTO, ON or OFF")
 endif()
+set(SNAKESIM_TESTS AUTO CACHE STRING "Build the tests (GoogleTest, pytest, mkdocs...): AUTO, ON or OFF")
+set_property(CACHE SNAKESIM_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set_property(CACHE SNAKESIM_TESTS PROPERTY STRINGS AUTO ON OFF)
+# A missing package of an optional part: fatal when the part is ON, otherwise a note and the part is left out
+# (the variable becomes OFF for the rest of the configure). A macro, so that return() leaves the caller's file.
+macro(snakesim_optional_missing part what packages)
+  if(${part} STREQUAL "AUTO")
+    message(STATUS "snakesim: ${part} is AUTO and ${what} is missing, so it is left out: install the Debian "
+                   "package(s) '${packages}' (apt-get install ${packages}, or bash scripts/setup.sh)")
+    set(${part} OFF)
+    set(${part} OFF PARENT_SCOPE)
+    return()
+  else()
+    message(FATAL_ERROR "snakesim (${part}=${${part}}) needs ${what}: install the Debian package(s) "
+                        "'${packages}' (apt-get install ${packages}, or bash scripts/setup.sh)")
+  endif()
+endmacro()
 if(SNAKESIM_PYTHON)
   add_subdirectory(python)
 endif()
@@ -95,9 +116,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
-if(SNAKESIM_PYTHON)
-  add_dependencies(snakesim snakesim_python)  # `snakesim bench` times the module (py_step_us)
-endif()
+include(cmake/package.cmake)
 
-enable_testing()
-add_subdirectory(tests)
+# The scripts the tests run (scripts/gen_docs.py, scripts/reproduction.py): the module's interpreter, or python3.
+if(SNAKESIM_PYTHON_EXECUTABLE)
+  set(SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3 ${SNAKESIM_PYTHON_EXECUTABLE})
+else()
+  find_program(SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
+if(SNAKESIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+message(STATUS "snakesim ${PROJECT_VERSION}: Python module ${SNAKESIM_PYTHON}, tests ${SNAKESIM_TESTS}")

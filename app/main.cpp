@@ -8,12 +8,18 @@
 #include "app/gui.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
+#include "io/version.h"
 
 int main(int argc, char** argv) {
   snakesim::InstallInterruptCleanup();  // SIGINT/SIGTERM: remove the unfinished *.tmp.<pid> files, exit
                                         // 130/143
-  CLI::App app{"snakesim: head-trajectory tracking control of a planar snake robot"};
+  // The name is fixed (not argv[0]), so that --help reads the same wherever the executable is: the generated
+  // pages docs/cli/*.md and the man page are made from it.
+  CLI::App app{"snakesim: head-trajectory tracking control of a planar snake robot", "snakesim"};
   app.require_subcommand(0, 1);
+  // "snakesim 0.1.0 (git 1a2b3c4)": io/version.h (help2man reads the version from this line).
+  app.set_version_flag("--version", std::string("snakesim ") + snakesim::SnakesimVersion(),
+                       "Print the version and exit");
   snakesim::app::GuiOptions window;
   snakesim::app::AddWindowSizeOptions(app, &window);
   std::vector<snakesim::app::Action> actions;

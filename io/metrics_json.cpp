@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "io/version.h"
+
 namespace snakesim {
 
 std::string MetricsJson(const Metrics& m, const Scenario& s) {
@@ -13,6 +15,7 @@ std::string MetricsJson(const Metrics& m, const Scenario& s) {
   j["n"] = s.robot.n;
   j["estimator"] = ToString(s.estimator);
   j["seed"] = s.seed;
+  j["snakesim_version"] = SnakesimVersion();
   for (const auto& [k, v] : m.values) {
     if (std::isfinite(v))
       j[k] = v;

@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
+#include "io/version.h"
 
 namespace snakesim {
 
@@ -136,6 +137,7 @@ class H5TraceWriter final : public TraceWriter {
       NumberAttribute(file_, "n", static_cast<int>(meta_.n), H5T_NATIVE_INT, p);
       NumberAttribute(file_, "trace_every", static_cast<int>(meta_.trace_every), H5T_NATIVE_INT, p);
       NumberAttribute(file_, "control_dt", meta_.control_dt, H5T_NATIVE_DOUBLE, p);
+      StringAttribute(file_, "snakesim_version", SnakesimVersion(), p);
     } catch (...) {
       close();
       std::remove(tmp_.c_str());
