@@ -15,8 +15,11 @@ std::string AssetsDir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    for (const fs::path& c : {exe.parent_path() / "assets", exe.parent_path().parent_path() / "assets",
-                              exe.parent_path().parent_path().parent_path() / "assets"})
+    // Installed: PREFIX/bin/snakesim reads PREFIX/share/snakesim/assets (the .deb, cmake --install); then a
+    // build tree inside the checkout (build/app/snakesim, build/tests/...) reads the checkout's assets/.
+    const fs::path bin = exe.parent_path();
+    for (const fs::path& c : {bin.parent_path() / "share" / "snakesim" / "assets", bin / "assets",
+                              bin.parent_path() / "assets", bin.parent_path().parent_path() / "assets"})
       if (fs::is_directory(c / "scenarios")) return c.string();
   }
 #ifdef SNAKESIM_SOURCE_DIR

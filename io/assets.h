@@ -6,8 +6,10 @@
 
 namespace snakesim {
 
-// The directory holding assets/ (compiled-in source dir, or next to the executable), and the scenario
-// registry: a name ("default", "paper/case1_right_turn") or a path resolves to a file.
+// The directory holding the assets (scenarios/, report/, fonts/): $SNAKESIM_ASSETS; else, from the
+// executable's directory, PREFIX/share/snakesim/assets when installed, or the checkout's assets/ above a
+// build tree; else the compiled-in source dir. The scenario registry: a name ("default",
+// "paper/case1_right_turn") or a path resolves to a file.
 std::string AssetsDir();
 // A path that exists but is not a regular file (a directory, FIFO, device, socket, a symbolic link loop or
 // a dangling link) throws InputError saying what it is.

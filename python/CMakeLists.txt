@@ -4,6 +4,9 @@
 # imports it from the build tree; `cmake --install` copies the package, with the scenario files, into the
 # interpreter's dist-packages.
 #
+# Each missing package stops the configure when SNAKESIM_PYTHON is ON and leaves the module out, with a note
+# naming the package, when it is AUTO (the top-level CMakeLists.txt).
+#
 # The interpreter: SNAKESIM_PYTHON_EXECUTABLE, by default Debian's /usr/bin/python3 (the one that Debian's
 # numpy and pybind11 are for; a python3 earlier on PATH, e.g. pyenv's, usually has neither).
 if(EXISTS /usr/bin/python3)
@@ -13,28 +16,26 @@ else()
 endif()
 set(SNAKESIM_PYTHON_EXECUTABLE ${snakesim_default_python} CACHE FILEPATH "The Python interpreter of the snakesim module")
 if(NOT SNAKESIM_PYTHON_EXECUTABLE OR NOT EXISTS ${SNAKESIM_PYTHON_EXECUTABLE})
-  message(FATAL_ERROR "snakesim's Python module needs python3: install the Debian package 'python3-dev' "
-                      "(or configure with -DSNAKESIM_PYTHON=OFF)")
+  snakesim_optional_missing(SNAKESIM_PYTHON "python3 (SNAKESIM_PYTHON_EXECUTABLE)" python3-dev)
 endif()
 execute_process(COMMAND ${SNAKESIM_PYTHON_EXECUTABLE} -c "import numpy" RESULT_VARIABLE snakesim_numpy_rc
                 OUTPUT_QUIET ERROR_QUIET)
 if(NOT snakesim_numpy_rc EQUAL 0)
-  message(FATAL_ERROR "snakesim's Python module needs numpy for ${SNAKESIM_PYTHON_EXECUTABLE}: install the Debian "
-                      "package 'python3-numpy' (or configure with -DSNAKESIM_PYTHON=OFF)")
+  snakesim_optional_missing(SNAKESIM_PYTHON "numpy for ${SNAKESIM_PYTHON_EXECUTABLE}" python3-numpy)
 endif()
 set(Python_EXECUTABLE ${SNAKESIM_PYTHON_EXECUTABLE})
 find_package(Python COMPONENTS Interpreter Development.Module QUIET)
 if(NOT Python_Development.Module_FOUND)
-  message(FATAL_ERROR "snakesim's Python module needs the headers of ${SNAKESIM_PYTHON_EXECUTABLE}: install the "
-                      "Debian package 'python3-dev'")
+  snakesim_optional_missing(SNAKESIM_PYTHON "the headers of ${SNAKESIM_PYTHON_EXECUTABLE}" python3-dev)
 endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND)
-  message(FATAL_ERROR "snakesim's Python module needs pybind11: install the Debian packages 'pybind11-dev' and "
-                      "'python3-pybind11'")
+  snakesim_optional_missing(SNAKESIM_PYTHON "pybind11" "pybind11-dev python3-pybind11")
 endif()
+set(SNAKESIM_PYTHON ON PARENT_SCOPE)  # AUTO found everything
 set(SNAKESIM_PYTHON_VERSION "${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}")
+set(SNAKESIM_PYTHON_VERSION ${SNAKESIM_PYTHON_VERSION} PARENT_SCOPE)
 set(SNAKESIM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(SNAKESIM_PYTHON_EXECUTABLE ${SNAKESIM_PYTHON_EXECUTABLE} PARENT_SCOPE)
 
@@ -48,7 +49,9 @@ target_link_libraries(snakesim_python PRIVATE snakesim_batch snakesim_session sn
 target_compile_options(snakesim_python PRIVATE ${SNAKESIM_WARNINGS})
 
 # The pure-Python files, copied next to the C++ module (again whenever one changes: configure_file).
-file(GLOB SNAKESIM_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/snakesim/*.py)
+# With them the typing marker py.typed and the stubs of the C++ half (_snakesim.pyi, scripts/gen_docs.py).
+file(GLOB SNAKESIM_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/snakesim/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/snakesim/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/snakesim/py.typed)
 set(snakesim_py_built)
 foreach(f ${SNAKESIM_PY_SOURCES})
   get_filename_component(name ${f} NAME)
@@ -57,6 +60,9 @@ foreach(f ${SNAKESIM_PY_SOURCES})
 endforeach()
 configure_file(snakesim/_build_info.py.in ${CMAKE_BINARY_DIR}/python/snakesim/_build_info.py @ONLY)
 list(APPEND snakesim_py_built ${CMAKE_BINARY_DIR}/python/snakesim/_build_info.py)
+set(SNAKESIM_PYTHON_FILES ${snakesim_py_built} PARENT_SCOPE)  # the .deb's copy (cmake/package.cmake)
+math(EXPR snakesim_python_minor_next "${Python_VERSION_MINOR} + 1")
+set(SNAKESIM_PYTHON_VERSION_NEXT "${Python_VERSION_MAJOR}.${snakesim_python_minor_next}" PARENT_SCOPE)
 
 # Installed into the interpreter's dist-packages (Debian; site-packages elsewhere) under the install prefix:
 # lib/python3.X/dist-packages, which Debian's python3 searches under /usr/local (the default prefix) and /usr.

@@ -33,7 +33,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
 jobs=$(nproc)
-cmake -S . -B build-asan -DSNAKESIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B build-asan -DSNAKESIM_SANITIZE=ON -DSNAKESIM_TESTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" > /dev/null
 cmake --build build-asan -j"$jobs"
 built=$(date +%s)

@@ -1,3 +1,9 @@
+# The tests (SNAKESIM_TESTS: AUTO builds them when GoogleTest is installed; ON, as scripts/test.sh sets it,
+# requires every package they use).
+find_package(GTest QUIET)
+if(NOT GTest_FOUND)
+  snakesim_optional_missing(SNAKESIM_TESTS GoogleTest "libgtest-dev libgmock-dev")
+endif()
 include(GoogleTest)
 file(GLOB SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(snakesim_tests ${SNAKESIM_TEST_SOURCES})
@@ -61,18 +67,28 @@ if(SNAKESIM_PYTHON)
   execute_process(COMMAND ${SNAKESIM_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE snakesim_pytest_rc
                   OUTPUT_QUIET ERROR_QUIET)
   if(NOT snakesim_pytest_rc EQUAL 0)
-    message(FATAL_ERROR "snakesim's Python tests need pytest for ${SNAKESIM_PYTHON_EXECUTABLE}: install the Debian "
-                        "package 'python3-pytest' (or configure with -DSNAKESIM_PYTHON=OFF)")
+    if(SNAKESIM_TESTS STREQUAL "AUTO")
+      message(STATUS "snakesim: the Python tests are left out: pytest is missing for ${SNAKESIM_PYTHON_EXECUTABLE} "
+                     "(apt-get install python3-pytest, or bash scripts/setup.sh)")
+    else()
+      message(FATAL_ERROR "snakesim's Python tests need pytest for ${SNAKESIM_PYTHON_EXECUTABLE}: install the Debian "
+                          "package 'python3-pytest' (or configure with -DSNAKESIM_PYTHON=OFF)")
+    endif()
   endif()
-  file(GLOB SNAKESIM_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  if(NOT snakesim_pytest_rc EQUAL 0)
+    set(SNAKESIM_PY_TESTS)
+  else()
+    file(GLOB SNAKESIM_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  endif()
   foreach(f ${SNAKESIM_PY_TESTS})
     get_filename_component(name ${f} NAME_WE)
     add_test(NAME python_${name} COMMAND ${SNAKESIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${f})
     set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${SNAKESIM_PYTHON_DIR};SNAKESIM_EXE=$<TARGET_FILE:snakesim>;MPLBACKEND=Agg")
   endforeach()
-  # `snakesim bench --quick` then measures py_step_us too (tests/cli/test_bench.cpp).
+  # `snakesim bench --quick` then measures py_step_us too (tests/cli/test_bench.cpp): the module is built first.
   target_compile_definitions(snakesim_cli_tests PRIVATE SNAKESIM_PYTHON_BUILT=1)
+  add_dependencies(snakesim_cli_tests snakesim_python)
 endif()
 # No heap traffic in the per-step path (tests/alloc/): a binary of its own, because it replaces malloc with
 # a counting wrapper. Not under the sanitizers, which replace malloc themselves.
@@ -82,3 +98,29 @@ if(NOT SNAKESIM_SANITIZE)
   target_compile_options(snakesim_alloc_tests PRIVATE ${SNAKESIM_WARNINGS})
   gtest_discover_tests(snakesim_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
+# The documentation (docs/contributing.md): the site builds with `mkdocs build --strict`; the generated pages
+# (docs/cli/, docs/python-api.md) and the Python stubs match what the program says now; a sample of
+# docs/reproduction reruns to the same numbers; the Debian package builds, installs into a temporary root and
+# runs from outside the checkout.
+add_test(NAME docs_site COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_site.sh ${PROJECT_SOURCE_DIR}
+                                ${CMAKE_BINARY_DIR}/site)
+set_tests_properties(docs_site PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS docs)
+if(NOT SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3)
+  message(FATAL_ERROR "snakesim's docs tests need python3: install the Debian package 'python3'")
+endif()
+if(SNAKESIM_PYTHON)
+  set(snakesim_gen_docs_python --python-dir ${SNAKESIM_PYTHON_DIR})
+endif()
+add_test(NAME docs_generated COMMAND ${SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/gen_docs.py
+                                     --exe $<TARGET_FILE:snakesim> ${snakesim_gen_docs_python} --check)
+set_tests_properties(docs_generated PROPERTIES TIMEOUT 120 LABELS docs)
+add_test(NAME reproduction_sample COMMAND ${SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3}
+                                          ${PROJECT_SOURCE_DIR}/scripts/reproduction.py sample
+                                          --exe $<TARGET_FILE:snakesim> --work ${CMAKE_CURRENT_BINARY_DIR}/reproduction_sample)
+set_tests_properties(reproduction_sample PROPERTIES TIMEOUT 300 LABELS docs)
+if(SNAKESIM_PYTHON)
+  add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb.sh ${CMAKE_BINARY_DIR}
+                                    ${SNAKESIM_PYTHON_EXECUTABLE})
+  set_tests_properties(package_deb PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS package)
+endif()
+set(SNAKESIM_TESTS ON PARENT_SCOPE)

@@ -17,10 +17,21 @@ import sys as _sys
 
 from . import _build_info
 
+__version__ = _build_info.VERSION
+
 _here = _os.path.dirname(_os.path.abspath(__file__))
-# An installed package carries the scenario files (cmake --install); the build tree reads the source tree's.
-if "SNAKESIM_ASSETS" not in _os.environ and _os.path.isdir(_os.path.join(_here, "assets", "scenarios")):
-    _os.environ["SNAKESIM_ASSETS"] = _os.path.join(_here, "assets")
+# The assets (scenarios, the report's template): SNAKESIM_ASSETS if set; else an installed package's, under
+# the install prefix (PREFIX/lib/python3*/dist-packages/snakesim -> PREFIX/share/snakesim/assets, the .deb and
+# `cmake --install`), or a copy inside the package; else, in the build tree, the source tree's.
+if "SNAKESIM_ASSETS" not in _os.environ:
+    for _c in (
+        _os.path.join(_here, "..", "..", "..", "..", "share", "snakesim", "assets"),
+        _os.path.join(_here, "assets"),
+        _os.path.join(_build_info.SOURCE_DIR, "assets"),
+    ):
+        if _os.path.isdir(_os.path.join(_c, "scenarios")):
+            _os.environ["SNAKESIM_ASSETS"] = _os.path.normpath(_c)
+            break
 
 try:
     import numpy as _numpy  # noqa: F401
