@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's pictures in screenshots/readme/ with the headless renderer (OSMesa: no display
+# Regenerates the pictures of the README and docs/window.md in docs/img/ with the headless renderer (OSMesa: no display
 # needed), through the same commands a user has:
 #   app.png      snakesim render: the default scenario at t = 30 s, all panels
 #   case2.png    snakesim render: Case 2 (right turn, joint 5 free from t = 0) at t = 70 s, after the turn
@@ -16,7 +16,7 @@ if [ ! -x "$BIN" ]; then
   bash scripts/build.sh
   BIN=build/app/snakesim
 fi
-OUT=screenshots/readme
+OUT=docs/img
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 mkdir -p "$OUT"

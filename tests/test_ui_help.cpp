@@ -1,5 +1,5 @@
-// The F1 overlay's bindings (ui/keys.h) and the README's list are the same, and the README's pictures of
-// the app exist and stay small.
+// The F1 overlay's bindings (session/keys.h) and the list in docs/window.md are the same, and the pictures
+// of the app there (docs/img/) exist and stay small.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,8 +13,8 @@
 namespace snakesim::ui {
 namespace {
 
-std::string ReadmeSection(const std::string& heading) {
-  std::ifstream in(std::string(SNAKESIM_SOURCE_DIR) + "/README.md");
+std::string WindowPageSection(const std::string& heading) {
+  std::ifstream in(std::string(SNAKESIM_SOURCE_DIR) + "/docs/window.md");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string s = ss.str();
@@ -25,12 +25,12 @@ std::string ReadmeSection(const std::string& heading) {
 }
 
 TEST(UiHelp, TheReadmeListsEveryBindingOfTheF1Overlay) {
-  const std::string section = ReadmeSection("## The interactive simulator");
-  ASSERT_FALSE(section.empty()) << "README.md has no '## The interactive simulator'";
+  const std::string section = WindowPageSection("## Keys and mouse");
+  ASSERT_FALSE(section.empty()) << "docs/window.md has no '## Keys and mouse'";
   int rows = 0;
   for (const key::Binding& b : key::kBindings) {
     const std::string row = std::string("| ") + b.keys + " | " + b.action + " |";
-    EXPECT_NE(section.find(row), std::string::npos) << "README.md lacks the row: " << row;
+    EXPECT_NE(section.find(row), std::string::npos) << "docs/window.md lacks the row: " << row;
     ++rows;
   }
   // And nothing the overlay does not list: the table has exactly these rows.
@@ -40,13 +40,13 @@ TEST(UiHelp, TheReadmeListsEveryBindingOfTheF1Overlay) {
   EXPECT_EQ(n, rows + 2);  // + the header and the --- rows
 }
 
-TEST(UiHelp, TheReadmesPicturesExistAndAreSmall) {
-  const std::string section = ReadmeSection("## The interactive simulator");
-  const std::regex picture(R"(\]\((screenshots/readme/[^)]+\.png)\))");
+TEST(UiHelp, TheWindowPagesPicturesExistAndAreSmall) {
+  const std::string section = WindowPageSection("## Pictures");
+  const std::regex picture(R"(\]\((img/[^)]+\.png)\))");
   int n = 0;
   for (auto it = std::sregex_iterator(section.begin(), section.end(), picture); it != std::sregex_iterator();
        ++it, ++n) {
-    const std::filesystem::path p = std::filesystem::path(SNAKESIM_SOURCE_DIR) / (*it)[1].str();
+    const std::filesystem::path p = std::filesystem::path(SNAKESIM_SOURCE_DIR) / "docs" / (*it)[1].str();
     ASSERT_TRUE(std::filesystem::exists(p)) << p << " (bash scripts/readme_pictures.sh makes it)";
     EXPECT_LT(std::filesystem::file_size(p), 300u * 1024u) << p;
   }

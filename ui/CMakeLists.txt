@@ -4,7 +4,8 @@
 # OSMesa, so the GLFW and OpenGL 3 backends are compiled here from the package's example sources with the
 # imgl3w loader and a custom init (imgl3wInit2 with GLFW's or OSMesa's proc-address function). They form
 # an OBJECT library so that their objects always win over the prebuilt ones in libimgui.a
-# (../shared/docs/stack.md). Nothing links libGL: every gl* call goes through the loader.
+# (docs/architecture.md, "The graphics stack on Debian 12"). Nothing links libGL: every gl* call goes
+# through the loader.
 set(SNAKESIM_IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
 foreach(f imgui_impl_glfw.cpp imgui_impl_opengl3.cpp)
   if(NOT EXISTS ${SNAKESIM_IMGUI_BACKENDS_DIR}/${f})

@@ -1,7 +1,7 @@
 #pragma once
 // An OSMesa context (no display, no GPU): OpenGL 3.3 core on llvmpipe, or the compatibility profile if
-// the core one cannot be created (../shared/docs/stack.md). Made current on construction, with the
-// imgl3w loader filled from OSMesaGetProcAddress.
+// the core one cannot be created (docs/architecture.md, "The graphics stack on Debian 12"). Made current on
+// construction, with the imgl3w loader filled from OSMesaGetProcAddress.
 #include <string>
 #include <vector>
 
