@@ -116,6 +116,13 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+# The libraries in unity batches too: their files share Eigen, nlohmann::json and fmt, whose headers are most
+# of each file's compile time (the first build of `snakesim` is what scripts/run.sh waits for). Not
+# snakesim_headless: its files include OSMesa's GL headers, which clash with the imgl3w loader in one unit.
+foreach(lib snakesim_sim snakesim_io snakesim_session snakesim_batch snakesim_figure snakesim_ui
+            snakesim_bench)
+  snakesim_unity(${lib} 8)
+endforeach()
 include(cmake/package.cmake)
 
 # The scripts the tests run (scripts/gen_docs.py, scripts/reproduction.py): the module's interpreter, or python3.

@@ -17,6 +17,9 @@
 #   Cases/PaperRightTurn.*, Estimation.Case1RightTurnWithEkf…, Estimation.Case2Unmeasured…: 100-s paper runs,
 #     about a minute each under ASan; the same code runs in the short runs, the EKF tests, the soak smoke
 #     test and the fuzz and extremes tests.
+#   reproduction_sample, docs_site: the sample reruns three 100-150 s runs with the EKF (seconds in the
+#     Release build, minutes under ASan) to compare the docs' numbers, which the Release suite does; the
+#     site build runs no snakesim code.
 # Run without LeakSanitizer (ASan and UBSan on): e2e_script_window, e2e_config, e2e_window_ux and
 # e2e_window_timeline, which
 #   open a real GLX window under Xvfb. Mesa's GLX driver keeps a few small blocks (2 × 56 bytes) that LSan
@@ -43,7 +46,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 ulimit -s 65536 2>/dev/null || echo "test_sanitize: cannot raise the stack limit to 64 MB (hard limit $(ulimit -Hs)); the fuzz test may overflow"
 window='^(e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline)$'
-exclude='^(e2e_gui|e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline|Cases/PaperRightTurn\..*|Estimation\.Case1RightTurnWithEkf.*|Estimation\.Case2Unmeasured.*|LongBodies\.RightTurn.*)$'
+exclude='^(reproduction_sample|docs_site|e2e_gui|e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline|Cases/PaperRightTurn\..*|Estimation\.Case1RightTurnWithEkf.*|Estimation\.Case2Unmeasured.*|LongBodies\.RightTurn.*)$'
 cd build-asan
 status=0
 ctest --output-on-failure -j"$jobs" --timeout 1500 -E "$exclude" || status=1
