@@ -5,6 +5,8 @@
   mkdocs.yml                                 the site's nav entries of those pages (between the markers)
   docs/python-api.md                         the Python module's reference, from its docstrings
   python/snakesim/_snakesim.pyi              type stubs of the C++ half of the module, from its signatures
+  README.md, docs/reproduction.md            their copy of the reproduction's summary table
+                                             (docs/reproduction/summary.md, written by `snakesim reproduce`)
 
     scripts/gen_docs.py --exe build/app/snakesim --python-dir build/python [--check]
 
@@ -228,6 +230,15 @@ def stubs(core):
     return "\n".join(out) + "\n"
 
 
+SUMMARY_BEGIN = "<!-- begin: docs/reproduction/summary.md (scripts/gen_docs.py copies it) -->"
+SUMMARY_END = "<!-- end: docs/reproduction/summary.md -->"
+
+
+def with_summary(page, summary):
+    a, b = page.index(SUMMARY_BEGIN) + len(SUMMARY_BEGIN), page.index(SUMMARY_END)
+    return page[:a] + "\n" + summary.strip() + "\n" + page[b:]
+
+
 # --- main -----------------------------------------------------------------------------------------------
 
 def main():
@@ -244,6 +255,11 @@ def main():
         files[f"docs/cli/{c}.md"] = cli_page(a.exe, c)
     with open(os.path.join(ROOT, "mkdocs.yml")) as f:
         files["mkdocs.yml"] = with_nav(f.read(), commands)
+    with open(os.path.join(ROOT, "docs", "reproduction", "summary.md")) as f:
+        summary = f.read()
+    for rel in ("README.md", "docs/reproduction.md"):
+        with open(os.path.join(ROOT, rel)) as f:
+            files[rel] = with_summary(f.read(), summary)
     if a.python_dir:
         sys.path.insert(0, os.path.abspath(a.python_dir))
         mod = importlib.import_module("snakesim")
