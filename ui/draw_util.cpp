@@ -6,10 +6,6 @@
 namespace snakesim::ui {
 
 namespace {
-constexpr float kPi = 3.14159265358979f;
-}  // namespace
-
-namespace {
 // Liang–Barsky: the parameter interval [t0, t1] ⊂ [0, 1] of a + t (b − a) inside the rectangle.
 bool ClipSegment(ImVec2 a, ImVec2 b, ImVec2 lo, ImVec2 hi, float* t0, float* t1) {
   *t0 = 0.f, *t1 = 1.f;

@@ -9,6 +9,9 @@
 
 namespace snakesim::ui {
 
+// π as the float ImGui's path arcs take.
+inline constexpr float kPi = 3.14159265358979f;
+
 inline ImVec2 ToIm(const Eigen::Vector2d& v) {
   return ImVec2(static_cast<float>(v.x()), static_cast<float>(v.y()));
 }

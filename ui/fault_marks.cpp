@@ -19,7 +19,6 @@ constexpr ImU32 kSteelEdge = IM_COL32(20, 24, 30, 255);
 constexpr ImU32 kWeak = IM_COL32(245, 170, 40, 255);
 constexpr ImU32 kSensor = IM_COL32(80, 220, 240, 255);
 constexpr ImU32 kDark = IM_COL32(10, 20, 25, 255);
-constexpr float kPi = 3.14159265f;
 
 void DashedCircle(ImDrawList* dl, ImVec2 p, float radius, ImU32 c, float width, int dashes) {
   const float step = 2.f * kPi / static_cast<float>(dashes);
