@@ -74,7 +74,8 @@ long RenderVideo(const RenderArgs& a, const ui::RenderOptions& o, Session& sessi
   return video.frames();
 }
 
-int DoRender(const RenderArgs& a) {
+// The picture's options from the command line (size, scale, panels, sections, plot tab).
+ui::RenderOptions RenderOptionsOf(const RenderArgs& a) {
   ui::RenderOptions o;
   o.at = a.at;
   o.scale = static_cast<float>(a.scale);
@@ -84,35 +85,42 @@ int DoRender(const RenderArgs& a) {
   if (const std::string e = ui::ParsePanels(a.panels, &o); !e.empty()) throw InputError("--panels: " + e);
   o.open = a.open;
   o.plot_tab = a.tab;
-  if (!a.trace.empty()) {
-    if (!a.video.empty() || !a.fail.empty())
-      throw InputError(
-          "render --trace: --video and --fail do not apply to a trace (snakesim replay --video)");
-    if (a.out.empty()) throw InputError("render --trace: --out PNG is required");
-    PrepareOutputDir(std::filesystem::path(a.out).parent_path().empty()
-                         ? std::string(".")
-                         : std::filesystem::path(a.out).parent_path().string(),
-                     "--out");
-    const ReplaySource src = ResolveReplay(a.trace, a.scenario_given ? a.scenario : "");
-    Session session(src.scenario, RegisteredReferences());
-    LoadReplay(src, session);
-    if (session.rows() == 0) throw InputError(src.trace + ": no rows");
-    ui::UiState ui;
-    ui.scenario_names = ListScenarios();
-    ui.timeline.replay = true;
-    ui.timeline.row = RecordRowAtTime(session, a.at);
-    o.at = 0.;
-    std::string err;
-    const ui::Image im = ui::RenderSession(session, ui, o, &err);
-    if (im.empty()) {
-      std::cerr << "snakesim: render: " << err << "\n";
-      return 1;
-    }
-    if (const std::string e = ui::SavePng(a.out, im); !e.empty()) throw InputError(e);
-    std::cout << fmt::format("wrote {} ({}x{}, {} at t = {:.3f} s of {})\n", a.out, im.width, im.height,
-                             src.scenario.name, ShownTime(ui.timeline, session), src.trace);
-    return 0;
+  return o;
+}
+
+// render --trace: the UI at a time of a recorded trace, as a PNG.
+int RenderTrace(const RenderArgs& a, ui::RenderOptions o) {
+  if (!a.video.empty() || !a.fail.empty())
+    throw InputError("render --trace: --video and --fail do not apply to a trace (snakesim replay --video)");
+  if (a.out.empty()) throw InputError("render --trace: --out PNG is required");
+  PrepareOutputDir(std::filesystem::path(a.out).parent_path().empty()
+                       ? std::string(".")
+                       : std::filesystem::path(a.out).parent_path().string(),
+                   "--out");
+  const ReplaySource src = ResolveReplay(a.trace, a.scenario_given ? a.scenario : "");
+  Session session(src.scenario, RegisteredReferences());
+  LoadReplay(src, session);
+  if (session.rows() == 0) throw InputError(src.trace + ": no rows");
+  ui::UiState ui;
+  ui.scenario_names = ListScenarios();
+  ui.timeline.replay = true;
+  ui.timeline.row = RecordRowAtTime(session, a.at);
+  o.at = 0.;
+  std::string err;
+  const ui::Image im = ui::RenderSession(session, ui, o, &err);
+  if (im.empty()) {
+    std::cerr << "snakesim: render: " << err << "\n";
+    return 1;
   }
+  if (const std::string e = ui::SavePng(a.out, im); !e.empty()) throw InputError(e);
+  std::cout << fmt::format("wrote {} ({}x{}, {} at t = {:.3f} s of {})\n", a.out, im.width, im.height,
+                           src.scenario.name, ShownTime(ui.timeline, session), src.trace);
+  return 0;
+}
+
+int DoRender(const RenderArgs& a) {
+  ui::RenderOptions o = RenderOptionsOf(a);
+  if (!a.trace.empty()) return RenderTrace(a, o);
   const Scenario s = LoadScenario(ResolveScenarioPath(a.scenario));
   for (int j : a.fail) {
     if (j < 1 || j > s.robot.n - 1)

@@ -135,6 +135,89 @@ double LegendEntry(cairo_t* cr, const Series& s, double x, double top, double fs
   return x + sample + pad + w + 3 * pad;
 }
 
+// The y grid lines and their labels left of the data box a.
+void CairoYTicks(cairo_t* cr, const Box& a, const Mapper& m, const std::vector<double>& yt,
+                 const Palette& pal, double fs, double pad) {
+  const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.;
+  for (double v : yt) {
+    const double y = m.y(v);
+    SetColor(cr, pal.grid);
+    Line(cr, a.x0, y, a.x1, y);
+    cairo_stroke(cr);
+    const std::string s = TickLabel(v, ys);
+    SetColor(cr, pal.text);
+    cairo_move_to(cr, a.x0 - pad - PlainWidth(cr, s, fs), y - 0.5 * fs + 0.8 * fs);
+    cairo_show_text(cr, s.c_str());
+  }
+}
+
+// The x grid lines, their labels under the data box a (none under the x label) and the x label.
+void CairoXTicks(cairo_t* cr, const Axes& ax, const Box& a, const Mapper& m, const Range& r,
+                 const Palette& pal, double fs, double pad) {
+  const double xlabel_w = ax.x_label.empty() ? 0. : MarkupWidth(cr, ax.x_label, fs);
+  const std::vector<double> xt = NiceTicks(r.x0, r.x1, std::max(2, static_cast<int>(a.width() / (5. * fs))));
+  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.;
+  for (double v : xt) {
+    const double x = m.x(v);
+    SetColor(cr, pal.grid);
+    Line(cr, x, a.y0, x, a.y1);
+    cairo_stroke(cr);
+    const std::string s = TickLabel(v, xs);
+    const double w = PlainWidth(cr, s, fs);
+    if (x + 0.5 * w < a.x1 - xlabel_w - 2 * pad) {
+      SetColor(cr, pal.text);
+      cairo_move_to(cr, x - 0.5 * w, a.y1 + pad + 0.8 * fs);
+      cairo_show_text(cr, s.c_str());
+    }
+  }
+  SetColor(cr, pal.text);
+  if (!ax.x_label.empty()) Markup(cr, ax.x_label, a.x1 - xlabel_w, a.y1 + pad, fs, true);
+}
+
+// Where the panel's layout puts things: the panel p, its data box a, the header's height and the x where the
+// header's text ends.
+struct PanelLayout {
+  Box p, a;
+  double header, header_end;
+};
+
+// The legend: in the header row when it fits there, else inside the data in the corner covering the fewest
+// points. Called with the data clip saved (it restores and saves it again for the header row).
+void CairoLegend(cairo_t* cr, const Axes& ax, const PanelLayout& lay, const Mapper& m, const Palette& pal,
+                 double fs, double pad, double scale) {
+  const Box &p = lay.p, &a = lay.a;
+  const double sample = 1.6 * fs, rh = fs + 2. * scale;
+  double w = 0., row_w = 0.;
+  int rows = 0;
+  for (const Series& s : ax.series)
+    if (!s.label.empty()) {
+      const double tw = MarkupWidth(cr, s.label, fs);
+      w = std::max(w, tw), row_w += sample + pad + tw + 3 * pad, ++rows;
+    }
+  const double header_room =
+      p.x1 - pad - lay.header_end - (ax.y_label.empty() ? 0. : MarkupWidth(cr, ax.y_label, fs) + 2 * pad);
+  if (rows > 0 && lay.header > 0. && row_w <= header_room) {  // outside the data: the header row
+    cairo_restore(cr);
+    cairo_save(cr);
+    double x = p.x1 - pad - row_w + 3 * pad;
+    for (const Series& s : ax.series)
+      if (!s.label.empty()) x = LegendEntry(cr, s, x, p.y0 + pad, fs, pad, scale, pal.text);
+  } else if (rows > 0) {  // inside: the corner covering the fewest points
+    const double lw = w + sample + 4 * pad, lh = pad + rows * rh;
+    const std::vector<Box> corners = {{a.x1 - pad - lw, a.y0 + pad, a.x1 - pad, a.y0 + pad + lh},
+                                      {a.x0 + pad, a.y0 + pad, a.x0 + pad + lw, a.y0 + pad + lh},
+                                      {a.x1 - pad - lw, a.y1 - pad - lh, a.x1 - pad, a.y1 - pad},
+                                      {a.x0 + pad, a.y1 - pad - lh, a.x0 + pad + lw, a.y1 - pad}};
+    const Box l = corners[LeastCoveredBox(corners, PointSets(ax.series), m)];
+    SetColor(cr, pal.legend_background);
+    cairo_rectangle(cr, l.x0, l.y0, l.width(), l.height());
+    cairo_fill(cr);
+    double y = l.y0 + pad;
+    for (const Series& s : ax.series)
+      if (!s.label.empty()) LegendEntry(cr, s, l.x0 + pad, y, fs, pad, scale, pal.text), y += rh;
+  }
+}
+
 // One panel into box, as ui/plot.cpp's DrawPlot lays it out.
 void CairoPanel(cairo_t* cr, const Axes& ax, const Box& p, const Palette& pal, double fs, double scale) {
   SetColor(cr, pal.background);
@@ -158,35 +241,8 @@ void CairoPanel(cairo_t* cr, const Axes& ax, const Box& p, const Palette& pal, d
   }
   const Mapper m{r, a};
   cairo_set_line_width(cr, 1. * scale);
-  const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.;
-  for (double v : yt) {
-    const double y = m.y(v);
-    SetColor(cr, pal.grid);
-    Line(cr, a.x0, y, a.x1, y);
-    cairo_stroke(cr);
-    const std::string s = TickLabel(v, ys);
-    SetColor(cr, pal.text);
-    cairo_move_to(cr, a.x0 - pad - PlainWidth(cr, s, fs), y - 0.5 * fs + 0.8 * fs);
-    cairo_show_text(cr, s.c_str());
-  }
-  const double xlabel_w = ax.x_label.empty() ? 0. : MarkupWidth(cr, ax.x_label, fs);
-  const std::vector<double> xt = NiceTicks(r.x0, r.x1, std::max(2, static_cast<int>(a.width() / (5. * fs))));
-  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.;
-  for (double v : xt) {
-    const double x = m.x(v);
-    SetColor(cr, pal.grid);
-    Line(cr, x, a.y0, x, a.y1);
-    cairo_stroke(cr);
-    const std::string s = TickLabel(v, xs);
-    const double w = PlainWidth(cr, s, fs);
-    if (x + 0.5 * w < a.x1 - xlabel_w - 2 * pad) {
-      SetColor(cr, pal.text);
-      cairo_move_to(cr, x - 0.5 * w, a.y1 + pad + 0.8 * fs);
-      cairo_show_text(cr, s.c_str());
-    }
-  }
-  SetColor(cr, pal.text);
-  if (!ax.x_label.empty()) Markup(cr, ax.x_label, a.x1 - xlabel_w, a.y1 + pad, fs, true);
+  CairoYTicks(cr, a, m, yt, pal, fs, pad);
+  CairoXTicks(cr, ax, a, m, r, pal, fs, pad);
   SetColor(cr, pal.frame);
   cairo_rectangle(cr, a.x0, a.y0, a.width(), a.height());
   cairo_stroke(cr);
@@ -204,38 +260,7 @@ void CairoPanel(cairo_t* cr, const Axes& ax, const Box& p, const Palette& pal, d
   cairo_clip(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const Series& s : ax.series) CairoSeries(cr, s, m, ax.x_sorted, scale);
-  if (ax.legend) {
-    const double sample = 1.6 * fs, rh = fs + 2. * scale;
-    double w = 0., row_w = 0.;
-    int rows = 0;
-    for (const Series& s : ax.series)
-      if (!s.label.empty()) {
-        const double tw = MarkupWidth(cr, s.label, fs);
-        w = std::max(w, tw), row_w += sample + pad + tw + 3 * pad, ++rows;
-      }
-    const double header_room =
-        p.x1 - pad - hx - (ax.y_label.empty() ? 0. : MarkupWidth(cr, ax.y_label, fs) + 2 * pad);
-    if (rows > 0 && header > 0. && row_w <= header_room) {  // outside the data: the header row
-      cairo_restore(cr);
-      cairo_save(cr);
-      double x = p.x1 - pad - row_w + 3 * pad;
-      for (const Series& s : ax.series)
-        if (!s.label.empty()) x = LegendEntry(cr, s, x, p.y0 + pad, fs, pad, scale, pal.text);
-    } else if (rows > 0) {  // inside: the corner covering the fewest points
-      const double lw = w + sample + 4 * pad, lh = pad + rows * rh;
-      const std::vector<Box> corners = {{a.x1 - pad - lw, a.y0 + pad, a.x1 - pad, a.y0 + pad + lh},
-                                        {a.x0 + pad, a.y0 + pad, a.x0 + pad + lw, a.y0 + pad + lh},
-                                        {a.x1 - pad - lw, a.y1 - pad - lh, a.x1 - pad, a.y1 - pad},
-                                        {a.x0 + pad, a.y1 - pad - lh, a.x0 + pad + lw, a.y1 - pad}};
-      const Box l = corners[LeastCoveredBox(corners, PointSets(ax.series), m)];
-      SetColor(cr, pal.legend_background);
-      cairo_rectangle(cr, l.x0, l.y0, l.width(), l.height());
-      cairo_fill(cr);
-      double y = l.y0 + pad;
-      for (const Series& s : ax.series)
-        if (!s.label.empty()) LegendEntry(cr, s, l.x0 + pad, y, fs, pad, scale, pal.text), y += rh;
-    }
-  }
+  if (ax.legend) CairoLegend(cr, ax, PanelLayout{p, a, header, hx}, m, pal, fs, pad, scale);
   cairo_restore(cr);
 }
 

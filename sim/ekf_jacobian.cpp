@@ -32,11 +32,11 @@ void ResidualJacobian(const RobotParams& rp, const FrictionParams& fp, const Eig
   }
 }
 
-// The same dr analytically, O(n²) (ekf_jacobian.h, kAnalytic), with the caller's storage.
-void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& q,
-                              const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd0, ResidualWorkspace& w,
-                              Eigen::MatrixXd& dr) {
-  const int k = static_cast<int>(q.size()), n = k - 2;
+// The per-link pass of ResidualJacobianAnalytic: per link e_i, ê_i, g_i, F_i^θ, D_i, then ∂g_i/∂θ_j,
+// ∂g_i/∂ω_j (block row i = rows 2i, 2i+1) and ∂g_i/∂ṗ_h, into w.
+void LinkResidualDerivatives(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd0, ResidualWorkspace& w) {
+  const int n = static_cast<int>(q.size()) - 2;
   const double m = rp.m, l = rp.l, mg = m * fp.g;
   LinkAnglesInto<double>(q, w.th);
   LinkAnglesInto<double>(qd, w.om);  // ω = θ̇ = S [θ̇_1; φ̇]
@@ -82,6 +82,17 @@ void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, c
     }
     dg_th.block<2, 1>(2 * i, i) -= (dft * vn - fn) * e.col(i) + (ft - dfn * vt) * en.col(i);  // F_i^θ
   }
+}
+
+// The same dr analytically, O(n²) (ekf_jacobian.h, kAnalytic), with the caller's storage.
+void ResidualJacobianAnalytic(const RobotParams& rp, const FrictionParams& fp, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd0, ResidualWorkspace& w,
+                              Eigen::MatrixXd& dr) {
+  const int k = static_cast<int>(q.size()), n = k - 2;
+  const double l = rp.l;
+  LinkResidualDerivatives(rp, fp, q, qd, qdd0, w);
+  const Eigen::Matrix2Xd &e = w.e, &en = w.en, &g = w.g;
+  const Eigen::MatrixXd &dg_th = w.dg_th, &dg_om = w.dg_om, &dg_v = w.dg_v;
   // Rows of r̄_θk from G_k = 2l Σ_{i>k} g_i + l g_k and its derivatives (suffix sums S_*).
   dr.setZero(k, n + k);  // columns: θ (0..n−1), ṗ_h (n, n+1), ω (n+2..)
   Eigen::Vector2d Sg = Eigen::Vector2d::Zero();

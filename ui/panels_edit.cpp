@@ -89,32 +89,10 @@ void GainsSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::EndDisabled();
 }
 
-void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
-  if (!ui.scenario_edit_valid) {
-    ui.scenario_edit = s.scenario();
-    ui.scenario_edit_valid = true;
-    ui.scenario_dirty = false;
-    ui.same_controller_friction = true;
-  }
-  ImGui::SetNextItemWidth(-1);
-  if (ImGui::BeginCombo("##scenario", s.scenario().name.c_str())) {
-    for (const std::string& name : ui.scenario_names)
-      if (ImGui::Selectable(name.c_str(), name == s.scenario().name)) {
-        try {
-          q.post(RebuildRun{LoadScenario(ResolveScenarioPath(name))});
-          ui.scenario_edit_valid = false;
-        } catch (const std::exception& e) {
-          ui.log(e.what(), true);
-        }
-      }
-    ImGui::EndCombo();
-  }
-  Scenario& e = ui.scenario_edit;
-  // The world tools (ui/panels_world.cpp) edit these live: the edit keeps the session's (an apply does not
-  // undo them).
-  e.plant.world.obstacles = s.scenario().plant.world.obstacles;
-  e.plant.box2d.joint_limits = s.scenario().plant.box2d.joint_limits;
-  e.plant.box2d.joint_limit = s.scenario().plant.box2d.joint_limit;
+namespace {
+
+// The robot, controller and plant fields of the scenario editor; true when one changed.
+bool RobotAndPlantFields(Scenario& e) {
   bool ch = false;
   ImGui::TextDisabled("robot");
   ch |= ImGui::SliderInt("links n", &e.robot.n, 2, 30);
@@ -141,6 +119,12 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::EndDisabled();
   ch |= DragD("plant step dt [s]", &e.plant.dt, 1e-5f, 1e-5, 0.02, "%.5f");
   ch |= DragD("control period [s]", &e.control_period, 1e-4f, 0., 1., "%.4f");
+  return ch;
+}
+
+// The ground friction and start-shape fields of the scenario editor; true when one changed.
+bool FrictionAndShapeFields(UiState& ui, Scenario& e) {
+  bool ch = false;
   ImGui::TextDisabled("ground friction (Table I / II)");
   if (ImGui::SmallButton("Table I")) e.plant_friction = FrictionParams{}, ch = true;
   ImGui::SameLine();
@@ -156,6 +140,39 @@ void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
   if (e.initial.shape != InitialShape::kExplicit &&
       ImGui::Combo("start shape", &shape, "straight\0serpenoid (eq. 14 integrated)\0serpenoid (plain)\0"))
     e.initial.shape = static_cast<InitialShape>(shape), ch = true;
+  return ch;
+}
+
+}  // namespace
+
+void ScenarioSection(UiState& ui, const Session& s, RequestQueue& q) {
+  if (!ui.scenario_edit_valid) {
+    ui.scenario_edit = s.scenario();
+    ui.scenario_edit_valid = true;
+    ui.scenario_dirty = false;
+    ui.same_controller_friction = true;
+  }
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##scenario", s.scenario().name.c_str())) {
+    for (const std::string& name : ui.scenario_names)
+      if (ImGui::Selectable(name.c_str(), name == s.scenario().name)) {
+        try {
+          q.post(RebuildRun{LoadScenario(ResolveScenarioPath(name))});
+          ui.scenario_edit_valid = false;
+        } catch (const std::exception& e) {
+          ui.log(e.what(), true);
+        }
+      }
+    ImGui::EndCombo();
+  }
+  Scenario& e = ui.scenario_edit;
+  // The world tools (ui/panels_world.cpp) edit these live: the edit keeps the session's (an apply does not
+  // undo them).
+  e.plant.world.obstacles = s.scenario().plant.world.obstacles;
+  e.plant.box2d.joint_limits = s.scenario().plant.box2d.joint_limits;
+  e.plant.box2d.joint_limit = s.scenario().plant.box2d.joint_limit;
+  bool ch = RobotAndPlantFields(e);
+  ch |= FrictionAndShapeFields(ui, e);
   if (ch) ui.scenario_dirty = true;
   if (ui.same_controller_friction) e.controller_friction = e.plant_friction;
   const std::string err = ValidateScenario(e);
