@@ -143,6 +143,20 @@ TEST(SessionFailureModes, SceneAndSaveScenarioCarryTheModes) {
   EXPECT_TRUE(std::isnan(saved[1].angle)) << "a live lock jams where the joint is";
   EXPECT_EQ(saved[2].mode, FailureMode::kWeak);
   EXPECT_EQ(saved[2].torque_scale, 0.6);
+  // File → Save scenario: the file has the modes and reads back to the same failures.
+  const std::string dir = test::TempDir("save_modes");
+  const std::string msg = SaveSessionScenario(s, dir);
+  ASSERT_EQ(msg.rfind("saved the scenario as ", 0), 0u) << msg;
+  std::string path = msg.substr(std::string("saved the scenario as ").size());
+  path = path.substr(0, path.find(".json") + 5);
+  const nlohmann::json doc = nlohmann::json::parse(test::Slurp(path));
+  ASSERT_EQ(doc["failures"].size(), 3u) << doc.dump();
+  EXPECT_EQ(doc["failures"][1]["mode"], "locked");
+  EXPECT_EQ(doc["failures"][2]["mode"], "weak");
+  EXPECT_EQ(doc["failures"][2]["torque_scale"], 0.6);
+  const Scenario reread = LoadScenario(path);
+  ASSERT_EQ(reread.failures.size(), 3u);
+  EXPECT_EQ(reread.failures[0].mode, FailureMode::kSensorBias);
   // The saved failures rerun the session's run: the scenario with them and no live input is the same run.
   Scenario again = sc;
   again.failures = saved;
