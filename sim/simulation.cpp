@@ -84,7 +84,11 @@ std::string Simulation::set_joint_failure(int joint, FailureSpec f) {
 
 std::optional<FailureMode> Simulation::fault_mode(int joint) const {
   if (joint < 0 || joint >= static_cast<int>(active_.size()) || !active_[joint]) return std::nullopt;
-  return active_[joint]->mode;
+  // A released lock is a free joint from its release on (the trace's code, the view's mark, the table).
+  const FailureMode m = active_[joint]->mode;
+  const bool released = m == FailureMode::kLocked && joint < static_cast<int>(now_.size()) &&
+                        now_[joint].actuator == ActuatorState::kFree;
+  return released ? FailureMode::kFree : m;
 }
 
 void Simulation::update_failures() {
@@ -284,7 +288,8 @@ bool Simulation::step() {
   last_.fault.resize(failed_.size());
   last_.y_phi.resize(static_cast<Eigen::Index>(failed_.size()));
   for (std::size_t j = 0; j < failed_.size(); ++j) {
-    last_.fault[j] = active_[j] ? FaultCode(active_[j]->mode) : 0;
+    const std::optional<FailureMode> m = fault_mode(static_cast<int>(j));
+    last_.fault[j] = m ? FaultCode(*m) : 0;
     last_.y_phi(static_cast<Eigen::Index>(j)) = now_[j].sensor_lost ? std::numeric_limits<double>::quiet_NaN()
                                                                     : y.q(3 + static_cast<Eigen::Index>(j));
   }

@@ -62,7 +62,8 @@ class Simulation {
   const TraceRow& last_row() const { return last_; }
   bool diverged() const { return !divergence_.empty(); }
   const std::string& divergence_message() const { return divergence_; }
-  // Joints with an active failure of any mode (the truth), and the mode of joint j's (nullopt: healthy).
+  // Joints with an active failure of any mode (the truth), and the mode of joint j's (nullopt: healthy;
+  // a released lock is free from its release on).
   const JointMask& failed() const { return failed_; }
   std::optional<FailureMode> fault_mode(int joint) const;
   // What the plant does at each joint now, and what the controller and the estimator were told.

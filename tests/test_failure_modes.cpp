@@ -374,6 +374,13 @@ TEST_P(FailureModesOnPlant, ReleasedLockTurnsFree) {
     EXPECT_EQ(sim.known_faults().is_locked(4), locked) << "t = " << r.t;
     EXPECT_EQ(sim.known_faults().is_free(4), free) << "t = " << r.t;
     EXPECT_EQ(sim.joint_conditions().is_free(4), free) << "t = " << r.t;
+    // The trace's code and the view's mark say what the joint is now: free from its release on.
+    const int code = free ? FaultCode(FailureMode::kFree) : locked ? FaultCode(FailureMode::kLocked) : 0;
+    EXPECT_EQ(r.fault[4], code) << "t = " << r.t;
+    EXPECT_EQ(sim.fault_mode(4).value_or(FailureMode::kWeak), free     ? FailureMode::kFree
+                                                              : locked ? FailureMode::kLocked
+                                                                       : FailureMode::kWeak)
+        << "t = " << r.t;
     if (free) {
       EXPECT_EQ(r.tau(4), 0.);
     }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/angles.h"
 #include "ui/panels.h"
@@ -135,27 +136,39 @@ void FailAsChooser(UiState& ui) {
     ImGui::EndCombo();
   }
   RememberWidget(ui, "joints.fail_as");
+  if (f.mode == FailureMode::kLocked) {
+    ImGui::SameLine();
+    ImGui::Checkbox("release##fa", &f.release);
+  }
+  // The mode's numbers on a line of their own below (the panel is too narrow for them beside the
+  // choice): "name [value] unit", the same names as the scripts' KEY=V.
   const float w = ImGui::GetFontSize() * 4.5f;
-  auto field = [&](const char* label, double& v, double lo, double hi) {
+  bool first = true;
+  auto field = [&](const char* name, const char* unit, double& v, double lo, double hi) {
+    if (!first) ImGui::SameLine();
+    first = false;
+    ImGui::TextDisabled("%s", name);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(w);
-    if (ImGui::InputDouble(label, &v, 0., 0., "%.2f")) v = std::clamp(v, lo, hi);
+    ImGui::PushID(name);
+    if (ImGui::InputDouble(unit, &v, 0., 0., "%.2f")) v = std::clamp(v, lo, hi);
+    ImGui::PopID();
   };
+  const double inf = std::numeric_limits<double>::infinity();
   switch (f.mode) {
     case FailureMode::kLocked:
-      ImGui::SameLine();
-      ImGui::Checkbox("release##fa", &f.release);
-      if (f.release) field("s after##fa", f.release_after, 1e-3, 1e6);
+      if (f.release) field("  after", "s", f.release_after, 1e-3, 1e6);
       break;
     case FailureMode::kWeak:
-      field("scale##fa", f.torque_scale, 0., 1.);
+      field("  torque scale", "##v", f.torque_scale, 0., 1.);
+      field(" limit", "N m", f.torque_limit, 0., inf);
       break;
     case FailureMode::kIntermittent:
-      field("s on##fa", f.on, 1e-3, 1e6);
-      field("s off##fa", f.off, 1e-3, 1e6);
+      field("  free", "s", f.on, 1e-3, 1e6);
+      field("  working", "s", f.off, 1e-3, 1e6);
       break;
     case FailureMode::kSensorBias:
-      field("rad##fa", f.bias, -M_PI, M_PI);
+      field("  bias", "rad", f.bias, -M_PI, M_PI);
       break;
     case FailureMode::kFree:
     case FailureMode::kSensorFrozen:

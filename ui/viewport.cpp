@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "session/commands.h"
+#include "session/timeline.h"
+#include "sim/failures.h"
 #include "ui/draw_util.h"
 #include "ui/view_update.h"
 
@@ -27,11 +30,20 @@ void JointTooltip(const UiState& ui, const Session& s, int j) {
   const double tau = row.tau.size() > j ? row.tau(j) : 0.;
   const bool failed = ShownJointFailed(ui.timeline, s, j);
   ImGui::BeginTooltip();
-  ImGui::Text("Joint %d  (%s)", j + 1, failed ? "FAILED" : "active");
+  // The mode beside FAILED and in the hint, except the paper's free joint (its tooltip as before modes).
+  const std::optional<FailureMode> mode = ShownJointFault(ui.timeline, s, j);
+  const bool named = failed && mode && *mode != FailureMode::kFree;
+  if (named)
+    ImGui::Text("Joint %d  (FAILED, %s)", j + 1, LabelOf(*mode));
+  else
+    ImGui::Text("Joint %d  (%s)", j + 1, failed ? "FAILED" : "active");
   ImGui::Separator();
   ImGui::Text("φ = %+.1f°  (%+.3f rad)", phi * 180. / M_PI, phi);
   ImGui::Text("τ = %+.4f N m", tau);
-  ImGui::TextDisabled("click to %s", failed ? "repair" : "fail");
+  if (failed || ui.fail_as.mode == FailureMode::kFree)
+    ImGui::TextDisabled("click to %s", failed ? "repair" : "fail");
+  else
+    ImGui::TextDisabled("click to fail as %s", LabelOf(ui.fail_as.mode));
   ImGui::EndTooltip();
 }
 
