@@ -42,13 +42,16 @@ nav:
       - Reference: python-api.md
   - File formats: file-formats.md
   - Model and equations: model.md
-  - Failures and diagnosis: failures.md
+  - Failures and diagnosis:
+      - Overview: failures.md
+      - Failure modes: failure_modes.md
   - Reproducing the paper:
       - Overview: reproduction.md
       - Report: reproduction/report.md
       - Summary: reproduction/summary.md
       - Controllers: reproduction/controllers.md
       - Self-collision: reproduction/self_collision.md
+      - Locked joint: reproduction/locked_joint.md
       - Atlas of Case 2: reproduction/atlas_case2/atlas.md
       - Atlas of Case 3: reproduction/atlas_case3/atlas.md
   - Cluster runs: cluster.md
