@@ -1,5 +1,6 @@
 // `snakesim atlas SCENARIO [--joints all|LIST] [--times LIST] [--pairs] [--seeds LIST] [--controllers LIST]
-// [--tracked-below M] [--duration S] [--set KEY=VALUE …] [--out DIR] [--jobs N] [--shard I/N]`: the failure
+// [--modes LIST] [--tracked-below M] [--recovered-within X] [--duration S] [--set KEY=VALUE …] [--out DIR]
+// [--jobs N] [--shard I/N]`: the failure
 // atlas of batch/atlas.h, in parallel; writes DIR/atlas.csv and DIR/atlas.md with its heatmaps DIR/fig/*.png
 // (app/atlas_output.h). With --shard only DIR/atlas.csv of its runs and DIR/shard.json (snakesim merge).
 #include <fmt/format.h>
@@ -15,11 +16,7 @@
 #include "batch/atlas.h"
 #include "batch/shard.h"
 #include "io/atomic_file.h"
-#include "io/scenario_edit.h"
-#include "io/scenario_file.h"
-#include "ui/headless/renderer.h"
-#include "ui/heatmap.h"
-#include "ui/screenshot.h"
+#include "io/scenario_load.h"
 
 namespace snakesim::app {
 
@@ -31,9 +28,9 @@ struct AtlasArgs {
   std::string scenario, joints = "all", out = "out/atlas", shard;
   std::vector<double> times = {0.};
   std::vector<long> seeds;
-  std::vector<std::string> controllers, sets;
+  std::vector<std::string> controllers, sets, modes = {"free"};
   bool pairs = false;
-  double tracked_below = 0.15, duration = -1.;
+  double tracked_below = 0.15, recovered_within = kDefaultRecoveredWithin, duration = -1.;
   int jobs = 0;
 };
 
@@ -74,20 +71,26 @@ std::string AtlasCommandLine(const AtlasArgs& a) {
     c += " --controllers ";
     for (size_t i = 0; i < a.controllers.size(); ++i) c += (i ? "," : "") + a.controllers[i];
   }
+  if (a.modes != std::vector<std::string>{"free"}) {
+    c += " --modes ";
+    for (size_t i = 0; i < a.modes.size(); ++i) c += (i ? "," : "") + a.modes[i];
+  }
   if (a.duration >= 0.) c += fmt::format(" --duration {}", a.duration);
   for (const std::string& s : a.sets) c += " --set " + s;
   c += fmt::format(" --tracked-below {}", a.tracked_below);
+  if (a.recovered_within != kDefaultRecoveredWithin)
+    c += fmt::format(" --recovered-within {}", a.recovered_within);
   return c;
 }
 
 int DoAtlas(const AtlasArgs& a) {
-  const std::string path = ResolveScenarioPath(a.scenario);
-  nlohmann::json doc = LoadScenarioJson(path);
-  for (const std::string& set : a.sets) {
-    const auto [key, value] = ParseAssignment(set);
-    SetValueAtPath(doc, key, value, path);
-  }
-  if (a.duration >= 0.) doc["duration"] = a.duration;
+  ScenarioDocument d = LoadScenarioDocument(a.scenario);
+  ScenarioOverrides ov;
+  ov.add_sets(a.sets);
+  if (a.duration >= 0.) ov.duration = a.duration;
+  ApplyOverrides(d.doc, d.file, ov);
+  const std::string& path = d.file;
+  const nlohmann::json& doc = d.doc;
   AtlasOptions o;
   o.joints = AtlasParseJoints(a.joints);
   o.times = a.times;
@@ -97,17 +100,19 @@ int DoAtlas(const AtlasArgs& a) {
     o.seeds.push_back(static_cast<unsigned>(s));
   }
   o.controllers = a.controllers;
+  o.modes = a.modes;
   o.tracked_below = a.tracked_below;
+  o.recovered_within = a.recovered_within;
   const ShardSpec shard = a.shard.empty() ? ShardSpec{} : ParseShard(a.shard);
   const AtlasPlan plan = MakeAtlasPlan(doc, path, o);  // every run checked before anything runs
   const std::vector<int> runs = ShardRuns(static_cast<int>(plan.cases.size()), shard);
   const OutputLock lock(a.out, "--out");  // before any simulation
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::cerr << fmt::format(
-      "snakesim atlas: {} runs of {} ({} joints x {} times{}, {} seed(s), {} controller(s)){}, "
+      "snakesim atlas: {} runs of {} ({} joints x {} times x {} mode(s){}, {} seed(s), {} controller(s)){}, "
       "{} at a time\n",
-      runs.size(), path, plan.joints.size(), plan.times.size(), plan.pairs ? " and pairs" : "",
-      plan.seeds.size(), plan.controllers.size(),
+      runs.size(), path, plan.joints.size(), plan.times.size(), plan.modes.size(),
+      plan.pairs ? " and pairs" : "", plan.seeds.size(), plan.controllers.size(),
       shard.sharded ? fmt::format(": shard {}/{} of {} runs", shard.index, shard.count, plan.cases.size())
                     : "",
       std::max(1, std::min<int>(jobs, static_cast<int>(runs.size()))));
@@ -119,11 +124,13 @@ int DoAtlas(const AtlasArgs& a) {
   progress.clear();
   const std::string csv = AtlasCsv(rows);
   WriteFileAtomically((fs::path(a.out) / "atlas.csv").string(), csv);
-  int tracked = 0, diverged = 0;
-  for (const AtlasRow& r : rows) tracked += r.tracked, diverged += r.metrics.diverged;
+  int tracked = 0, diverged = 0, recovered = 0;
+  for (const AtlasRow& r : rows)
+    tracked += r.tracked, diverged += r.metrics.diverged, recovered += !r.c.joints.empty() && r.recovered;
   AtlasReportMeta meta;
   meta.name = plan.name, meta.file = a.scenario, meta.duration = plan.duration;
   meta.tracked_below = plan.tracked_below, meta.command = AtlasCommandLine(a);
+  meta.recovered_within = plan.recovered_within;
   if (shard.sharded) {
     ShardManifest m;
     m.command = "atlas";
@@ -142,8 +149,9 @@ int DoAtlas(const AtlasArgs& a) {
   std::string error;
   const int figures = WriteAtlasReport(a.out, csv, meta, &error);
   std::cout << fmt::format(
-      "wrote {}/atlas.csv ({} runs, {} tracked, {} diverged) and {}/atlas.md ({} figures)\n", a.out,
-      rows.size(), tracked, diverged, a.out, std::max(0, figures));
+      "wrote {}/atlas.csv ({} runs, {} tracked, {} failed runs recovered, {} diverged) and {}/atlas.md ({} "
+      "figures)\n",
+      a.out, rows.size(), tracked, recovered, diverged, a.out, std::max(0, figures));
   if (figures < 0) {
     std::cerr << "snakesim: atlas: figures not drawn: " << error << "\n";
     return 1;
@@ -152,65 +160,6 @@ int DoAtlas(const AtlasArgs& a) {
 }
 
 }  // namespace
-
-nlohmann::json AtlasMetaJson(const AtlasReportMeta& m) {
-  return {{"name", m.name},
-          {"file", m.file},
-          {"duration", m.duration},
-          {"tracked_below", m.tracked_below},
-          {"command", m.command}};
-}
-
-AtlasReportMeta AtlasMetaFromJson(const nlohmann::json& j) {
-  AtlasReportMeta m;
-  try {
-    m.name = j.at("name").get<std::string>();
-    m.file = j.at("file").get<std::string>();
-    m.duration = j.at("duration").get<double>();
-    m.tracked_below = j.at("tracked_below").get<double>();
-    m.command = j.at("command").get<std::string>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(std::string("shard.json: bad atlas meta (") + e.what() + ")");
-  }
-  return m;
-}
-
-int WriteAtlasReport(const std::string& out, const std::string& atlas_csv, const AtlasReportMeta& meta,
-                     std::string* error) {
-  const std::vector<AtlasRow> rows = ParseAtlasCsv(atlas_csv, (fs::path(out) / "atlas.csv").string());
-  const AtlasReport rep = MakeAtlasReport(rows, meta);
-  int drawn = 0;
-  if (!rep.figures.empty()) {
-    constexpr int kW = 1100, kH = 750;
-    ui::HeadlessRenderer r(kW, kH);
-    if (!r.ok()) {
-      *error = r.error();
-      drawn = -1;
-    } else {
-      fs::create_directories(fs::path(out) / "fig");
-      for (const AtlasFigure& f : rep.figures) {
-        ui::HeatmapOptions ho;
-        ho.light();
-        ho.title = f.title, ho.x_label = f.x_label, ho.y_label = f.y_label,
-        ho.colorbar_label = f.colorbar_label;
-        ho.columns = f.columns, ho.rows = f.rows, ho.v_min = f.v_min, ho.v_max = f.v_max,
-        ho.reverse = f.reverse;
-        ho.format = f.format.c_str();
-        for (int k = 0; k < 2; ++k)  // the first frame builds the font atlas
-          r.draw([&](ImDrawList* dl) {
-            ui::DrawHeatmap(dl, ImVec2(0, 0), ImVec2(kW, kH), ho, f.values, static_cast<int>(f.rows.size()),
-                            static_cast<int>(f.columns.size()));
-          });
-        if (const std::string e = ui::WritePng((fs::path(out) / f.file).string(), r.pixels(), kW, kH);
-            !e.empty())
-          throw InputError(e);
-        ++drawn;
-      }
-    }
-  }
-  WriteFileAtomically((fs::path(out) / "atlas.md").string(), rep.markdown);
-  return drawn;
-}
 
 Action AddAtlasCommand(CLI::App& app) {
   auto a = std::make_shared<AtlasArgs>();
@@ -231,6 +180,16 @@ Action AddAtlasCommand(CLI::App& app) {
   c->add_option("--controllers", a->controllers,
                 "controller.type values to run, e.g. cost_descent (default: the scenario's)")
       ->delimiter(',');
+  c->add_option("--modes", a->modes,
+                "Failure modes, e.g. free,locked,weak (free, locked, weak, intermittent, sensor_frozen, "
+                "sensor_bias; docs/scenarios.md)")
+      ->delimiter(',')
+      ->capture_default_str();
+  c->add_option("--recovered-within", a->recovered_within,
+                "A run is recovered when not diverged and its mean e_pos after the failure is at most this x "
+                "the same seed's healthy run's over the same time; a cell when >= 70 % of its seeds are")
+      ->check(FiniteNumber() & CLI::Range(1., 1e6))
+      ->capture_default_str();
   c->add_option("--tracked-below", a->tracked_below,
                 "A run is tracked when not diverged and mean_err_pos <= this [m]")
       ->check(FiniteNumber() & CLI::Range(0., 1e6))

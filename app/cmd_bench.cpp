@@ -15,6 +15,7 @@
 #include "bench/python_bench.h"
 #include "bench/reproduce_bench.h"
 #include "bench/trace_bench.h"
+#include "bench/tune_bench.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 
@@ -26,6 +27,8 @@ struct BenchArgs {
   bool quick = false;
   bool no_reproduce = false;
   bool no_atlas = false;
+  bool tune = false;
+  int tune_budget = 200;
   int cpu = -1;  // pin the one-core figures to this CPU (−1: wherever the scheduler puts them)
 };
 
@@ -37,7 +40,17 @@ std::string CpuNote(int pinned) {
                      : fmt::format("not pinned, started on CPU {}", sched_getcpu());
 }
 
+// The figures of a table and their JSON; returns the number of missed targets.
+int PrintFigures(const std::vector<bench::Figure>& figs, const std::string& json);
+
 int DoBench(const BenchArgs& a) {
+  if (a.tune) {
+    std::cout << fmt::format(
+        "snakesim bench --tune: a {}-evaluation BOBYQA tuning on both cores; load average "
+        "{:.2f} at the start\n",
+        a.tune_budget, bench::LoadAverage());
+    return PrintFigures(bench::TuneBenchFigures(a.tune_budget), a.json), 0;
+  }
   bench::BenchOptions o;
   if (a.quick) {
     o.repeats = 3;
@@ -77,6 +90,10 @@ int DoBench(const BenchArgs& a) {
   figs.push_back(bench::ReproduceFigure(o));
   figs.push_back(bench::AtlasBenchFigure(o));
 
+  PrintFigures(figs, a.json);
+  return 0;
+}
+int PrintFigures(const std::vector<bench::Figure>& figs, const std::string& json) {
   nlohmann::ordered_json j;
   int missed = 0, missing = 0;
   std::cout << fmt::format("{:<32} {:>12}        {:<12} {}\n", "figure", "measured", "target", "met?");
@@ -99,14 +116,15 @@ int DoBench(const BenchArgs& a) {
     j[f.key] = f.value;
   }
   std::cout << fmt::format("load average {:.2f} at the end\n", bench::LoadAverage());
-  if (!a.json.empty()) {
-    WriteFileAtomically(a.json, j.dump(2) + "\n");
-    std::cout << "wrote " << a.json << "\n";
+  if (!json.empty()) {
+    WriteFileAtomically(json, j.dump(2) + "\n");
+    std::cout << "wrote " << json << "\n";
   }
   std::cout << (missed ? fmt::format("{} target(s) missed", missed) : std::string("all measured targets met"))
             << (missing ? fmt::format(", {} figure(s) not measured\n", missing) : std::string("\n"));
-  return 0;
+  return missed;
 }
+
 }  // namespace
 
 Action AddBenchCommand(CLI::App& app) {
@@ -118,6 +136,13 @@ Action AddBenchCommand(CLI::App& app) {
               "Do not time `snakesim reproduce` (minutes on both cores)");
   c->add_flag("--no-atlas", args->no_atlas,
               "Do not time `snakesim atlas` of case2_right_turn (atlas_s, minutes on both cores)");
+  c->add_flag("--tune", args->tune,
+              "Only the tuning benchmark: tune_s, a 200-evaluation BOBYQA tuning of 3 gains over 27 runs of "
+              "case3_right_turn (tens of minutes on both cores), and tune_eval_s");
+  c->add_option("--tune-budget", args->tune_budget,
+                "Evaluations of the --tune benchmark (below 200: tune_eval_s measured, tune_s not)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   c->add_option("--cpu", args->cpu, "Run the one-core figures on this CPU (sched_setaffinity)")
       ->check(CLI::Range(0, 1023));
   return [c, args]() -> int { return c->parsed() ? DoBench(*args) : -1; };

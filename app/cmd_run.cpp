@@ -2,15 +2,13 @@
 
 #include <cmath>
 #include <iostream>
-#include <iterator>
 #include <memory>
 
 #include "app/commands.h"
 #include "app/progress.h"
 #include "batch/run.h"
 #include "io/atomic_file.h"
-#include "io/scenario_edit.h"
-#include "io/scenario_file.h"
+#include "io/scenario_load.h"
 
 namespace snakesim::app {
 
@@ -26,31 +24,16 @@ struct RunArgs {
 
 int DoRun(const RunArgs& a) {
   // The scenario document (a file, a registered name, or `-`: standard input), edited by --set, --plant and
-  // --duration before it is parsed: every value gets the file's checks, and trace.h5 keeps the document
-  // that ran.
-  std::string path;
-  nlohmann::json doc;
-  if (a.scenario == "-") {
-    path = "<stdin>";
-    const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-      throw InputError("<stdin>: no scenario JSON on standard input");
-    doc = ParseScenarioJsonText(text, path);
-  } else {
-    path = ResolveScenarioPath(a.scenario);
-    doc = LoadScenarioJson(path);
-  }
-  const std::string edited = path + " (with command-line overrides)";
-  for (const std::string& set : a.sets) {
-    const auto [key, value] = ParseAssignment(set);
-    SetValueAtPath(doc, key, value, path);
-  }
-  if (!a.plant.empty()) SetValueAtPath(doc, "plant.type", a.plant, path);
-  if (a.duration >= 0.) SetNumberAtPath(doc, "duration", a.duration, path);
-  Scenario s = ParseScenario(doc, path);
-  if (a.scenario == "-" && !doc.contains("name")) s.name = "stdin";
-  const std::string err = ValidateScenario(s);
-  if (!err.empty()) throw InputError(edited + ": " + err);
+  // --duration before it is parsed (io/scenario_load.h): every value gets the file's checks, and trace.h5
+  // keeps the document that ran.
+  ScenarioDocument d = LoadScenarioDocument(a.scenario);
+  ScenarioOverrides ov;
+  ov.add_sets(a.sets);
+  if (!a.plant.empty()) ov.plant = a.plant;
+  if (a.duration >= 0.) ov.duration = a.duration;
+  Scenario s = OverrideAndParse(d, ov);
+  if (a.scenario == "-" && !d.doc.contains("name")) s.name = "stdin";
+  const nlohmann::json& doc = d.doc;
   RunOptions opt = a.trace.options();
   const OutputLock lock(a.out, "--out");  // before any simulation: a bad --out or a busy one fails now
   opt.out_dir = a.out;

@@ -12,7 +12,7 @@
 #include "batch/shard.h"
 #include "batch/sweep.h"
 #include "io/atomic_file.h"
-#include "io/scenario_file.h"
+#include "io/scenario_load.h"
 
 namespace snakesim::app {
 
@@ -27,8 +27,14 @@ struct SweepArgs {
 };
 
 int DoSweep(const SweepArgs& a) {
-  const std::string path = ResolveScenarioPath(a.scenario);
-  const nlohmann::json doc = LoadScenarioJson(path);
+  // --plant and --duration edit the document (io/scenario_load.h) before each value is written into it.
+  ScenarioDocument d = LoadScenarioDocument(a.scenario);
+  ScenarioOverrides ov;
+  if (!a.plant.empty()) ov.plant = a.plant;
+  if (a.duration >= 0.) ov.duration = a.duration;
+  ApplyOverrides(d.doc, d.file, ov);
+  const std::string& path = d.file;
+  const nlohmann::json& doc = d.doc;
   SweepOptions o;
   o.param = a.param;
   o.values = SweepValues(a.from, a.to, a.step);
@@ -38,10 +44,6 @@ int DoSweep(const SweepArgs& a) {
   const bool traces = a.traces || !a.trace.format.empty() || a.trace.every > 0 ||
                       (!a.trace.trace.empty() && a.trace.trace != "none");
   if (traces) o.runs_dir = (std::filesystem::path(a.out) / "runs").string();
-  o.adjust = [&a](Scenario& s) {
-    if (!a.plant.empty()) s.plant.type = a.plant == "model" ? PlantType::kModel : PlantType::kBox2d;
-    if (a.duration >= 0.) s.duration = a.duration;
-  };
   const ShardSpec shard = a.shard.empty() ? ShardSpec{} : ParseShard(a.shard);
   if (shard.sharded) o.runs = ShardRuns(static_cast<int>(o.values.size()), shard);
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -14,8 +14,8 @@
 #include "batch/shard.h"
 #include "batch/sweep.h"
 #include "io/atomic_file.h"
-#include "io/scenario_edit.h"
 #include "io/scenario_file.h"
+#include "io/scenario_load.h"
 
 namespace snakesim::app {
 
@@ -34,15 +34,16 @@ int DoTable(const TableArgs& a) {
       if (n.rfind("paper/", 0) == 0) names.push_back(n);
   std::vector<Scenario> runs;
   for (const std::string& name : names) {
-    const std::string path = ResolveScenarioPath(name);
-    nlohmann::json doc = LoadScenarioJson(path);
-    for (const std::string& set : a.sets) {
-      const auto [key, value] = ParseAssignment(set);
-      SetValueAtPath(doc, key, value, path);
-    }
+    // Each plant's run is the document with --set and plant.type edited in (io/scenario_load.h).
+    const ScenarioDocument file = LoadScenarioDocument(name);
+    const std::string& path = file.file;
     for (const std::string& plant : a.plants) {
-      Scenario s = ParseScenario(doc, path);
-      s.plant.type = plant == "model" ? PlantType::kModel : PlantType::kBox2d;
+      ScenarioDocument d = file;
+      ScenarioOverrides ov;
+      ov.add_sets(a.sets);
+      ov.plant = plant;
+      ApplyOverrides(d.doc, path, ov);
+      Scenario s = ParseScenario(d.doc, path);
       if (s.plant.type == PlantType::kModel && s.plant.actuation == Actuation::kServo &&
           a.scenarios.empty()) {
         std::cerr << fmt::format(

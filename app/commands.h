@@ -58,6 +58,8 @@ inline void AddShardOption(CLI::App* c, std::string& shard) {
 // `snakesim atlas SCENARIO [--joints all|LIST] [--times LIST] [--pairs] [--seeds LIST] [--controllers LIST]
 // [--tracked-below M] [--duration S] [--set KEY=VALUE …] [--out DIR] [--jobs N] [--shard I/N]`
 Action AddAtlasCommand(CLI::App& app);
+// `snakesim tune SCENARIO --param KEY --range A:B [--log] [--tie] … [failure set, seeds, objective, optimiser]`
+Action AddTuneCommand(CLI::App& app);
 // `snakesim merge SHARD_DIR… --out DIR`
 Action AddMergeCommand(CLI::App& app);
 // `snakesim bench [--json FILE] [--quick]`

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   actions.push_back(snakesim::app::AddReplayCommand(app));  // issue 13: replay a trace
   actions.push_back(snakesim::app::AddReproduceCommand(app));
   actions.push_back(snakesim::app::AddAtlasCommand(app));
+  actions.push_back(snakesim::app::AddTuneCommand(app));
   actions.push_back(snakesim::app::AddMergeCommand(app));
   try {
     app.parse(argc, argv);

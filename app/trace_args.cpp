@@ -5,16 +5,7 @@
 namespace snakesim::app {
 
 RunOptions TraceArgs::options(int default_every) const {
-  RunOptions o;
-  if (!trace.empty() && trace != "none" && !format.empty() && trace != format)
-    throw InputError("--trace " + trace + " and --trace-format " + format + " disagree: give one of them");
-  o.write_trace = trace != "none";
-  o.trace_format = ParseTraceFormat(!format.empty()                    ? format
-                                    : trace.empty() || trace == "none" ? "csv"
-                                                                       : trace,
-                                    "--trace-format");
-  o.trace_every = every > 0 ? every : default_every;
-  return o;
+  return MakeTraceOptions(trace, format, every, default_every);
 }
 
 void AddTraceOptions(CLI::App* c, TraceArgs& t) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "batch/parallel.h"
 #include "io/input_error.h"
@@ -12,18 +13,6 @@
 namespace snakesim {
 
 namespace {
-
-std::string AtlasJoin(const std::vector<int>& v) {
-  std::string s;
-  for (int x : v) s += (s.empty() ? "" : ";") + std::to_string(x);
-  return s;
-}
-
-std::string AtlasTimes(const AtlasCase& c) {
-  std::string s;
-  for (size_t i = 0; i < c.joints.size(); ++i) s += (i ? ";" : "") + fmt::format("{}", c.time);
-  return s;
-}
 
 // Splits one CSV line: plain fields, the last one possibly quoted with "" for a quote.
 std::vector<std::string> AtlasSplitCsv(const std::string& line) {
@@ -59,6 +48,7 @@ double AtlasNumber(const std::string& s, const std::string& where) {
   } catch (const std::exception&) {
   }
   if (s == "nan" || s == "-nan") return std::nan("");
+  if (s == "inf") return std::numeric_limits<double>::infinity();
   throw InputError(where + ": '" + s + "' is not a number");
 }
 
@@ -73,30 +63,16 @@ AtlasPlan MakeAtlasPlan(const nlohmann::json& doc, const std::string& file, cons
   p.name = base.name;
   p.duration = base.duration;
   p.n = base.robot.n;
-  p.pairs = o.pairs;
   p.tracked_below = o.tracked_below;
+  p.recovered_within = o.recovered_within;
   if (!(o.tracked_below >= 0.) || !std::isfinite(o.tracked_below))
     throw InputError(fmt::format("--tracked-below {}: must be a finite number >= 0 [m]", o.tracked_below));
-  p.joints = o.joints;
-  if (p.joints.empty())
-    for (int j = 1; j < p.n; ++j) p.joints.push_back(j);
-  for (int j : p.joints)
-    if (j < 1 || j > p.n - 1)
-      throw InputError(fmt::format("--joints: joint {} does not exist: {} has n = {} links, joints 1 … {}", j,
-                                   file, p.n, p.n - 1));
-  for (size_t i = 0; i < p.joints.size(); ++i)
-    for (size_t k = 0; k < i; ++k)
-      if (p.joints[i] == p.joints[k])
-        throw InputError(fmt::format("--joints: joint {} is given twice", p.joints[i]));
-  if (o.times.empty()) throw InputError("--times: give at least one failure time");
-  p.times = o.times;
-  for (double t : p.times)
-    if (!std::isfinite(t) || t < 0. || t >= p.duration)
-      throw InputError(
-          fmt::format("--times: {} s is outside the run: failure times must lie in [0, {}) s "
-                      "(the duration of {})",
-                      t, p.duration, file));
-  if (o.pairs && p.joints.size() < 2) throw InputError("--pairs needs at least two joints (--joints)");
+  if (!(o.recovered_within >= 1.) || !std::isfinite(o.recovered_within))
+    throw InputError(fmt::format("--recovered-within {}: must be a finite number >= 1", o.recovered_within));
+  FailureSetOptions fo;
+  fo.joints = o.joints, fo.times = o.times, fo.modes = o.modes, fo.pairs = o.pairs;
+  const FailureSet set = MakeFailureSet(fo, p.n, p.duration, file);
+  p.joints = set.joints, p.times = set.times, p.modes = set.modes, p.pairs = set.pairs;
   p.seeds = o.seeds;
   if (p.seeds.empty()) p.seeds.push_back(base.seed);
   p.controllers = o.controllers;
@@ -108,38 +84,29 @@ AtlasPlan MakeAtlasPlan(const nlohmann::json& doc, const std::string& file, cons
                                 ? (*c)["type"].get<std::string>()
                                 : "gait");
   }
-  auto add = [&](const std::vector<int>& joints, double time, unsigned seed, const std::string& controller) {
-    nlohmann::json d = doc;
-    d["failures"] = nlohmann::json::array();
-    for (int j : joints) d["failures"].push_back({{"joint", j}, {"at", time}});
-    d["seed"] = seed;
-    if (set_controller) {
-      if (!d.contains("controller") || !d["controller"].is_object())
-        d["controller"] = nlohmann::json::object();
-      d["controller"]["type"] = controller;
-    }
-    Scenario s;
-    try {
-      s = ParseScenario(d, file);
-    } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) + " (atlas: controller " + controller + ")");
-    }
-    if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(file + ": " + err);
-    p.cases.push_back(AtlasCase{joints, time, seed, controller});
-    p.scenarios.push_back(std::move(s));
-    p.docs.push_back(d.dump());
-  };
-  for (const std::string& c : p.controllers)
-    for (unsigned seed : p.seeds) {
-      add({}, 0., seed, c);
-      for (int j : p.joints)
-        for (double t : p.times) add({j}, t, seed, c);
-      if (p.pairs)
-        for (size_t a = 0; a < p.joints.size(); ++a)
-          for (size_t b = a + 1; b < p.joints.size(); ++b)
-            for (double t : p.times)
-              add({std::min(p.joints[a], p.joints[b]), std::max(p.joints[a], p.joints[b])}, t, seed, c);
-    }
+  for (const std::string& controller : p.controllers)
+    for (unsigned seed : p.seeds)
+      for (const FailureCase& fc : set.cases) {
+        nlohmann::json d = doc;
+        d["failures"] = FailureEntries(fc);
+        d["seed"] = seed;
+        if (set_controller) {
+          if (!d.contains("controller") || !d["controller"].is_object())
+            d["controller"] = nlohmann::json::object();
+          d["controller"]["type"] = controller;
+        }
+        Scenario s;
+        try {
+          s = ParseScenario(d, file);
+        } catch (const InputError& e) {
+          throw InputError(std::string(e.what()) + " (atlas: controller " + controller + ", mode " + fc.mode +
+                           ")");
+        }
+        if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(file + ": " + err);
+        p.cases.push_back(AtlasCase{fc.joints, fc.time, seed, controller, fc.mode});
+        p.scenarios.push_back(std::move(s));
+        p.docs.push_back(d.dump());
+      }
   return p;
 }
 
@@ -149,8 +116,14 @@ std::vector<AtlasRow> RunAtlas(const AtlasPlan& plan, int jobs, const std::vecto
   if (runs.empty())
     for (size_t k = 0; k < plan.cases.size(); ++k) runs.push_back(static_cast<int>(k));
   std::vector<Scenario> scenarios;
-  for (int k : runs) scenarios.push_back(plan.scenarios.at(k));
-  const std::vector<RunResult> results = RunScenariosInParallel(scenarios, jobs, "", progress);
+  std::vector<RunOptions> options;
+  for (int k : runs) {
+    scenarios.push_back(plan.scenarios.at(k));
+    RunOptions o;
+    if (plan.cases[k].joints.empty()) o.err_pos_windows = plan.times;  // the baseline's healthy windows
+    options.push_back(std::move(o));
+  }
+  const std::vector<RunResult> results = RunScenariosInParallel(scenarios, jobs, options, progress);
   std::vector<AtlasRow> rows;
   for (size_t i = 0; i < runs.size(); ++i) {
     AtlasRow r;
@@ -158,23 +131,88 @@ std::vector<AtlasRow> RunAtlas(const AtlasPlan& plan, int jobs, const std::vecto
     r.metrics = results[i].metrics;
     r.wall_seconds = results[i].wall_seconds;
     r.tracked = !r.metrics.diverged && r.metrics.get("mean_err_pos") <= plan.tracked_below;
+    if (r.c.joints.empty())
+      for (size_t k = 0; k < plan.times.size(); ++k)
+        r.healthy_windows.emplace_back(plan.times[k], results[i].window_err_pos.at(k));
     rows.push_back(std::move(r));
   }
+  MarkRecovered(rows, plan.recovered_within);
   return rows;
 }
 
+void MarkRecovered(std::vector<AtlasRow>& rows, double within) {
+  for (AtlasRow& r : rows) {
+    if (r.c.joints.empty()) {
+      r.recovered = !r.metrics.diverged;
+      r.recovery_ratio = r.metrics.diverged ? std::numeric_limits<double>::infinity() : 1.;
+      continue;
+    }
+    r.recovered = false;
+    r.recovery_ratio = std::nan("");
+    for (const AtlasRow& b : rows) {
+      if (!b.c.joints.empty() || b.c.seed != r.c.seed || b.c.controller != r.c.controller) continue;
+      for (const auto& [t, healthy] : b.healthy_windows)
+        if (t == r.c.time) {
+          r.recovery_ratio = RecoveryRatio(r.metrics, healthy);
+          r.recovered = RunRecovers(r.recovery_ratio, within);
+        }
+    }
+  }
+}
+
+namespace {
+
+std::string AtlasWindowsText(const std::vector<std::pair<double, double>>& w) {
+  std::string s;
+  for (const auto& [t, e] : w) s += fmt::format("{}{}:{}", s.empty() ? "" : ";", t, e);
+  return s;
+}
+
+std::vector<std::pair<double, double>> AtlasParseWindows(const std::string& text, const std::string& where) {
+  std::vector<std::pair<double, double>> w;
+  size_t p = 0;
+  while (p < text.size()) {
+    size_t q = text.find(';', p);
+    if (q == std::string::npos) q = text.size();
+    const std::string item = text.substr(p, q - p);
+    const size_t colon = item.find(':');
+    if (colon == std::string::npos)
+      throw InputError(where + ": healthy_windows '" + text + "': expected T:E;…");
+    w.emplace_back(AtlasNumber(item.substr(0, colon), where), AtlasNumber(item.substr(colon + 1), where));
+    p = q + 1;
+  }
+  return w;
+}
+
+std::vector<int> AtlasParseJointList(const std::string& joints, const std::string& where) {
+  std::vector<int> out;
+  size_t p = 0;
+  while (p < joints.size()) {
+    size_t q = joints.find(';', p);
+    if (q == std::string::npos) q = joints.size();
+    out.push_back(static_cast<int>(AtlasNumber(joints.substr(p, q - p), where)));
+    p = q + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string AtlasCsv(const std::vector<AtlasRow>& rows) {
-  std::string out = "joints,times,seed,controller";
+  std::string out = "joints,times,mode,seed,controller";
   for (const std::string& k : MetricNames()) out += "," + k;
-  out += ",diverged,tracked,wall_seconds,divergence\n";
+  out += ",diverged,tracked,recovered,recovery_ratio,healthy_windows,wall_seconds,divergence\n";
   for (const AtlasRow& r : rows) {
-    out += fmt::format("{},{},{},{}", AtlasJoin(r.c.joints), AtlasTimes(r.c), r.c.seed, r.c.controller);
+    const FailureCase fc{r.c.joints, r.c.time, r.c.mode};
+    out += fmt::format("{},{},{},{},{}", FailureJointsText(fc), FailureTimesText(fc), r.c.mode, r.c.seed,
+                       r.c.controller);
     for (const std::string& k : MetricNames()) out += fmt::format(",{}", r.metrics.get(k));
     std::string msg = r.metrics.divergence;
     std::replace(msg.begin(), msg.end(), '\n', ' ');
     std::replace(msg.begin(), msg.end(), '\r', ' ');
     for (size_t p = 0; (p = msg.find('"', p)) != std::string::npos; p += 2) msg.insert(p, "\"");
-    out += fmt::format(",{},{},{:.3f},\"{}\"\n", r.metrics.diverged ? 1 : 0, r.tracked ? 1 : 0,
+    out += fmt::format(",{},{},{},{},{},{:.3f},\"{}\"\n", r.metrics.diverged ? 1 : 0, r.tracked ? 1 : 0,
+                       r.recovered ? 1 : 0, r.recovery_ratio, AtlasWindowsText(r.healthy_windows),
                        r.wall_seconds, msg);
   }
   return out;
@@ -183,7 +221,9 @@ std::string AtlasCsv(const std::vector<AtlasRow>& rows) {
 std::vector<AtlasRow> ParseAtlasCsv(const std::string& text, const std::string& file) {
   std::vector<AtlasRow> rows;
   const std::vector<std::string>& names = MetricNames();
-  const size_t width = 4 + names.size() + 4;
+  constexpr size_t kHead = 5;  // joints, times, mode, seed, controller
+  const size_t width = kHead + names.size() + 7;
+  const std::string header = AtlasCsv({}).substr(0, AtlasCsv({}).size() - 1);
   size_t start = 0;
   int line_no = 0;
   while (start < text.size()) {
@@ -192,8 +232,7 @@ std::vector<AtlasRow> ParseAtlasCsv(const std::string& text, const std::string& 
     const std::string line = text.substr(start, end - start);
     start = end + 1;
     if (++line_no == 1) {
-      if (line != AtlasCsv({}).substr(0, AtlasCsv({}).size() - 1))
-        throw InputError(file + ": not an atlas.csv of this snakesim (its header differs)");
+      if (line != header) throw InputError(file + ": not an atlas.csv of this snakesim (its header differs)");
       continue;
     }
     if (line.empty()) continue;
@@ -202,23 +241,21 @@ std::vector<AtlasRow> ParseAtlasCsv(const std::string& text, const std::string& 
     if (f.size() != width)
       throw InputError(fmt::format("{}: {} fields, expected {}", where, f.size(), width));
     AtlasRow r;
-    size_t p = 0;
-    const std::string joints = f[0];
-    while (p < joints.size()) {
-      size_t q = joints.find(';', p);
-      if (q == std::string::npos) q = joints.size();
-      r.c.joints.push_back(static_cast<int>(AtlasNumber(joints.substr(p, q - p), where)));
-      p = q + 1;
-    }
+    r.c.joints = AtlasParseJointList(f[0], where);
     const std::string& times = f[1];
     r.c.time = times.empty() ? 0. : AtlasNumber(times.substr(0, times.find(';')), where);
-    r.c.seed = static_cast<unsigned>(AtlasNumber(f[2], where));
-    r.c.controller = f[3];
-    for (size_t k = 0; k < names.size(); ++k) r.metrics.set(names[k], AtlasNumber(f[4 + k], where));
-    r.metrics.diverged = f[4 + names.size()] == "1";
-    r.tracked = f[5 + names.size()] == "1";
-    r.wall_seconds = AtlasNumber(f[6 + names.size()], where);
-    r.metrics.divergence = f[7 + names.size()];
+    r.c.mode = f[2];
+    r.c.seed = static_cast<unsigned>(AtlasNumber(f[3], where));
+    r.c.controller = f[4];
+    for (size_t k = 0; k < names.size(); ++k) r.metrics.set(names[k], AtlasNumber(f[kHead + k], where));
+    const size_t m = kHead + names.size();
+    r.metrics.diverged = f[m] == "1";
+    r.tracked = f[m + 1] == "1";
+    r.recovered = f[m + 2] == "1";
+    r.recovery_ratio = AtlasNumber(f[m + 3], where);
+    r.healthy_windows = AtlasParseWindows(f[m + 4], where);
+    r.wall_seconds = AtlasNumber(f[m + 5], where);
+    r.metrics.divergence = f[m + 6];
     rows.push_back(std::move(r));
   }
   return rows;
@@ -228,7 +265,8 @@ std::vector<std::string> AtlasRunKeys(const AtlasPlan& plan) {
   std::vector<std::string> keys;
   for (size_t k = 0; k < plan.cases.size(); ++k) {
     const AtlasCase& c = plan.cases[k];
-    keys.push_back(fmt::format("{}|{}|{}|{}|", AtlasJoin(c.joints), c.time, c.seed, c.controller) +
+    keys.push_back(fmt::format("{}|{}|{}|{}|{}|", FailureJointsText(FailureCase{c.joints, c.time, c.mode}),
+                               c.time, c.mode, c.seed, c.controller) +
                    plan.docs[k]);
   }
   return keys;

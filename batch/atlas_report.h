@@ -3,10 +3,11 @@
 // numbers, tables and figure descriptions from the rows of atlas.csv; the command draws the figures with
 // the app's heatmap widget (ui/heatmap.h) into DIR/fig/*.png, headless. Both the unsharded command and
 // `snakesim merge` build the report from atlas.csv as read back, so their atlas.md and figures are the same.
-//   per controller: joint × failure time → mean over seeds of mean_err_pos [m]; the success rate over seeds
-//   (the fraction of tracked runs); with pairs, per failure time, joint × joint → mean over seeds of
-//   mean_err_pos (the diagonal: the joint alone); the joints ranked by their mean over times and seeds
-//   (most critical first); the baseline (no failure) over the seeds.
+//   the baseline (no failure) over the seeds; the recovered cells (batch/recovery.h) per controller and mode;
+//   per controller and failure mode: joint × failure time → mean over seeds of mean_err_pos [m] and the
+//   success rate over seeds (the fraction of tracked runs), the joints ranked by their mean over times and
+//   seeds (most critical first); with pairs, per mode and failure time, joint × joint → mean over seeds of
+//   mean_err_pos (the diagonal: the joint alone).
 #include <limits>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct AtlasReportMeta {
   std::string name, file;  // the scenario
   double duration = 0.;
   double tracked_below = 0.15;
+  double recovered_within = kDefaultRecoveredWithin;
   std::string command;  // the command line, without --shard, --out and --jobs
 };
 

@@ -38,6 +38,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scenario);
   MetricsAccumulator acc;
+  acc.set_windows(options.err_pos_windows);
   std::vector<double> values(TraceWidth(scenario.robot.n));
   // Simulation time is counted in plant steps (exact); stop at the first control step at or after duration.
   const double t_end = scenario.duration - 0.5 * scenario.plant.dt;
@@ -52,6 +53,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     if (sim.diverged()) break;
   }
   res.metrics = acc.finish(sim);
+  res.window_err_pos = acc.window_means(sim.time());
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (trace) trace->commit();
   if (!res.metrics_path.empty()) {
@@ -65,6 +67,24 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     }
   }
   return res;
+}
+
+RunOptions MakeTraceOptions(const std::string& trace, const std::string& format, int every, int default_every,
+                            const TraceOptionNames& n) {
+  RunOptions o;
+  if (!trace.empty() && trace != "none" && trace != "csv" && trace != "h5")
+    throw InputError(fmt::format("{} {}: must be none, csv or h5", n.trace, trace));
+  if (!trace.empty() && trace != "none" && !format.empty() && trace != format)
+    throw InputError(
+        fmt::format("{} {} and {} {} disagree: give one of them", n.trace, trace, n.format, format));
+  if (every < 0) throw InputError(fmt::format("{} {}: must be >= 1", n.every, every));
+  o.write_trace = trace != "none";
+  o.trace_format = ParseTraceFormat(!format.empty()                    ? format
+                                    : trace.empty() || trace == "none" ? "csv"
+                                                                       : trace,
+                                    n.format);
+  o.trace_every = every > 0 ? every : default_every;
+  return o;
 }
 
 std::string SummaryLine(const Metrics& m, const Scenario& s, double wall) {

@@ -38,7 +38,6 @@ std::vector<SweepRow> RunSweep(const nlohmann::json& doc, const std::string& fil
     } catch (const InputError& e) {
       throw InputError(e.what() + at);
     }
-    if (o.adjust) o.adjust(s);
     const std::string err = ValidateScenario(s);
     if (!err.empty()) throw InputError(file + ": " + err + at);
     if (!o.runs_dir.empty()) {

@@ -4,7 +4,8 @@
 // The key is a dotted path into the scenario's JSON document ("reference.vx", "initial.theta_1",
 // "controller.gains.K_w2.0" for an array entry). Each value is written into the document, which is then
 // parsed by ParseScenario like any file, so every key that a scenario file accepts can be swept and gets the
-// same validation. DIR/sweep.csv has one row per value with every metric; diverged runs are kept and marked.
+// same validation (command-line overrides edit the document before, io/scenario_load.h). DIR/sweep.csv has
+// one row per value with every metric; diverged runs are kept and marked.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -27,8 +28,7 @@ struct SweepOptions {
   int jobs = 0;          // threads; 0 = std::thread::hardware_concurrency()
   std::string runs_dir;  // if set, each run writes trace.csv and metrics.json under runs_dir/NNN/
   RunOptions trace;      // with runs_dir: write_trace, trace_format and trace_every of those runs
-  std::function<void(Scenario&)> adjust;  // applied after parsing (command-line overrides)
-  std::optional<std::vector<int>> runs;   // if set: only these indices of values (a shard, batch/shard.h)
+  std::optional<std::vector<int>> runs;  // if set: only these indices of values (a shard, batch/shard.h)
   std::function<void(int done, int total)> progress;  // called from worker threads, serialised
 };
 

@@ -79,32 +79,66 @@ void ReadPlant(JsonReader& r, Scenario& s) {
   r.finish();
 }
 
-void ReadSerpenoid(JsonReader& r, SerpenoidParams& p) {
-  p.alpha = r.number("alpha", p.alpha, 0., M_PI);
-  p.v = r.number("v", p.v, 0., 1e3);
-  p.T = r.number("T", p.T, 0., 1e3);
+// The serpenoid's numbers. With `ranged` false their ranges are left to CheckGains (the gains' serpenoid:
+// one validator for files and live edits, sim/controller_gains.h); the gait's are checked here.
+void ReadSerpenoid(JsonReader& r, SerpenoidParams& p, bool ranged) {
+  const double lo = ranged ? 0. : -kInf;
+  p.alpha = r.number("alpha", p.alpha, lo, ranged ? kMaxSerpenoidAlpha : kInf);
+  p.v = r.number("v", p.v, lo, ranged ? kMaxSerpenoidRate : kInf);
+  p.T = r.number("T", p.T, lo, ranged ? kMaxSerpenoidRate : kInf);
   r.finish();
 }
 
-// A fixed-length array of numbers >= 0 (gains).
+// A fixed-length array of numbers (gains; their range is CheckGains').
 Eigen::VectorXd ReadGainVector(JsonReader& r, const std::string& key, const Eigen::VectorXd& def, int size) {
   if (!r.has(key)) {
-    r.numbers(key, 0., kInf);  // marks it as known
+    r.numbers(key, -kInf, kInf);  // marks it as known
     return def;
   }
-  const std::vector<double> v = r.numbers(key, 0., kInf);
+  const std::vector<double> v = r.numbers(key, -kInf, kInf);
   if (static_cast<int>(v.size()) != size)
     r.fail(key, "must be an array of " + std::to_string(size) + " numbers >= 0");
   return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
 }
 
-void ReadGains(JsonReader& r, Scenario& s) {
-  ControllerGains& g = s.gains;
+void ReadGainsInto(JsonReader& r, ControllerGains& g, int n) {
   g.K_w1 = ReadGainVector(r, "K_w1", g.K_w1, 3);
   g.K_w2 = ReadGainVector(r, "K_w2", g.K_w2, 3);
-  g.K_phi = ReadGainVector(r, "K_phi", g.K_phi, s.robot.n - 1);
-  g.torque_limit = r.number("torque_limit", g.torque_limit, 0., kInf, true);
+  g.K_phi = ReadGainVector(r, "K_phi", g.K_phi, n - 1);
+  g.torque_limit = r.number("torque_limit", g.torque_limit, -kInf, kInf);
   r.finish();
+}
+
+// controller.schedule: [{"failed": [j, …], "gains": {controller.gains keys}}] (sim/gain_schedule.h); an
+// entry's gains are the controller's with its keys replaced.
+void ReadSchedule(JsonReader& r, Scenario& s) {
+  const bool given = r.has("schedule");
+  std::vector<JsonReader> entries = r.objects("schedule");
+  if (given && s.controller != ControllerKind::kCostDescent &&
+      s.controller != ControllerKind::kCostDescentAdaptive)
+    r.fail("schedule", "is only read with type 'cost_descent' or 'cost_descent_adaptive'");
+  for (JsonReader& e : entries) {
+    GainScheduleEntry entry;
+    const std::vector<double> f = e.numbers("failed", 1., s.robot.n - 1);
+    if (f.empty()) e.fail("failed", "must list the failed joints (1-based), e.g. [5]");
+    for (double j : f) {
+      if (j != std::round(j)) e.fail("failed", "must be joint numbers (whole numbers 1 … n − 1)");
+      entry.failed.push_back(static_cast<int>(j) - 1);
+    }
+    std::sort(entry.failed.begin(), entry.failed.end());
+    if (std::adjacent_find(entry.failed.begin(), entry.failed.end()) != entry.failed.end())
+      e.fail("failed", "lists a joint twice");
+    for (const GainScheduleEntry& other : s.schedule)
+      if (other.failed == entry.failed) e.fail("failed", "is the failed set of an earlier entry");
+    if (!e.has("gains"))
+      e.fail("gains", "is required: the gains while these joints have failed (controller.gains keys)");
+    entry.gains = s.gains;
+    if (auto g = e.object("gains")) ReadGainsInto(*g, entry.gains, s.robot.n);
+    if (const std::string err = CheckGains(entry.gains, s.robot.n); !err.empty())
+      throw InputError(e.file() + ": " + e.key_path("gains") + ": " + err);
+    e.finish();
+    s.schedule.push_back(std::move(entry));
+  }
 }
 
 // controller.los: the LOS path follower's own keys (sim/los_path_following.h, LosOptions).
@@ -142,7 +176,7 @@ void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
     friction_given = true;
   }
   SerpenoidParams& sp = s.controller == ControllerKind::kGait ? s.gait.serpenoid : s.gains.serpenoid;
-  if (auto o = r.object("serpenoid")) ReadSerpenoid(*o, sp);
+  if (auto o = r.object("serpenoid")) ReadSerpenoid(*o, sp, s.controller == ControllerKind::kGait);
   if (s.controller == ControllerKind::kGait && r.has("gains"))
     r.fail("gains", "is only read with type 'cost_descent', 'cost_descent_adaptive' or 'los_path_following'");
   if (s.controller != ControllerKind::kGait && r.has("gait")) r.fail("gait", "is only read with type 'gait'");
@@ -157,7 +191,11 @@ void ReadController(JsonReader& r, Scenario& s, bool& friction_given) {
     s.gait.kd = g->number("kd", s.gait.kd, 0., 1e6);
     g->finish();
   }
-  if (auto g = r.object("gains")) ReadGains(*g, s);
+  if (auto g = r.object("gains")) ReadGainsInto(*g, s.gains, s.robot.n);
+  if (s.controller != ControllerKind::kGait)
+    if (const std::string e = CheckGains(s.gains, s.robot.n); !e.empty())
+      throw InputError(r.file() + ": " + e);
+  ReadSchedule(r, s);
   r.finish();
 }
 

@@ -106,6 +106,16 @@ const char* ShapeName(InitialShape s) {
   return "straight";
 }
 
+// controller.gains (empty vectors mean the defaults, sized from n when the controller is built: left out).
+json GainsJson(const ControllerGains& gains, int n) {
+  json g = json::object();
+  if (gains.K_w1.size() == 3) g["K_w1"] = VectorJson(gains.K_w1);
+  if (gains.K_w2.size() == 3) g["K_w2"] = VectorJson(gains.K_w2);
+  if (gains.K_phi.size() == n - 1) g["K_phi"] = VectorJson(gains.K_phi);
+  SetFinite(g, "torque_limit", gains.torque_limit);
+  return g;
+}
+
 }  // namespace
 
 json ScenarioToJson(const Scenario& s) {
@@ -149,11 +159,16 @@ json ScenarioToJson(const Scenario& s) {
   } else {
     json g = json::object();
     // Empty vectors mean the defaults (sized from n when the controller is built): left out.
-    if (s.gains.K_w1.size() == 3) g["K_w1"] = VectorJson(s.gains.K_w1);
-    if (s.gains.K_w2.size() == 3) g["K_w2"] = VectorJson(s.gains.K_w2);
-    if (s.gains.K_phi.size() == s.robot.n - 1) g["K_phi"] = VectorJson(s.gains.K_phi);
-    SetFinite(g, "torque_limit", s.gains.torque_limit);
-    c["gains"] = g;
+    c["gains"] = GainsJson(s.gains, s.robot.n);
+    if (!s.schedule.empty()) {
+      json sched = json::array();
+      for (const GainScheduleEntry& e : s.schedule) {
+        json failed = json::array();
+        for (int j : e.failed) failed.push_back(j + 1);
+        sched.push_back({{"failed", failed}, {"gains", GainsJson(e.gains, s.robot.n)}});
+      }
+      c["schedule"] = sched;
+    }
   }
   if (s.controller == ControllerKind::kLosPathFollowing) {
     const LosOptions& o = s.los;

@@ -41,7 +41,8 @@ set(SNAKESIM_PYTHON_EXECUTABLE ${SNAKESIM_PYTHON_EXECUTABLE} PARENT_SCOPE)
 # The libraries go into a shared object: position-independent code.
 set_target_properties(snakesim_sim snakesim_io snakesim_session snakesim_batch PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-pybind11_add_module(snakesim_python MODULE snakesim_py.cpp py_simulation.cpp json_py.cpp)
+pybind11_add_module(snakesim_python MODULE snakesim_py.cpp py_batch.cpp py_tune.cpp py_simulation_bind.cpp
+                    py_simulation.cpp json_py.cpp)
 set_target_properties(snakesim_python PROPERTIES OUTPUT_NAME _snakesim
                                                  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/snakesim)
 target_link_libraries(snakesim_python PRIVATE snakesim_batch snakesim_session snakesim_io snakesim_sim)

@@ -70,40 +70,28 @@ void SimulationCore::set_joint_failed(int joint, bool failed) { apply(SetJointFa
 void SimulationCore::set_gains(const GainEdits& e) {
   if (external_)
     throw InputError("set_gains: this Simulation's torques come from set_torque (controller='external')");
-  if (scenario().controller != ControllerKind::kCostDescent)
-    throw InputError(source_ +
-                     ": set_gains: controller.type is 'gait', which has no gains (set_gains tunes the "
-                     "cost_descent controller: K_w1, K_w2, K_phi, alpha, v, T, torque_limit)");
-  nlohmann::json edits = gain_edits_;
-  auto vec = [&](const char* key, const std::optional<std::vector<double>>& v) {
-    if (v) edits["gains"][key] = *v;
+  // The gains in force with the edits, then the Session's one validator (CheckGains, through the
+  // SetGains request, as the window and scripts): the same rules and messages as every front end.
+  ControllerGains g = session_.gains();
+  auto vec = [&](const char* key, const std::optional<std::vector<double>>& v, long size, auto& out) {
+    if (!v) return;
+    if (static_cast<long>(v->size()) != size)
+      throw InputError(source_ + ": set_gains: controller.gains." + key + " has " +
+                       std::to_string(v->size()) + " entries, expected " + std::to_string(size));
+    out = Eigen::Map<const Eigen::VectorXd>(v->data(), size);
   };
-  vec("K_w1", e.K_w1);
-  vec("K_w2", e.K_w2);
-  vec("K_phi", e.K_phi);
-  if (e.torque_limit)
-    edits["gains"]["torque_limit"] = std::isinf(*e.torque_limit) && *e.torque_limit > 0.
-                                         ? nlohmann::json()
-                                         : nlohmann::json(*e.torque_limit);
-  if (e.alpha) edits["serpenoid"]["alpha"] = *e.alpha;
-  if (e.v) edits["serpenoid"]["v"] = *e.v;
-  if (e.T) edits["serpenoid"]["T"] = *e.T;
-  // The edited document goes through the file reader, so that the ranges and the messages are a file's.
-  nlohmann::json doc = doc_;
-  if (!doc.contains("controller") || !doc["controller"].is_object())
-    doc["controller"] = nlohmann::json::object();
-  for (const auto& [section, keys] : edits.items())
-    for (const auto& [key, value] : keys.items()) {
-      nlohmann::json& sec = doc["controller"][section];
-      if (!sec.is_object()) sec = nlohmann::json::object();
-      if (value.is_null())
-        sec.erase(key);
-      else
-        sec[key] = value;
-    }
-  const Scenario parsed = ParseScenario(doc, source_ + " (with set_gains)");
-  gain_edits_ = std::move(edits);
-  apply(SetGains{parsed.gains});
+  vec("K_w1", e.K_w1, 3, g.K_w1);
+  vec("K_w2", e.K_w2, 3, g.K_w2);
+  Eigen::VectorXd k_phi = g.K_phi_for(scenario().robot.n);
+  vec("K_phi", e.K_phi, joints(), k_phi);
+  if (e.K_phi) g.K_phi = k_phi;
+  if (e.torque_limit) g.torque_limit = *e.torque_limit;
+  if (e.alpha) g.serpenoid.alpha = *e.alpha;
+  if (e.v) g.serpenoid.v = *e.v;
+  if (e.T) g.serpenoid.T = *e.T;
+  const std::string refused = GainsRefused("");
+  for (const std::string& m : apply(SetGains{g}))
+    if (m.rfind(refused, 0) == 0) throw InputError(source_ + ": set_gains: " + m.substr(refused.size()));
 }
 
 void SimulationCore::set_operator_command(double speed, double turn_rate, bool restart) {

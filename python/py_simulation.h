@@ -85,7 +85,6 @@ class SimulationCore {
 
   nlohmann::json doc_;
   std::string source_;
-  nlohmann::json gain_edits_ = nlohmann::json::object();  // controller.{gains, serpenoid} set live
   Session session_;
   RequestQueue queue_;
   std::shared_ptr<Eigen::VectorXd> external_;  // the torque commanded in external mode, else null

@@ -4,10 +4,10 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config git
   libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev libnlopt-cxx-dev
   xvfb xauth xdotool imagemagick
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest
-  python3-matplotlib python3-pandas python3-h5py
+  python3-matplotlib python3-pandas python3-h5py python3-scipy
   ffmpeg libcairo2-dev slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do

@@ -30,6 +30,12 @@ bool SameGains(const ControllerGains& a, const ControllerGains& b) {
          a.serpenoid.T == b.serpenoid.T && a.torque_limit == b.torque_limit;
 }
 
+}  // namespace
+
+std::string GainsRefused(const std::string& why) { return "not applied: gains: " + why; }
+
+namespace {
+
 std::string Apply(Session& s, const Request& r) {
   return std::visit(
       Overloaded{
@@ -52,8 +58,8 @@ std::string Apply(Session& s, const Request& r) {
             return std::string();
           },
           [&](const SetGains& q) {
-            s.set_gains(q.gains);
-            return std::string();
+            const std::string e = s.set_gains(q.gains);
+            return e.empty() ? e : GainsRefused(e);
           },
           [&](const SetControlPeriod& q) {
             s.set_control_period(q.period);

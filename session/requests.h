@@ -122,6 +122,8 @@ struct RequestQueue {
 // ("exported out/session/trace.csv", "scenario changed: run reset", errors, ...). Errors start with one of
 // the prefixes IsErrorMessage knows.
 bool IsErrorMessage(const std::string& message);
+// The message of a SetGains that Session::set_gains refused: "not applied: gains: " + CheckGains' message.
+std::string GainsRefused(const std::string& why);
 std::vector<std::string> ApplyRequests(Session& session, RequestQueue& queue);
 
 }  // namespace snakesim

@@ -186,6 +186,9 @@ bool PlaySessionAction(const ScriptAction& a, const std::string& f, const Sessio
       g.torque_limit = num(1);
     else
       throw InputError(fmt::format("{}:{}: unknown gain '{}'", f, a.line, name));
+    // The validator of Session::set_gains, here too so that a bad gain stops the script at its line.
+    if (const std::string e = CheckGains(g, s.scenario().robot.n); !e.empty())
+      throw InputError(fmt::format("{}:{}: gain {}: {}", f, a.line, name, e));
     q.post(SetGains{g});
   } else if (v == "reference") {
     if (a.args[0] == "operator") {

@@ -263,11 +263,16 @@ void Session::set_joint_failed(int joint, bool failed) {
   pending_[joint] = failed ? 1 : 0;
 }
 
-void Session::set_gains(const ControllerGains& g) {
-  if (!gains_supported_) return;  // the panel is disabled then; a script's gain is ignored too
+std::string Session::set_gains(const ControllerGains& g) {
+  if (!gains_supported_)
+    return "controller.type is '" + controller_name() +
+           "', which has no gains (K_w1, K_w2, K_phi, the serpenoid and torque_limit are the cost-descent "
+           "controllers')";
+  if (std::string e = CheckGains(g, scenario_.robot.n); !e.empty()) return e;
   live_gains_ = g;
   sim_->controller().set_gains(*live_gains_);
   applied_fade_ = 1.;  // full α now; the next step fades it again if the robot is stopped
+  return "";
 }
 
 void Session::set_control_period(double period) {

@@ -92,8 +92,9 @@ class Session {
   const std::vector<ScheduledFailure>& schedule() const { return schedule_; }
 
   // Live gains: reach the controller now (so its next compute() uses them) and after every rebuild.
-  // Ignored when !gains_supported().
-  void set_gains(const ControllerGains& g);
+  // Checked by CheckGains (sim/controller_gains.h), the one validator of gains: returns "" when applied,
+  // else why not (the gains in force stay): CheckGains' message, or that the controller has no gains.
+  std::string set_gains(const ControllerGains& g);
   // Live control period [s]: from the next control step on and after every rebuild of this scenario, through
   // Simulation::set_control_period (snapped to a whole number of plant steps; <= 0: every plant step). An
   // edit of the scenario's own control period replaces it. Ignored when !gains_supported() (it sits in the

@@ -5,6 +5,7 @@
 //   φ̇^r from the serpenoid, α = π/6, v = 2, T = 1.5                            (paper eq. 14)
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 
 #include "sim/serpenoid.h"
 
@@ -27,5 +28,16 @@ struct ControllerGains {
   }
   static ControllerGains Paper() { return ControllerGains{}; }
 };
+
+// Upper ends of the serpenoid's ranges: α in [0, π], v and T in [0, 1000].
+constexpr double kMaxSerpenoidAlpha = 3.14159265358979323846;
+constexpr double kMaxSerpenoidRate = 1e3;
+
+// The one check of a gain set, for n links: every front end that sets gains calls it (the scenario file
+// reader for controller.gains / controller.serpenoid, Session::set_gains, hence the window's requests,
+// scripts and Python's Simulation.set_gains). K_w1, K_w2, K_φ entries finite and >= 0, K_φ of n − 1 entries
+// (or none: the paper's), torque_limit > 0 (∞: none), α in [0, π], v and T in [0, 1000]. Returns "" or the
+// first problem, named by its scenario key: "controller.gains.K_w1[0] = -1: must be a finite number >= 0".
+std::string CheckGains(const ControllerGains& g, int n);
 
 }  // namespace snakesim

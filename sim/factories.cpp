@@ -6,6 +6,7 @@
 #include "sim/cost_descent_adaptive_controller.h"
 #include "sim/cost_descent_controller.h"
 #include "sim/ekf.h"
+#include "sim/gain_schedule.h"
 #include "sim/los_path_following.h"
 #include "sim/model_plant.h"
 #include "sim/operator_reference.h"
@@ -32,10 +33,13 @@ std::unique_ptr<Controller> MakeController(const Scenario& s) {
     return std::make_unique<LosPathFollowingController>(s.robot, o);
   }
   // The controller's model has the controller's friction, which may differ from the plant's (Case 3).
+  std::unique_ptr<Controller> c;
   if (s.controller == ControllerKind::kCostDescentAdaptive)
-    return std::make_unique<CostDescentAdaptiveController>(s.robot, s.controller_friction, s.gains,
-                                                           s.adaptive);
-  return std::make_unique<CostDescentController>(s.robot, s.controller_friction, s.gains);
+    c = std::make_unique<CostDescentAdaptiveController>(s.robot, s.controller_friction, s.gains, s.adaptive);
+  else
+    c = std::make_unique<CostDescentController>(s.robot, s.controller_friction, s.gains);
+  if (s.schedule.empty()) return c;
+  return std::make_unique<ScheduledController>(std::move(c), s.schedule);  // sim/gain_schedule.h
 }
 
 std::unique_ptr<Reference> MakeReference(const Scenario& s) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "sim/angles.h"
 
@@ -32,6 +33,22 @@ void MetricsAccumulator::integrate_to(double t) {
   if (in_contact_) contact_time_ += dt;
 }
 
+void MetricsAccumulator::set_windows(std::vector<double> starts) {
+  window_start_ = std::move(starts);
+  window_t_.assign(window_start_.size(), -1.);
+  window_int_.assign(window_start_.size(), 0.);
+}
+
+std::vector<double> MetricsAccumulator::window_means(double tf) const {
+  MetricsAccumulator a = *this;
+  a.integrate_to(tf);
+  std::vector<double> out;
+  for (size_t k = 0; k < window_start_.size(); ++k)
+    out.push_back(window_t_[k] >= 0. && tf > window_t_[k] ? (a.int_ep_ - window_int_[k]) / (tf - window_t_[k])
+                                                          : std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
 void MetricsAccumulator::add(const TraceRow& row) {
   const double x = row.x.q(0), y = row.x.q(1);
   if (!have_start_) {
@@ -49,6 +66,15 @@ void MetricsAccumulator::add(const TraceRow& row) {
 
   integrate_to(row.t);
   t_prev_ = row.t;
+  // The integral so far covers [0, row.t): where the windows and the time after the failure start.
+  for (size_t k = 0; k < window_start_.size(); ++k)
+    if (window_t_[k] < 0. && row.t >= window_start_[k]) window_t_[k] = row.t, window_int_[k] = int_ep_;
+  if (!fail_seen_)
+    for (bool f : row.failed)
+      if (f) {
+        fail_seen_ = true, t_fail_ = row.t, int_ep_fail_ = int_ep_;
+        break;
+      }
   ex_ = std::abs(x - row.ref.w(0));
   ey_ = std::abs(y - row.ref.w(1));
   eth_ = std::abs(WrapAngle(row.x.q(2) - row.ref.w(2)));
@@ -93,6 +119,7 @@ const std::vector<std::string>& MetricNames() {
                                                  "mean_err_y",
                                                  "mean_err_pos",
                                                  "mean_err_theta",
+                                                 "mean_err_pos_after_failure",
                                                  "e_p",
                                                  "e_o",
                                                  "L",
@@ -138,6 +165,8 @@ Metrics MetricsAccumulator::finish(double tf, const State& xf, long steps, bool 
   m.set("mean_err_y", a.int_ey_ / T);
   m.set("mean_err_pos", a.int_ep_ / T);
   m.set("mean_err_theta", a.int_eth_ / T);
+  m.set("mean_err_pos_after_failure",
+        fail_seen_ && tf > t_fail_ ? (a.int_ep_ - int_ep_fail_) / (tf - t_fail_) : nan);
   m.set("e_p", a.int_ep_ / L);
   m.set("e_o", a.int_eth_ / L);
   m.set("L", L);

@@ -7,6 +7,8 @@
 //                                                                               (paper eqs. 19-20)
 //   (the paper's L = |x_h(t_f)| with the head starting at the origin). Time integrals use the rectangle rule
 //   at the control step: row k's value holds over [t_k, t_{k+1}).
+//   mean_err_pos_after_failure = (1/(t_f − t_1)) ∫_{t_1}^{t_f} e_p dt with t_1 the first control step with a
+//   failed joint (NaN without one): the failed run's side of the recovery criterion (batch/recovery.h).
 //   final_err_pos: e_p at the last logged control step.
 //   head_travel: path length of the head; forward_progress: head displacement along the initial heading.
 //   max_tau_norm = max_t ‖τ(t)‖ (applied torque), max_abs_phi = max_{t,i} |φ_i(t)|.
@@ -38,6 +40,11 @@ const std::vector<std::string>& MetricNames();
 
 class MetricsAccumulator {
  public:
+  // Also the means of e_p from each time of `starts` (the first control step at t >= start) to the end, for
+  // window_means: the healthy run's side of the recovery criterion. Before the first add().
+  void set_windows(std::vector<double> starts);
+  // (1/(t_f − t_k)) ∫_{t_k}^{t_f} e_p dt for each window k, in the order given (NaN for one not reached).
+  std::vector<double> window_means(double t_f) const;
   void add(const TraceRow& row);
   Metrics finish(const Simulation& sim) const;
   // The same from the end of a run: its time, final true state, control steps and divergence.
@@ -58,6 +65,10 @@ class MetricsAccumulator {
   double t_prev_ = 0., ex_ = 0., ey_ = 0., eth_ = 0., ep_ = 0.;
   double max_ex_ = 0., max_ey_ = 0., max_eth_ = 0., t_max_eth_ = 0., max_eth_10_ = 0., max_ep_ = 0.;
   double int_ex_ = 0., int_ey_ = 0., int_eth_ = 0., int_ep_ = 0.;
+  // ∫ e_p dt up to the first failed control step t_fail_ (fail_seen_), and up to each window's start.
+  bool fail_seen_ = false;
+  double t_fail_ = 0., int_ep_fail_ = 0.;
+  std::vector<double> window_start_, window_t_, window_int_;  // window_t_ < 0: not reached yet
   std::vector<bool> ever_failed_;
   bool in_contact_ = false;  // the pending row had a contact
   double contact_time_ = 0., max_contact_force_ = 0.;

@@ -112,17 +112,19 @@ std::string ValidateScenario(const Scenario& s) {
   const ReferenceSpec& rf = s.reference;
   const ControllerGains& g = s.gains;
   if (!e.str().empty()) {
-  } else if (s.controller != ControllerKind::kGait && g.K_phi.size() != 0 && g.K_phi.size() != r.n - 1)
-    e << "controller.gains.K_phi has " << g.K_phi.size() << " entries: need n - 1 = " << r.n - 1;
-  else if (s.controller != ControllerKind::kGait &&
-           ((g.K_w1.array() < 0.).any() || (g.K_w2.array() < 0.).any() || (g.K_phi.array() < 0.).any()))
-    e << "controller.gains: K_w1, K_w2 and K_phi must be >= 0";
+  } else if (const std::string ge = s.controller != ControllerKind::kGait ? CheckGains(g, r.n) : "";
+             !ge.empty())
+    e << ge;
   else if (!(g.torque_limit > 0.))
     e << "controller.gains.torque_limit = " << g.torque_limit << ": must be > 0";
   else if ((rf.kind == ReferenceKind::kSine || rf.kind == ReferenceKind::kSineSec6) && !(rf.vx > 0.))
     e << "reference.vx = " << rf.vx << ": must be > 0";
   else if (rf.kind == ReferenceKind::kCircle && !(rf.radius > 0.))
     e << "reference.radius = " << rf.radius << ": must be > 0";
+  for (const GainScheduleEntry& en : s.schedule)
+    for (int j : en.failed)
+      if (e.str().empty() && (j < 0 || j >= r.n - 1))
+        e << "controller.schedule: joint " << j + 1 << " does not exist (joints are 1.." << r.n - 1 << ")";
   for (const FailureSpec& f : s.failures) {
     if (!e.str().empty()) break;
     if (f.joint < 0 || f.joint >= r.n - 1)

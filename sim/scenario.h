@@ -12,6 +12,7 @@
 #include "sim/controller_gains.h"
 #include "sim/cost_descent_adaptive_controller.h"
 #include "sim/ekf.h"
+#include "sim/gain_schedule.h"
 #include "sim/gait_controller.h"
 #include "sim/los_path_following.h"
 #include "sim/plant.h"
@@ -97,6 +98,7 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kGait;
   GaitOptions gait;       // kGait
   ControllerGains gains;  // kCostDescent, kCostDescentAdaptive (paper eqs. 9, 14, 15); serpenoid for LOS too
+  GainSchedule schedule;  // controller.schedule: gains per failed set (sim/gain_schedule.h); cost-descent ones
   LosOptions los;          // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
   AdaptiveOptions adaptive;  // kCostDescentAdaptive
   ReferenceSpec reference;

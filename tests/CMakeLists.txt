@@ -72,7 +72,8 @@ if(SNAKESIM_PYTHON)
       ENVIRONMENT "PYTHONPATH=${SNAKESIM_PYTHON_DIR};SNAKESIM_EXE=$<TARGET_FILE:snakesim>;MPLBACKEND=Agg")
   endforeach()
   # `snakesim bench --quick` then measures py_step_us too (tests/cli/test_bench.cpp).
-  target_compile_definitions(snakesim_cli_tests PRIVATE SNAKESIM_PYTHON_BUILT=1)
+  target_compile_definitions(snakesim_cli_tests PRIVATE SNAKESIM_PYTHON_BUILT=1
+                             SNAKESIM_PYTHON_DIR="${SNAKESIM_PYTHON_DIR}" SNAKESIM_PYTHON_EXE="${SNAKESIM_PYTHON_EXECUTABLE}")
 endif()
 # No heap traffic in the per-step path (tests/alloc/): a binary of its own, because it replaces malloc with
 # a counting wrapper. Not under the sanitizers, which replace malloc themselves.

@@ -82,11 +82,11 @@ TEST(Sweep, RunsInParallelAndWritesOneRowPerValue) {
   const std::string file = std::string(SNAKESIM_SOURCE_DIR) + "/assets/scenarios/paper/case1_sine.json";
   json doc = LoadScenarioJson(file);
   doc["duration"] = 2.;
+  doc["plant"]["type"] = "model";
   SweepOptions o;
   o.param = "reference.vx";
   o.values = SweepValues(0.04, 0.06, 0.01);
   o.jobs = 2;
-  o.adjust = [](Scenario& s) { s.plant.type = PlantType::kModel; };
   int calls = 0;
   o.progress = [&calls](int, int) { ++calls; };
   const std::vector<SweepRow> rows = RunSweep(doc, file, o);

@@ -10,7 +10,7 @@ The engine is the C++ Session every snakesim front end drives; numbers equal `sn
     sim.state(), sim.reference(), sim.torque(), sim.metrics()
 
 Functions: load_scenario, list_scenarios, scenario_path, check_scenario, run, sweep, sweep_values, atlas,
-read_trace, trace_columns, metric_names. Classes: Simulation, Env (Gymnasium-shaped), InputError (ValueError).
+tune, objective, read_trace, trace_columns, metric_names. Classes: Simulation, Env (Gymnasium-shaped), InputError (ValueError).
 """
 import os as _os
 import sys as _sys
@@ -50,6 +50,7 @@ except ImportError as _e:
     ) from _e
 
 from .batch import atlas, run, sweep  # noqa: E402,F401
+from .tune import objective, tune  # noqa: E402,F401
 from .env import Env  # noqa: E402,F401
 from .trace import read_trace  # noqa: E402,F401
 
@@ -63,10 +64,12 @@ __all__ = [
     "list_scenarios",
     "load_scenario",
     "metric_names",
+    "objective",
     "read_trace",
     "run",
     "scenario_path",
     "sweep",
     "sweep_values",
     "trace_columns",
+    "tune",
 ]

@@ -3,18 +3,20 @@ batch/atlas.h) as functions."""
 from . import _snakesim
 
 
-def run(scenario, out=None, *, duration=None, plant=None, source=None, trace=None, trace_format="csv",
-        trace_every=1):
+def run(scenario, out=None, *, duration=None, plant=None, source=None, trace=None, trace_format=None,
+        trace_every=None):
     """Runs a scenario headless, as `snakesim run` does, and returns its metrics (the keys of metrics.json).
 
     scenario: a dict (load_scenario) or a scenario name or path. out: a directory to write trace.csv and
     metrics.json into (None: nothing is written). duration [s] and plant ("box2d" or "model") override the
     scenario's, like the command's --duration and --plant. The trace, as the command's options:
-    trace_format "csv" (trace.csv) or "h5" (trace.h5), trace_every K (every K-th control step), trace="none"
-    (metrics.json only; "csv" or "h5" are the same as trace_format). Raises InputError for bad input.
+    trace_format "csv" (trace.csv, the default) or "h5" (trace.h5), trace_every K (every K-th control step,
+    default 1), trace="none" (metrics.json only; "csv" or "h5" are the same as trace_format, and a trace that
+    disagrees with trace_format is an error, as on the command line). Raises InputError for bad input.
     """
     metrics, _trace, _metrics_path, _wall = _snakesim._run(
-        scenario, None if out is None else str(out), duration, plant, source, trace, trace_format, int(trace_every)
+        scenario, None if out is None else str(out), duration, plant, source, trace, trace_format,
+        None if trace_every is None else int(trace_every)
     )
     return metrics
 
@@ -44,12 +46,15 @@ def sweep(scenario, param, values=None, *, start=None, stop=None, step=None, out
     return columns
 
 
-def atlas(scenario, *, joints="all", times=(0.0,), pairs=False, seeds=None, controllers=None, tracked_below=0.15,
-          duration=None, out=None, jobs=0, source=None, as_dataframe=False):
+def atlas(scenario, *, joints="all", times=(0.0,), pairs=False, seeds=None, controllers=None, modes=None,
+          tracked_below=0.15, recovered_within=1.5, duration=None, out=None, jobs=0, source=None,
+          as_dataframe=False):
     """The failure atlas, as `snakesim atlas` runs it (batch/atlas.h): the no-failure baseline and every joint
     of `joints` ("all" or a list, 1-based) failing from each time of `times` (with pairs=True every pair too),
-    for each seed (None: the scenario's) and controller.type of `controllers` (None: the scenario's).
-    tracked = not diverged and mean_err_pos <= tracked_below [m]. out: a directory for atlas.csv (the report
+    for each seed (None: the scenario's), controller.type of `controllers` (None: the scenario's) and failure
+    mode of `modes` (None: ["free"]; "locked", "weak", "intermittent", "sensor_frozen", "sensor_bias").
+    tracked = not diverged and mean_err_pos <= tracked_below [m]; recovered = not diverged and
+    mean_err_pos_after_failure <= recovered_within x the same seed's healthy run over the same time. out: a directory for atlas.csv (the report
     with its figures is the command's). Returns the columns of atlas.csv: a dict of numpy arrays (joints,
     times, controller and divergence as lists of str), or a pandas DataFrame with as_dataframe=True.
     """
@@ -59,7 +64,8 @@ def atlas(scenario, *, joints="all", times=(0.0,), pairs=False, seeds=None, cont
         joints = []
     columns = _snakesim._atlas(scenario, [int(j) for j in joints], [float(t) for t in times], bool(pairs),
                                [int(s) for s in (seeds or [])], [str(c) for c in (controllers or [])],
-                               float(tracked_below), duration, None if out is None else str(out), int(jobs),
+                               [str(m) for m in (modes or [])], float(tracked_below), float(recovered_within),
+                               duration, None if out is None else str(out), int(jobs),
                                source)
     if as_dataframe:
         from .trace import _dataframe

@@ -84,6 +84,14 @@ def test_set_gains_through_the_file_reader(sim):
         sim.set_gains(period=0.01)
     with pytest.raises(snakesim.InputError, match="gait"):
         snakesim.Simulation("gait").set_gains(K_w1=[1.0, 1.0, 1.0])
+    # The failure-aware variant takes live gains, as in the window (one validator: Session::set_gains).
+    doc = snakesim.load_scenario("case1_sine_truth")
+    doc["controller"]["type"] = "cost_descent_adaptive"
+    adaptive = snakesim.Simulation(doc)
+    adaptive.set_gains(K_w2=[300.0, 300.0, 40.0])
+    numpy.testing.assert_array_equal(adaptive.gains()["K_w2"], [300.0, 300.0, 40.0])
+    with pytest.raises(snakesim.InputError, match=r"controller.gains.K_w1\[0\] = -1: must be a finite number >= 0"):
+        adaptive.set_gains(K_w1=[-1.0, 2.0, 3.0])
 
 
 def test_gains_change_the_run_as_a_scenario_file_would():

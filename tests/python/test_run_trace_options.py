@@ -30,5 +30,9 @@ def test_run_bad_trace_options_are_named(tmp_path):
         snakesim.run("case1_sine_truth", tmp_path, duration=0.1, trace_every=0)
     with pytest.raises(snakesim.InputError, match="trace_format"):
         snakesim.run("case1_sine_truth", tmp_path, duration=0.1, trace_format="parquet")
-    with pytest.raises(snakesim.InputError, match="trace = 'xml'"):
+    with pytest.raises(snakesim.InputError, match="trace xml: must be none, csv or h5"):
         snakesim.run("case1_sine_truth", tmp_path, duration=0.1, trace="xml")
+    # One rule with the command line (batch/run.h MakeTraceOptions): a trace and a format that disagree are
+    # refused, as `--trace h5 --trace-format csv` is.
+    with pytest.raises(snakesim.InputError, match="trace h5 and trace_format csv disagree"):
+        snakesim.run("case1_sine_truth", tmp_path, duration=0.1, trace="h5", trace_format="csv")
