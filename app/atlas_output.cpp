@@ -13,7 +13,9 @@
 
 namespace snakesim::app {
 
+namespace {
 namespace fs = std::filesystem;
+}  // namespace
 
 nlohmann::json AtlasMetaJson(const AtlasReportMeta& m) {
   return {{"name", m.name},

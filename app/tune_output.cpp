@@ -11,7 +11,9 @@
 
 namespace snakesim::app {
 
+namespace {
 namespace fs = std::filesystem;
+}  // namespace
 
 void WriteConvergencePlot(const std::vector<TuneRun>& runs, const std::string& objective,
                           const std::string& path) {
@@ -26,9 +28,11 @@ void WriteConvergencePlot(const std::vector<TuneRun>& runs, const std::string& o
       best.push_back(best.empty() ? e.score.objective : std::min(best.back(), e.score.objective));
     }
     figure::Axes a;
-    a.title = r.label.empty() ? "one gain set" : r.label;
+    a.title = r.label.empty() ? "" : r.label;
     a.x_label = "evaluation";
-    a.y_label = "objective (" + objective + ")";
+    std::string name;  // the metric's name as text: its underscores are not subscripts (figure/markup.h)
+    for (char ch : objective) name += ch == '_' ? std::string("\\_") : std::string(1, ch);
+    a.y_label = "objective (" + name + ")";
     const int n = static_cast<int>(x.size());
     const double* px = f.keep(x);
     a.series.push_back({"each evaluation", px, f.keep(y), n, {90, 120, 200, 255}, 1.2f, true});

@@ -38,7 +38,8 @@ TEST(CliAtlas, RowsEqualSingleRunsOfTheSameFailures) {
     ADD_FAILURE() << "no column " << name;
     return 0;
   };
-  for (const char* c : {"joints", "times", "seed", "controller", "tracked", "diverged", "wall_seconds"})
+  for (const char* c : {"joints", "times", "mode", "seed", "controller", "tracked", "recovered", "recovery_ratio",
+                        "healthy_windows", "diverged", "wall_seconds"})
     col(c);
   for (const std::string& m : MetricNames()) col(m);
   const std::vector<std::pair<std::string, std::string>> expect = {
@@ -77,7 +78,8 @@ TEST(CliAtlas, RowsEqualSingleRunsOfTheSameFailures) {
   const std::string md = Slurp(d + "/atlas/atlas.md");
   for (const char* s :
        {"# Failure atlas: case2_right_turn_truth", "## Baseline (no failure)",
-        "fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png", "Most critical: joint"})
+        "fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png", "Most critical (free): joint",
+        "## Recovered cells"})
     EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
   for (const char* f : {"fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png"})
     EXPECT_GT(std::filesystem::file_size(d + "/atlas/" + f), 5000u) << f;
