@@ -76,8 +76,9 @@ std::vector<TuneParam> ParamsInOrder(const TuneArgs& a) {
     if (name == "--log") p.log = true;
     if (name == "--tie") p.tie = true;
   }
-  for (const TuneParam& p : params)
-    if (!(p.lo < p.hi)) throw InputError("--param " + p.key + ": give its --range A:B");
+  if (ranges != a.ranges.size() || ranges != params.size())
+    for (const TuneParam& p : params)
+      if (p.lo == 0. && p.hi == 0.) throw InputError("--param " + p.key + ": give its --range A:B");
   return params;
 }
 

@@ -19,8 +19,11 @@ void CheckMetricName(const std::string& name, const std::string& what, bool reco
   std::vector<std::string> known = MetricNames();
   if (recovery_names) known.insert(known.begin(), {"recovered", "recovery_ratio"});
   if (std::find(known.begin(), known.end(), name) != known.end()) return;
+  // A name that contains what was typed ("tau" → max_tau_norm), else the nearest by edit distance.
   std::string best;
   int best_d = 1 << 30;
+  for (const std::string& k : known)
+    if (!name.empty() && k.find(name) != std::string::npos && best.empty()) best = k, best_d = -1;
   for (const std::string& k : known)
     if (const int d = EditDistance(name, k); d < best_d) best_d = d, best = k;
   throw InputError(fmt::format("{} {}: not a metric{} (did you mean '{}'?)", what, name,

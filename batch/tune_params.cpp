@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/input_error.h"
+#include "io/json_reader.h"
 #include "io/scenario_edit.h"
 #include "io/scenario_file.h"
 #include "io/scenario_json.h"
@@ -49,6 +50,20 @@ nlohmann::json FilledDocument(const nlohmann::json& doc, const std::string& file
   return full;
 }
 
+// " (did you mean 'controller.gains.K_phi'?)" for a key whose last part is misspelt, or "".
+std::string NearestKey(const nlohmann::json& full, const std::string& key) {
+  const size_t dot = key.rfind('.');
+  const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot);
+  const std::string last = key.substr(dot == std::string::npos ? 0 : dot + 1);
+  const nlohmann::json* node = parent.empty() ? &full : AtPath(full, parent);
+  if (!node || !node->is_object()) return "";
+  std::string best;
+  int best_d = 4;
+  for (const auto& [k, v] : node->items())
+    if (const int d = EditDistance(last, k); d < best_d) best_d = d, best = k;
+  return best.empty() ? "" : " (did you mean '" + (parent.empty() ? best : parent + "." + best) + "'?)";
+}
+
 }  // namespace
 
 std::pair<double, double> ParseTuneRange(const std::string& text) {
@@ -78,7 +93,9 @@ std::vector<double> TuneStartValues(const nlohmann::json& doc, const std::string
       throw InputError(fmt::format("{} --range {}:{} --log: a log scale needs A > 0", what, p.lo, p.hi));
     const nlohmann::json* v = AtPath(doc, p.key);
     if (!v || v->is_null()) v = AtPath(full, p.key);
-    if (!v) throw InputError(fmt::format("{}: {} has no such key (nor a default for it)", what, file));
+    if (!v)
+      throw InputError(fmt::format("{}: {} has no such key (nor a default for it){}", what, file,
+                                   NearestKey(full, p.key)));
     double x = 0.;
     if (p.tie) {
       if (!v->is_array() || v->empty())

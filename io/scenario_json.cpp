@@ -116,6 +116,47 @@ json GainsJson(const ControllerGains& gains, int n) {
   return g;
 }
 
+// The controller section: its type's own keys, the gains and a schedule.
+json ControllerJson(const Scenario& s) {
+  json c{{"type", ToString(s.controller)},
+         {"period", s.control_period},
+         {"friction", FrictionJson(s.controller_friction)},
+         {"serpenoid", SerpenoidJson(s.serpenoid())}};
+  if (s.controller == ControllerKind::kGait) {
+    c["gait"] = {{"kp", s.gait.kp}, {"kd", s.gait.kd}};
+  } else {
+    c["gains"] = GainsJson(s.gains, s.robot.n);
+    if (!s.schedule.empty()) {
+      json sched = json::array();
+      for (const GainScheduleEntry& e : s.schedule) {
+        json failed = json::array();
+        for (int j : e.failed) failed.push_back(j + 1);
+        sched.push_back({{"failed", failed}, {"gains", GainsJson(e.gains, s.robot.n)}});
+      }
+      c["schedule"] = sched;
+    }
+  }
+  if (s.controller == ControllerKind::kLosPathFollowing) {
+    const LosOptions& o = s.los;
+    c["los"] = {{"kp", o.kp},
+                {"kd", o.kd},
+                {"k_theta", o.k_theta},
+                {"lookahead", o.lookahead},
+                {"phi0_max", o.phi0_max},
+                {"speed_gain", o.speed_gain},
+                {"omega_max_ratio", o.omega_max_ratio},
+                {"point", o.point == LosPoint::kHead ? "head" : "cm"}};
+  }
+  if (s.controller == ControllerKind::kCostDescentAdaptive) {
+    const AdaptiveOptions& o = s.adaptive;
+    c["adaptive"] = {{"failed_phi_weight", o.failed_phi_weight},
+                     {"neighbour_phi_weight", o.neighbour_phi_weight},
+                     {"amplitude_exponent", o.amplitude_exponent},
+                     {"max_alpha", o.max_alpha}};
+  }
+  return c;
+}
+
 }  // namespace
 
 json ScenarioToJson(const Scenario& s) {
@@ -150,45 +191,7 @@ json ScenarioToJson(const Scenario& s) {
           {{"type", "box"}, {"x", o.x}, {"y", o.y}, {"w", o.w}, {"h", o.h}, {"angle", o.angle}});
   }
   j["world"] = {{"contact_friction", s.plant.world.contact_friction}, {"obstacles", obstacles}};
-  json c{{"type", ToString(s.controller)},
-         {"period", s.control_period},
-         {"friction", FrictionJson(s.controller_friction)},
-         {"serpenoid", SerpenoidJson(s.serpenoid())}};
-  if (s.controller == ControllerKind::kGait) {
-    c["gait"] = {{"kp", s.gait.kp}, {"kd", s.gait.kd}};
-  } else {
-    json g = json::object();
-    // Empty vectors mean the defaults (sized from n when the controller is built): left out.
-    c["gains"] = GainsJson(s.gains, s.robot.n);
-    if (!s.schedule.empty()) {
-      json sched = json::array();
-      for (const GainScheduleEntry& e : s.schedule) {
-        json failed = json::array();
-        for (int j : e.failed) failed.push_back(j + 1);
-        sched.push_back({{"failed", failed}, {"gains", GainsJson(e.gains, s.robot.n)}});
-      }
-      c["schedule"] = sched;
-    }
-  }
-  if (s.controller == ControllerKind::kLosPathFollowing) {
-    const LosOptions& o = s.los;
-    c["los"] = {{"kp", o.kp},
-                {"kd", o.kd},
-                {"k_theta", o.k_theta},
-                {"lookahead", o.lookahead},
-                {"phi0_max", o.phi0_max},
-                {"speed_gain", o.speed_gain},
-                {"omega_max_ratio", o.omega_max_ratio},
-                {"point", o.point == LosPoint::kHead ? "head" : "cm"}};
-  }
-  if (s.controller == ControllerKind::kCostDescentAdaptive) {
-    const AdaptiveOptions& o = s.adaptive;
-    c["adaptive"] = {{"failed_phi_weight", o.failed_phi_weight},
-                     {"neighbour_phi_weight", o.neighbour_phi_weight},
-                     {"amplitude_exponent", o.amplitude_exponent},
-                     {"max_alpha", o.max_alpha}};
-  }
-  j["controller"] = c;
+  j["controller"] = ControllerJson(s);
   json init{{"x_h", s.initial.x_h},
             {"y_h", s.initial.y_h},
             {"theta_1", s.initial.theta_1},

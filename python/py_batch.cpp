@@ -65,31 +65,29 @@ py::dict SweepColumns(const std::string& param, const std::vector<SweepRow>& row
 py::dict AtlasColumns(const std::vector<AtlasRow>& rows) {
   const auto k = static_cast<py::ssize_t>(rows.size());
   py::dict out;
-  py::list joints, times, controller, divergence;
+  py::list joints, times, mode, controller, divergence;
   py::array_t<long> seed(k);
-  py::array_t<bool> diverged(k), tracked(k);
-  py::array_t<double> wall(k);
+  py::array_t<bool> diverged(k), tracked(k), recovered(k);
+  py::array_t<double> wall(k), ratio(k);
   for (py::ssize_t i = 0; i < k; ++i) {
     const AtlasRow& r = rows[i];
-    std::string j, t;
-    for (size_t a = 0; a < r.c.joints.size(); ++a) {
-      j += (a ? ";" : "") + std::to_string(r.c.joints[a]);
-      t += (a ? ";" : "") + fmt::format("{}", r.c.time);
-    }
-    joints.append(j), times.append(t), controller.append(r.c.controller),
-        divergence.append(r.metrics.divergence);
+    const FailureCase fc{r.c.joints, r.c.time, r.c.mode};
+    joints.append(FailureJointsText(fc)), times.append(FailureTimesText(fc)), mode.append(r.c.mode);
+    controller.append(r.c.controller), divergence.append(r.metrics.divergence);
     seed.mutable_data()[i] = r.c.seed;
     diverged.mutable_data()[i] = r.metrics.diverged, tracked.mutable_data()[i] = r.tracked;
+    recovered.mutable_data()[i] = r.recovered, ratio.mutable_data()[i] = r.recovery_ratio;
     wall.mutable_data()[i] = r.wall_seconds;
   }
-  out["joints"] = joints, out["times"] = times, out["seed"] = seed, out["controller"] = controller;
+  out["joints"] = joints, out["times"] = times, out["mode"] = mode, out["seed"] = seed;
+  out["controller"] = controller;
   for (const std::string& name : MetricNames()) {
     py::array_t<double> col(k);
     for (py::ssize_t i = 0; i < k; ++i) col.mutable_data()[i] = rows[i].metrics.get(name);
     out[py::str(name)] = col;
   }
-  out["diverged"] = diverged, out["tracked"] = tracked, out["wall_seconds"] = wall;
-  out["divergence"] = divergence;
+  out["diverged"] = diverged, out["tracked"] = tracked, out["recovered"] = recovered;
+  out["recovery_ratio"] = ratio, out["wall_seconds"] = wall, out["divergence"] = divergence;
   return out;
 }
 

@@ -20,11 +20,16 @@ def test_atlas_equals_the_cli_atlas(cli, tmp_path):
     assert got["controller"] == [r["controller"] for r in rows]
     numpy.testing.assert_array_equal(got["seed"], [int(r["seed"]) for r in rows])
     numpy.testing.assert_array_equal(got["tracked"], [r["tracked"] == "1" for r in rows])
+    numpy.testing.assert_array_equal(got["recovered"], [r["recovered"] == "1" for r in rows])
+    numpy.testing.assert_array_equal(got["recovery_ratio"], [float(r["recovery_ratio"]) for r in rows])
+    assert got["mode"] == [r["mode"] for r in rows] == ["free"] * 10
     for name in snakesim.metric_names():
         numpy.testing.assert_array_equal(got[name], [float(r[name]) for r in rows], err_msg=name)
     assert (tmp_path / "module" / "atlas.csv").is_file()
     with pytest.raises(snakesim.InputError, match="joint 12 does not exist"):
         snakesim.atlas("case1_right_turn_truth", joints=[12], duration=1)
+    with pytest.raises(snakesim.InputError, match="did you mean 'locked'"):
+        snakesim.atlas("case1_right_turn_truth", joints=[3], modes=["lockd"], duration=1)
     pandas = pytest.importorskip("pandas")
     df = snakesim.atlas("case1_right_turn_truth", joints=[3], times=[0], duration=0.5, as_dataframe=True)
     assert isinstance(df, pandas.DataFrame) and list(df["joints"]) == ["", "3"]
