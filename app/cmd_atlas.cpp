@@ -16,6 +16,7 @@
 #include "batch/atlas.h"
 #include "batch/shard.h"
 #include "io/atomic_file.h"
+#include "io/input_error.h"
 #include "io/scenario_load.h"
 
 namespace snakesim::app {
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 struct AtlasArgs {
   std::string scenario, joints = "all", out = "out/atlas", shard;
   std::vector<double> times = {0.};
-  std::vector<long> seeds;
+  std::string seeds;
   std::vector<std::string> controllers, sets, modes = {"free"};
   bool pairs = false;
   double tracked_below = 0.15, recovered_within = kDefaultRecoveredWithin, duration = -1.;
@@ -63,10 +64,7 @@ std::string AtlasCommandLine(const AtlasArgs& a) {
   std::string c = "snakesim atlas " + a.scenario + " --joints " + a.joints + " --times ";
   for (size_t i = 0; i < a.times.size(); ++i) c += fmt::format("{}{}", i ? "," : "", a.times[i]);
   if (a.pairs) c += " --pairs";
-  if (!a.seeds.empty()) {
-    c += " --seeds ";
-    for (size_t i = 0; i < a.seeds.size(); ++i) c += fmt::format("{}{}", i ? "," : "", a.seeds[i]);
-  }
+  if (!a.seeds.empty()) c += " --seeds " + a.seeds;
   if (!a.controllers.empty()) {
     c += " --controllers ";
     for (size_t i = 0; i < a.controllers.size(); ++i) c += (i ? "," : "") + a.controllers[i];
@@ -95,10 +93,7 @@ int DoAtlas(const AtlasArgs& a) {
   o.joints = AtlasParseJoints(a.joints);
   o.times = a.times;
   o.pairs = a.pairs;
-  for (long s : a.seeds) {
-    if (s < 0 || s > 4294967295L) throw InputError(fmt::format("--seeds: {} must be a whole number >= 0", s));
-    o.seeds.push_back(static_cast<unsigned>(s));
-  }
+  o.seeds = ParseSeedList(a.seeds, "--seeds");
   o.controllers = a.controllers;
   o.modes = a.modes;
   o.tracked_below = a.tracked_below;
@@ -176,7 +171,7 @@ Action AddAtlasCommand(CLI::App& app) {
       ->check(FiniteNumber())
       ->capture_default_str();
   c->add_flag("--pairs", a->pairs, "Also every pair of the joints failing together");
-  c->add_option("--seeds", a->seeds, "Noise seeds, e.g. 1,2,3 (default: the scenario's)")->delimiter(',');
+  c->add_option("--seeds", a->seeds, "Noise seeds, e.g. 1,2,3 or 1-10 (default: the scenario's)");
   c->add_option("--controllers", a->controllers,
                 "controller.type values to run, e.g. cost_descent (default: the scenario's)")
       ->delimiter(',');

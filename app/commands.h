@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "batch/run.h"
 
@@ -27,6 +28,10 @@ inline CLI::Validator FiniteNumber() {
       },
       "FINITE");
 }
+
+// A list of seeds or joint numbers with ranges, "1-5,8" → 1, 2, 3, 4, 5, 8 (`atlas --seeds`, `tune
+// --tune-seeds`, `--eval-seeds`, `--joints`); "" → none. InputError naming `option` for anything else.
+std::vector<unsigned> ParseSeedList(const std::string& text, const std::string& option);
 
 // The trace options of every command that writes traces (`run`, `sweep --traces`, `reproduce`):
 // `--trace none|csv|h5` (none: no trace; csv, h5: the same as --trace-format), `--trace-format csv|h5`,
@@ -58,7 +63,8 @@ inline void AddShardOption(CLI::App* c, std::string& shard) {
 // `snakesim atlas SCENARIO [--joints all|LIST] [--times LIST] [--pairs] [--seeds LIST] [--controllers LIST]
 // [--tracked-below M] [--duration S] [--set KEY=VALUE …] [--out DIR] [--jobs N] [--shard I/N]`
 Action AddAtlasCommand(CLI::App& app);
-// `snakesim tune SCENARIO --param KEY --range A:B [--log] [--tie] … [failure set, seeds, objective, optimiser]`
+// `snakesim tune SCENARIO --param KEY --range A:B [--log] [--tie] … [failure set, seeds, objective,
+// optimiser]`
 Action AddTuneCommand(CLI::App& app);
 // `snakesim merge SHARD_DIR… --out DIR`
 Action AddMergeCommand(CLI::App& app);
