@@ -109,13 +109,18 @@ struct Optimisation {
   TuneRun run;
   std::exception_ptr error;
   nlopt::opt* opt = nullptr;
+  std::vector<double> u0;  // the start's coordinates
 
   double evaluate(const std::vector<double>& u) {
     const int k = static_cast<int>(run.history.size());
     TuneEval e;
     e.index = k + 1;
     e.u = u;
-    for (size_t i = 0; i < u.size(); ++i) e.values.push_back(TuneValueOf(o->params[i], u[i]));
+    // At the start's coordinate, the start's value itself (exp(log x) is not always x to the last bit).
+    for (size_t i = 0; i < u.size(); ++i)
+      e.values.push_back(u[i] == u0[i] && run.start[i] >= o->params[i].lo && run.start[i] <= o->params[i].hi
+                             ? run.start[i]
+                             : TuneValueOf(o->params[i], u[i]));
     if (k < static_cast<int>(replay.size())) {
       if (replay[k].u != u)
         throw InputError(fmt::format(
@@ -181,6 +186,7 @@ TuneRun Optimise(const TuneOptions& o, const TuneProblem& problem, const std::st
   opt.set_initial_step(std::vector<double>(d, 0.1));
   std::vector<double> u;
   for (int i = 0; i < d; ++i) u.push_back(TuneUnitOf(o.params[i], z.run.start[i]));
+  z.u0 = u;
   double f = 0.;
   try {
     z.run.stop = ResultName(opt.optimize(u, f));
