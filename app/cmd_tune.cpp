@@ -27,6 +27,7 @@ struct TuneArgs {
   std::vector<double> times;
   std::string tune_seeds, eval_seeds;
   int budget = 50, jobs = 0;
+  double initial_step = 0.1;
   bool per_joint = false;
   double recovered_within = kDefaultRecoveredWithin, penalty = 10., duration = -1.;
   CLI::App* cmd = nullptr;
@@ -92,6 +93,7 @@ TuneOptions MakeTuneOptions(const TuneArgs& a) {
   o.eval_seeds = ParseSeedList(a.eval_seeds, "--eval-seeds");
   o.optimizer = a.optimizer;
   o.budget = a.budget;
+  o.initial_step = a.initial_step;
   o.per_joint = a.per_joint;
   CheckTuneOptions(o);
   return o;
@@ -114,6 +116,7 @@ std::string TuneCommandLine(const TuneArgs& a, const TuneOptions& o) {
   c += " --objective " + a.objective;
   for (const std::string& m : a.maxima) c += " --max " + m;
   c += fmt::format(" --optimizer {} --budget {}", a.optimizer, a.budget);
+  if (a.initial_step != 0.1) c += fmt::format(" --initial-step {}", a.initial_step);
   if (a.per_joint) c += " --per-joint";
   if (a.recovered_within != kDefaultRecoveredWithin)
     c += fmt::format(" --recovered-within {}", a.recovered_within);
@@ -204,6 +207,10 @@ Action AddTuneCommand(CLI::App& app) {
                 "bobyqa, cobyla, neldermead, sbplx (local); crs2, isres, esch (global)")
       ->capture_default_str();
   c->add_option("--budget", a->budget, "Objective evaluations (per joint with --per-joint)")
+      ->capture_default_str();
+  c->add_option("--initial-step", a->initial_step,
+                "The local optimisers' first step, a fraction of each range (in log units with --log)")
+      ->check(FiniteNumber())
       ->capture_default_str();
   c->add_flag("--per-joint", a->per_joint,
               "One tuning per joint of --joints; writes a gain schedule (controller.schedule)");

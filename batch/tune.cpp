@@ -183,7 +183,7 @@ TuneRun Optimise(const TuneOptions& o, const TuneProblem& problem, const std::st
   opt.set_min_objective(&Optimisation::Call, &z);
   opt.set_maxeval(o.budget);
   opt.set_xtol_rel(1e-10);
-  opt.set_initial_step(std::vector<double>(d, 0.1));
+  opt.set_initial_step(std::vector<double>(d, o.initial_step));
   std::vector<double> u;
   for (int i = 0; i < d; ++i) u.push_back(TuneUnitOf(o.params[i], z.run.start[i]));
   z.u0 = u;
@@ -232,6 +232,9 @@ void CheckTuneOptions(const TuneOptions& o) {
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
     throw InputError("--optimizer " + o.optimizer + ": one of " + list);
   }
+  if (!(o.initial_step > 0. && o.initial_step <= 0.5))
+    throw InputError(
+        fmt::format("--initial-step {}: must be in (0, 0.5] (a fraction of each range)", o.initial_step));
   if (o.budget < 1 || o.budget > 1000000)
     throw InputError(fmt::format("--budget {}: must be 1 to 1000000", o.budget));
   for (unsigned t : o.tune_seeds)

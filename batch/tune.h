@@ -31,7 +31,8 @@ struct TuneOptions {
   std::string optimizer = "bobyqa";
   int budget = 50;  // evaluations (per joint with per_joint)
   bool per_joint = false;
-  unsigned rng_seed = 1;  // NLopt's random numbers
+  unsigned rng_seed = 1;      // NLopt's random numbers
+  double initial_step = 0.1;  // the local optimisers' first step in u ∈ [0, 1] (BOBYQA's ρ_begin)
   // Called after each evaluation (a new one or one read back from the history), from the optimiser's thread.
   std::function<void(int eval, int budget, double objective, double best)> progress;
 };

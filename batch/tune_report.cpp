@@ -49,7 +49,8 @@ nlohmann::json ProtocolJson(const TuneOptions& o) {
           {"per_joint", o.per_joint},
           {"recovered_within", p.recovered_within},
           {"divergence_penalty", p.divergence_penalty},
-          {"nlopt_seed", o.rng_seed}};
+          {"nlopt_seed", o.rng_seed},
+          {"initial_step", o.initial_step}};
 }
 
 // One table row per parameter: the scenario's value and each tuning's best.
