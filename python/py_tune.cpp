@@ -104,7 +104,7 @@ py::object PyTune(const py::object& scenario,
   o.problem = MakeProblem(scenario, source, failures, objective, maxima, recovered_within, penalty, jobs);
   for (const auto& [key, lo, hi, log, tie] : params) o.params.push_back(TuneParam{key, lo, hi, log, tie});
   o.tune_seeds = tune_seeds, o.eval_seeds = eval_seeds;
-  o.optimizer = optimizer, o.budget = budget, o.per_joint = per_joint;
+  o.optimizer = optimizer, o.budget = budget, o.per_joint = per_joint, o.initial_step = initial_step;
   CheckTuneOptions(o);
   PrepareOutputDir(out, "out");
   std::string tune_json;

@@ -40,19 +40,21 @@ def _param(p):
 
 
 def tune(scenario, params, failures=None, *, tune_seeds=None, eval_seeds=None, objective="mean_err_pos_after_failure",
-         maxima=None, optimizer="bobyqa", budget=50, per_joint=False, recovered_within=1.5, divergence_penalty=10.0,
+         maxima=None, optimizer="bobyqa", budget=50, initial_step=0.1, per_joint=False, recovered_within=1.5, divergence_penalty=10.0,
          out=None, resume=False, jobs=0, source=None):
     """`snakesim tune`: params is a list of dict(key=..., range=(lo, hi), log=False, tie=False) or tuples
     (key, lo, hi[, log[, tie]]); failures, objective and maxima as objective(); tune_seeds (None: the scenario's)
     are what the optimiser sees, eval_seeds (disjoint) what the result is judged on; optimizer one of bobyqa,
-    cobyla, neldermead, sbplx, crs2, isres, esch; budget: evaluations (per joint with per_joint=True, which
+    cobyla, neldermead, sbplx, crs2, isres, esch; initial_step: the local ones' first step (a fraction of
+    each range); budget: evaluations (per joint with per_joint=True, which
     writes a gain schedule). out: the directory of history.csv, tune.json, tune.md and tuned.json (None: a
     temporary one); resume=True continues the tuning in out from its history. Returns tune.json as a dict.
     """
     plist = [_param(p) for p in params]
     args = (scenario, plist, _failure_set(failures), [int(s) for s in (tune_seeds or [])],
             [int(s) for s in (eval_seeds or [])], str(objective),
-            {str(k): float(v) for k, v in (maxima or {}).items()}, str(optimizer), int(budget), bool(per_joint),
+            {str(k): float(v) for k, v in (maxima or {}).items()}, str(optimizer), int(budget), float(initial_step),
+            bool(per_joint),
             float(recovered_within), float(divergence_penalty))
     if out is None:
         if resume:
