@@ -97,9 +97,9 @@ py::object PyTune(const py::object& scenario,
                   const std::vector<std::tuple<std::string, double, double, bool, bool>>& params,
                   const py::object& failures, const std::vector<unsigned>& tune_seeds,
                   const std::vector<unsigned>& eval_seeds, const std::string& objective,
-                  const py::dict& maxima, const std::string& optimizer, int budget, bool per_joint,
-                  double recovered_within, double penalty, const std::string& out, bool resume, int jobs,
-                  const std::optional<std::string>& source) {
+                  const py::dict& maxima, const std::string& optimizer, int budget, double initial_step,
+                  bool per_joint, double recovered_within, double penalty, const std::string& out,
+                  bool resume, int jobs, const std::optional<std::string>& source) {
   TuneOptions o;
   o.problem = MakeProblem(scenario, source, failures, objective, maxima, recovered_within, penalty, jobs);
   for (const auto& [key, lo, hi, log, tie] : params) o.params.push_back(TuneParam{key, lo, hi, log, tie});
@@ -136,8 +136,8 @@ void BindTune(py::module_& m) {
   m.def("_objective", &PyObjective, "scenario"_a, "params"_a, "failures"_a, "seeds"_a, "objective"_a,
         "maxima"_a, "recovered_within"_a, "divergence_penalty"_a, "jobs"_a, "source"_a, "details"_a);
   m.def("_tune", &PyTune, "scenario"_a, "params"_a, "failures"_a, "tune_seeds"_a, "eval_seeds"_a,
-        "objective"_a, "maxima"_a, "optimizer"_a, "budget"_a, "per_joint"_a, "recovered_within"_a,
-        "divergence_penalty"_a, "out"_a, "resume"_a, "jobs"_a, "source"_a);
+        "objective"_a, "maxima"_a, "optimizer"_a, "budget"_a, "initial_step"_a, "per_joint"_a,
+        "recovered_within"_a, "divergence_penalty"_a, "out"_a, "resume"_a, "jobs"_a, "source"_a);
 }
 
 }  // namespace snakesim::py_module

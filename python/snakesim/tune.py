@@ -40,7 +40,8 @@ def _param(p):
 
 
 def tune(scenario, params, failures=None, *, tune_seeds=None, eval_seeds=None, objective="mean_err_pos_after_failure",
-         maxima=None, optimizer="bobyqa", budget=50, initial_step=0.1, per_joint=False, recovered_within=1.5, divergence_penalty=10.0,
+         maxima=None, optimizer="bobyqa", budget=50, initial_step=0.1, per_joint=False, recovered_within=1.5,
+         divergence_penalty=10.0,
          out=None, resume=False, jobs=0, source=None):
     """`snakesim tune`: params is a list of dict(key=..., range=(lo, hi), log=False, tie=False) or tuples
     (key, lo, hi[, log[, tie]]); failures, objective and maxima as objective(); tune_seeds (None: the scenario's)
