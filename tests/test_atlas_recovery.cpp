@@ -83,8 +83,9 @@ TEST(AtlasRecovery, RecoveredFollowsFromTheRowsAndSurvivesTheCsv) {
     const double healthy = base->healthy_windows[r.c.time == 0. ? 0 : 1].second;
     EXPECT_DOUBLE_EQ(r.recovery_ratio, r.metrics.get("mean_err_pos_after_failure") / healthy);
     EXPECT_EQ(r.recovered, r.recovery_ratio <= 1.5);
-    if (r.c.time == 0.)
+    if (r.c.time == 0.) {
       EXPECT_DOUBLE_EQ(r.metrics.get("mean_err_pos_after_failure"), r.metrics.get("mean_err_pos"));
+    }
     recovered += r.recovered;
   }
   const std::vector<AtlasRow> back = ParseAtlasCsv(AtlasCsv(rows), "atlas.csv");

@@ -192,7 +192,7 @@ TEST(GainSchedule, BadEntriesAreTheFileReadersErrors) {
       std::string::npos);
   EXPECT_NE(message({{{"failed", {5}}, {"gains", {{"K_w1", {-1., 1., 1.}}}}}}).find(kBadK_w1),
             std::string::npos);
-  EXPECT_NE(message({{{"failed", {5}}, {"gainz", g}}}).find("did you mean"), std::string::npos);
+  EXPECT_NE(message({{{"failed", {5}}, {"gains", g}, {"gainz", g}}}).find("did you mean"), std::string::npos);
   EXPECT_NE(message({{{"failed", {5}}, {"gains", g}}}, "gait").find("only read with type"),
             std::string::npos);
   EXPECT_EQ(message({{{"failed", {5}}, {"gains", g}}}, "cost_descent_adaptive"), "accepted");

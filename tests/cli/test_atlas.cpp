@@ -98,7 +98,8 @@ TEST(CliAtlas, PairsAddAJointByJointHeatmap) {
   ASSERT_EQ(rows.size(), 1u + 2u * (1u + 3u + 3u));  // per seed: baseline, 3 singles, 3 pairs
   EXPECT_EQ(rows[5][0], "2;4");
   EXPECT_EQ(rows[5][1], "1;1");
-  EXPECT_EQ(rows[8][2], "2");  // the second seed's baseline
+  EXPECT_EQ(rows[5][2], "free");
+  EXPECT_EQ(rows[8][3], "2");  // the second seed's baseline
   const std::string md = Slurp(d + "/atlas.md");
   EXPECT_NE(md.find("fig/pairs_cost_descent_t1.png"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(d + "/fig/pairs_cost_descent_t1.png"));
