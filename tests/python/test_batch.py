@@ -10,7 +10,7 @@ def test_run_function_returns_metrics_json_keys(tmp_path):
     assert list(m)[:6] == ["scenario", "source", "plant", "n", "estimator", "seed"]
     assert m["plant"] == "model" and m["duration"] == pytest.approx(0.5)
     assert set(snakesim.metric_names()) <= set(m)
-    with pytest.raises(snakesim.InputError, match="plant = 'rk4'"):
+    with pytest.raises(snakesim.InputError, match='plant.type = "rk4": must be one of: box2d, model'):
         snakesim.run("case1_sine_truth", plant="rk4")
     doc = snakesim.load_scenario("case1_sine_truth")
     doc["reference"]["vx"] = -1.0

@@ -31,7 +31,8 @@ def test_objective_is_the_tunings_first_evaluation(tmp_path):
     start = result["tunings"][0]["start"]["controller.gains.K_phi"]
     j = snakesim.objective(doc, {"controller.gains.K_phi": start}, failures=FAIL, seeds=[1])
     assert j == result["tunings"][0]["start_objective"]
-    d = snakesim.objective(doc, {"controller.gains.K_phi": start}, failures=FAIL, seeds=[2], details=True)
+    # The evaluation's "scenario's" row is the scenario as given (the paper's K_phi), on the evaluation seed.
+    d = snakesim.objective(doc, {}, failures=FAIL, seeds=[2], details=True)
     assert d["objective"] == result["evaluation"]["scenario"]["objective"]
     assert d["runs"] == 2 and d["cells"] == 1
     tuned = json.loads((tmp_path / "tuned.json").read_text())
