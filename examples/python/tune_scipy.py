@@ -35,7 +35,8 @@ def main():
     tune_seeds = [int(s) for s in a.tune_seeds.split(",")]
     eval_seeds = [int(s) for s in a.eval_seeds.split(",")]
     keys = ["controller.gains.K_phi", "controller.gains.K_w2.0", "controller.gains.K_w2.1"]
-    paper = {"controller.gains.K_phi": 20.0, "controller.gains.K_w2.0": 400.0, "controller.gains.K_w2.1": 400.0}
+    # The start: the paper's K_w2 (eq. 15) and K_phi = 20 on every joint (the paper's, but 10 on joint 1).
+    start = {"controller.gains.K_phi": 20.0, "controller.gains.K_w2.0": 400.0, "controller.gains.K_w2.1": 400.0}
 
     def params(x):  # x: log10 of the values
         return {k: 10.0 ** v for k, v in zip(keys, x)}
@@ -49,13 +50,13 @@ def main():
         print(f"  evaluation {len(calls)}: {shown} -> {value:.5f} m")
         return value
 
-    x0 = numpy.log10([paper[k] for k in keys])
+    x0 = numpy.log10([start[k] for k in keys])
     print(f"tuning {a.scenario}, joint {a.joint} failing at {a.at} s, seeds {tune_seeds}, {a.evals} evaluations")
     res = scipy.optimize.minimize(f, x0, method="Nelder-Mead", options={"maxfev": a.evals, "xatol": 1e-3})
     best = params(res.x)
-    print(f"best on the tuning seeds: {res.fun:.5f} m after the failure (the paper's gains: {calls[0]:.5f} m)")
+    print(f"best on the tuning seeds: {res.fun:.5f} m after the failure (the start: {calls[0]:.5f} m)")
     judged = {name: snakesim.objective(doc, p, failures=failures, seeds=eval_seeds, details=True)
-              for name, p in (("paper", paper), ("tuned", best))}
+              for name, p in (("the paper's", {}), ("tuned", best))}
     for name, d in judged.items():
         print(f"evaluation seeds {eval_seeds}, {name} gains: mean e_pos after the failure "
               f"{d['mean_err_pos_after_failure']:.5f} m, healthy {d['healthy_mean_err_pos']:.5f} m, "

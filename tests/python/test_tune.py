@@ -55,4 +55,4 @@ def test_scipy_example_runs():
     p = subprocess.run([sys.executable, os.path.join(EXAMPLES, "tune_scipy.py"), "--scenario",
                         "case2_right_turn_truth", "--duration", "4", "--at", "2", "--evals", "4", "--eval-seeds", "2"],
                        capture_output=True, text=True, timeout=300, check=True)
-    assert "best on the tuning seeds" in p.stdout and "evaluation seeds [2], tuned gains" in p.stdout, p.stdout
+    assert "best on the tuning seeds" in p.stdout and "evaluation seeds [2], tuned gains" in p.stdout and "the paper's gains" in p.stdout, p.stdout
