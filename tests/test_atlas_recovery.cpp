@@ -9,6 +9,7 @@
 #include "batch/failure_set.h"
 #include "io/input_error.h"
 #include "io/scenario_file.h"
+#include "sim/metrics.h"
 #include "tests/test_support.h"
 
 namespace snakesim {
@@ -54,6 +55,37 @@ TEST(Recovery, RunsAndCellsByTheCriterion) {
   EXPECT_FALSE(CellRecovers(2, 3));
   EXPECT_TRUE(CellRecovers(3, 3));
   EXPECT_FALSE(CellRecovers(0, 0));
+}
+
+// R1 by hand: e_p(t) = t held over each 0.1 s control step, joint 2 failed from t = 2 s: the mean after the
+// failure is the rectangle rule's mean of e_p over [2, 4); a window from 1 s likewise over [1, 4).
+TEST(Recovery, TheMeanAfterTheFailureAndTheWindowsAreTheRectangleRulesMeans) {
+  MetricsAccumulator acc;
+  acc.set_windows({1., 10.});
+  double after = 0., from1 = 0.;
+  State x(3);
+  for (int k = 0; k < 40; ++k) {
+    TraceRow row;
+    row.t = 0.1 * k;
+    x.q(0) = row.t;  // the reference stays at the origin: e_p = t
+    row.x = x;
+    row.failed = {false, row.t >= 2.};
+    acc.add(row);
+    if (k >= 20) after += 0.1 * row.t;
+    if (k >= 10) from1 += 0.1 * row.t;
+  }
+  const Metrics m = acc.finish(4., x, 40, false, "");
+  EXPECT_NEAR(m.get("mean_err_pos_after_failure"), after / 2., 1e-12);
+  const std::vector<double> w = acc.window_means(4.);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NEAR(w[0], from1 / 3., 1e-12);
+  EXPECT_TRUE(std::isnan(w[1]));  // not reached
+  MetricsAccumulator healthy;
+  TraceRow row;
+  row.x = State(3);
+  row.failed = {false, false};
+  healthy.add(row);
+  EXPECT_TRUE(std::isnan(healthy.finish(1., State(3), 1, false, "").get("mean_err_pos_after_failure")));
 }
 
 // A real atlas (Case 2 on the model plant, true state, 6 s): recovered and its ratio follow from the rows,
