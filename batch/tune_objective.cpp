@@ -37,12 +37,22 @@ double Mean(const std::vector<double>& v) {
   return s / static_cast<double>(v.size());
 }
 
+// A constraint's metric: NAME itself, or max_NAME for a per-step quantity (`--max tau_norm=5`: the trace's
+// ‖τ‖ at every step ≤ 5, i.e. max_tau_norm ≤ 5).
+std::string ConstraintMetric(const std::string& name) {
+  const std::vector<std::string>& known = MetricNames();
+  if (std::find(known.begin(), known.end(), name) == known.end() &&
+      std::find(known.begin(), known.end(), "max_" + name) != known.end())
+    return "max_" + name;
+  return name;
+}
+
 }  // namespace
 
 void CheckTuneProblem(const TuneProblem& p) {
   CheckMetricName(p.objective, "--objective", true);
   for (const auto& [name, limit] : p.maxima) {
-    CheckMetricName(name, "--max", false);
+    CheckMetricName(ConstraintMetric(name), "--max", false);
     if (!(limit > 0.) || !std::isfinite(limit))
       throw InputError(fmt::format("--max {}={}: the bound must be a finite number > 0", name, limit));
   }
@@ -149,7 +159,7 @@ TuneScore ScoreTuneRows(const TuneProblem& p, const std::vector<AtlasRow>& rows)
   for (const auto& [name, limit] : p.maxima) {
     double worst = 0.;
     for (const AtlasRow& r : rows) {
-      const double v = r.metrics.get(name);
+      const double v = r.metrics.get(ConstraintMetric(name));
       worst = std::max(worst,
                        r.metrics.diverged || !std::isfinite(v) ? std::numeric_limits<double>::infinity() : v);
     }

@@ -101,6 +101,8 @@ TEST(TuneObjective, MetricsRecoveryAndConstraintsScoreTheRuns) {
   const TuneScore c = ScoreTuneRows(p, rows);
   EXPECT_DOUBLE_EQ(c.penalty, p.divergence_penalty * 1.);  // max / bound − 1 = 1
   EXPECT_DOUBLE_EQ(c.objective, rows[1].metrics.get("mean_err_pos") + c.penalty);
+  p.maxima = {{"tau_norm", tau / 2.}};  // the spelling: the per-step ‖τ‖, whose maximum is max_tau_norm
+  EXPECT_DOUBLE_EQ(ScoreTuneRows(p, rows).penalty, c.penalty);
   p.objective = "mean_err_pos_aftr_failure";
   EXPECT_THROW(CheckTuneProblem(p), InputError);
 }
