@@ -1,4 +1,5 @@
-// `snakesim merge SHARD_DIR… --out DIR`: the outputs of `sweep`, `table` or `atlas` run with --shard I/N
+// `snakesim merge SHARD_DIR… --out DIR`: the outputs of `sweep`, `table`, `atlas`, `reproduce` or `tune`'s
+// evaluation run with --shard I/N
 // (batch/shard.h) combined into the files one unsharded run writes: the line files interleaved back into run
 // order, then what the command builds from them (atlas: atlas.md and its figures; sweep --traces: the runs'
 // directories DIR/runs/NNN/ copied).
@@ -12,6 +13,7 @@
 #include "app/atlas_output.h"
 #include "app/commands.h"
 #include "app/reproduce_output.h"
+#include "app/tune_output.h"
 #include "batch/reproduce_template.h"
 #include "batch/shard.h"
 #include "io/atomic_file.h"
@@ -70,6 +72,7 @@ int DoMerge(const MergeArgs& a) {
       throw InputError("--out " + a.out + ": is one of the shard directories; merge into another directory");
   const MergedShards m = MergeShards(a.shards);
   const OutputLock lock(a.out, "--out");
+  if (m.manifest.command == "tune") return MergeTune(m, a.out);  // eval.csv: the shards' own, as below
   // reproduce_runs.csv is the shards' own (the results the report is rebuilt from), not an output.
   if (m.manifest.command != "reproduce")
     for (const auto& [name, text] : m.files) WriteFileAtomically((fs::path(a.out) / name).string(), text);

@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "app/tune_output.h"
+#include "batch/shard.h"
 #include "batch/tune.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -25,7 +26,7 @@ struct TuneArgs {
   std::string scenario, out, resume, joints, objective = "mean_err_pos_after_failure", optimizer = "bobyqa";
   std::vector<std::string> params, ranges, maxima, sets, modes;
   std::vector<double> times;
-  std::string tune_seeds, eval_seeds;
+  std::string tune_seeds, eval_seeds, shard;
   int budget = 50, jobs = 0;
   double initial_step = 0.1;
   bool per_joint = false;
@@ -125,8 +126,28 @@ std::string TuneCommandLine(const TuneArgs& a, const TuneOptions& o) {
   return c;
 }
 
+// --shard I/N: shard I of the evaluation of the finished tuning in --resume DIR, into --out.
+int DoTuneShard(const TuneArgs& a, TuneOptions& o) {
+  const ShardSpec shard = ParseShard(a.shard);
+  if (a.resume.empty() || a.out.empty())
+    throw InputError("--shard " + a.shard +
+                     ": give --resume DIR (the finished tuning) and --out (this shard's directory)");
+  if (o.eval_seeds.empty())
+    throw InputError("--shard " + a.shard + ": nothing to shard without --eval-seeds");
+  if (std::filesystem::weakly_canonical(a.out) == std::filesystem::weakly_canonical(a.resume))
+    throw InputError("--out " + a.out + ": is the tuning's directory; give each shard its own");
+  const OutputLock lock(a.out, "--out");
+  o.replay_only = true;
+  const std::vector<TuneRun> runs = RunTuning(o, a.resume, true);  // the history, replayed: nothing new runs
+  TuneReportMeta meta;
+  meta.command = TuneCommandLine(a, o);
+  meta.scenario_file = a.scenario;
+  return WriteTuneEvaluationShard(a.out, o, runs, TunedDocument(o, runs), shard, meta);
+}
+
 int DoTune(const TuneArgs& a) {
   TuneOptions o = MakeTuneOptions(a);  // everything checked before anything runs
+  if (!a.shard.empty()) return DoTuneShard(a, o);
   const std::string out = !a.out.empty() ? a.out : !a.resume.empty() ? a.resume : "out/tune";
   if (!a.resume.empty() && !a.out.empty() &&
       std::filesystem::weakly_canonical(a.out) != std::filesystem::weakly_canonical(a.resume))
@@ -225,6 +246,10 @@ Action AddTuneCommand(CLI::App& app) {
   c->add_option("--out", a->out, "Output directory (default out/tune; with --resume: DIR)");
   c->add_option("--jobs", a->jobs, "Parallel runs per evaluation (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  c->add_option(
+      "--shard", a->shard,
+      "With --resume DIR of a finished tuning: run only shard I/N of its evaluation into --out (a Slurm "
+      "array); snakesim merge writes tune.md");
   c->add_option("--set", a->sets, "Override a scenario key, KEY=VALUE; repeatable");
   c->add_option("--duration", a->duration, "Override the duration [s]")
       ->check(FiniteNumber() & CLI::Range(0., 1e7));

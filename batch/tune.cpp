@@ -121,6 +121,10 @@ struct Optimisation {
       e.values.push_back(u[i] == u0[i] && run.start[i] >= o->params[i].lo && run.start[i] <= o->params[i].hi
                              ? run.start[i]
                              : TuneValueOf(o->params[i], u[i]));
+    if (k >= static_cast<int>(replay.size()) && o->replay_only)
+      throw InputError(fmt::format("{}: the tuning is not finished ({} evaluations, the optimiser asks for more): "
+                                   "finish it (snakesim tune … --resume DIR), then shard its evaluation",
+                                   path, replay.size()));
     if (k < static_cast<int>(replay.size())) {
       if (replay[k].u != u)
         throw InputError(fmt::format(

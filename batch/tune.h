@@ -33,6 +33,7 @@ struct TuneOptions {
   bool per_joint = false;
   unsigned rng_seed = 1;      // NLopt's random numbers
   double initial_step = 0.1;  // the local optimisers' first step in u ∈ [0, 1] (BOBYQA's ρ_begin)
+  bool replay_only = false;   // the history must hold every evaluation (a shard of the evaluation)
   // Called after each evaluation (a new one or one read back from the history), from the optimiser's thread.
   std::function<void(int eval, int budget, double objective, double best)> progress;
 };

@@ -63,38 +63,37 @@ void CheckTuneProblem(const TuneProblem& p) {
     throw InputError("--objective " + p.objective + ": needs a failure set (--joints, --times or --modes)");
 }
 
-std::vector<AtlasRow> RunTuneSet(const TuneProblem& p, const nlohmann::json& doc,
-                                 const std::vector<unsigned>& seeds) {
+AtlasPlan MakeTuneSetPlan(const TuneProblem& p, const nlohmann::json& doc, const std::vector<unsigned>& seeds) {
   if (p.has_failure_set) {
     AtlasOptions o;
     o.joints = p.failures.joints, o.times = p.failures.times, o.modes = p.failures.modes;
     o.pairs = p.failures.pairs, o.seeds = seeds, o.recovered_within = p.recovered_within;
-    const AtlasPlan plan = MakeAtlasPlan(doc, p.file, o);
-    if (p.observe)
-      for (const Scenario& s : plan.scenarios) p.observe(s);
-    return RunAtlas(plan, p.jobs);
+    return MakeAtlasPlan(doc, p.file, o);
   }
-  // The scenario alone: its own failures, one run per seed.
-  std::vector<Scenario> scenarios;
+  // The scenario alone: its own failures, one run per seed (as an atlas of baselines: no windows).
+  AtlasPlan plan;
+  plan.file = p.file;
+  plan.recovered_within = p.recovered_within;
+  plan.seeds = seeds;
   for (unsigned seed : seeds) {
     nlohmann::json d = doc;
     d["seed"] = seed;
     Scenario s = ParseScenario(d, p.file);
     if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(p.file + ": " + err);
-    if (p.observe) p.observe(s);
-    scenarios.push_back(std::move(s));
+    plan.name = s.name, plan.duration = s.duration, plan.n = s.robot.n;
+    plan.cases.push_back(AtlasCase{{}, 0., seed, ToString(s.controller), "free"});
+    plan.scenarios.push_back(std::move(s));
+    plan.docs.push_back(d.dump());
   }
-  const std::vector<RunResult> results = RunScenariosInParallel(scenarios, p.jobs);
-  std::vector<AtlasRow> rows;
-  for (size_t k = 0; k < results.size(); ++k) {
-    AtlasRow r;
-    r.c.seed = seeds[k];
-    r.metrics = results[k].metrics;
-    r.wall_seconds = results[k].wall_seconds;
-    r.recovered = !r.metrics.diverged;
-    rows.push_back(std::move(r));
-  }
-  return rows;
+  return plan;
+}
+
+std::vector<AtlasRow> RunTuneSet(const TuneProblem& p, const nlohmann::json& doc,
+                                 const std::vector<unsigned>& seeds) {
+  const AtlasPlan plan = MakeTuneSetPlan(p, doc, seeds);
+  if (p.observe)
+    for (const Scenario& s : plan.scenarios) p.observe(s);
+  return RunAtlas(plan, p.jobs);
 }
 
 std::vector<TuneCell> TuneCells(const std::vector<AtlasRow>& rows) {

@@ -48,7 +48,10 @@ struct TuneScore {
 // Checks the objective's and the constraints' names (InputError with "did you mean") and the numbers.
 void CheckTuneProblem(const TuneProblem& p);
 
-// Runs the document `doc` (the parameters' values written in) over the problem's runs for these seeds.
+// The problem's runs of the document `doc` (the parameters' values written in) for these seeds, as an atlas
+// plan (the scenario alone: one healthy-looking case per seed, its own failures kept).
+AtlasPlan MakeTuneSetPlan(const TuneProblem& p, const nlohmann::json& doc, const std::vector<unsigned>& seeds);
+// Runs them (every scenario shown to p.observe first).
 std::vector<AtlasRow> RunTuneSet(const TuneProblem& p, const nlohmann::json& doc,
                                  const std::vector<unsigned>& seeds);
 TuneScore ScoreTuneRows(const TuneProblem& p, const std::vector<AtlasRow>& rows);

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "io/input_error.h"
+
 namespace snakesim {
 
 namespace {
@@ -77,8 +79,9 @@ void ParamTable(std::string& md, const TuneOptions& o, const std::vector<TuneRun
   md += "\n";
 }
 
-void EvaluationTables(std::string& md, const TuneOptions& o, const TuneEvaluation& e) {
-  if (o.eval_seeds.empty()) {
+void EvaluationTables(std::string& md, const std::vector<unsigned>& eval_seeds, const std::string& objective,
+                      const TuneEvaluation& e) {
+  if (eval_seeds.empty()) {
     md +=
         "## Evaluation\n\nNo evaluation seeds (--eval-seeds): the tuned gains were not evaluated on unseen "
         "seeds; the numbers above are on the tuning seeds and say nothing about generalisation.\n";
@@ -89,7 +92,7 @@ void EvaluationTables(std::string& md, const TuneOptions& o, const TuneEvaluatio
       "the "
       "tuned ones on the same runs ({} each).\n\n| gains | objective ({}) | healthy mean_err_pos [m] | "
       "mean_err_pos_after_failure [m] | recovered cells | diverged runs |\n|---|---|---|---|---|---|\n",
-      Join(o.eval_seeds), e.start.runs, o.problem.objective);
+      Join(eval_seeds), e.start.runs, objective);
   for (const auto& [label, s] :
        {std::pair<const char*, const TuneScore&>{"scenario's", e.start}, {"tuned", e.tuned}})
     md += fmt::format("| {} | {} | {} | {} | {}/{} | {} |\n", label, Num(s.objective), Num(s.healthy),
@@ -142,8 +145,51 @@ nlohmann::json TuneJson(const TuneOptions& o, const std::vector<TuneRun>& runs,
   return j;
 }
 
+nlohmann::json TuneEvaluationJson(const std::vector<unsigned>& eval_seeds, const TuneEvaluation& e) {
+  return {{"seeds", eval_seeds}, {"scenario", ScoreJson(e.start)}, {"tuned", ScoreJson(e.tuned)}};
+}
+
+std::string TuneEvaluationMarkdown(const std::vector<unsigned>& eval_seeds, const std::string& objective,
+                                   const TuneEvaluation& e) {
+  std::string md;
+  EvaluationTables(md, eval_seeds, objective, e);
+  return md;
+}
+
+nlohmann::json TuneScoringJson(const TuneProblem& p) {
+  nlohmann::json maxima = nlohmann::json::array();
+  for (const auto& [name, limit] : p.maxima) maxima.push_back({name, limit});
+  return {{"file", p.file},
+          {"has_failure_set", p.has_failure_set},
+          {"objective", p.objective},
+          {"maxima", maxima},
+          {"recovered_within", p.recovered_within},
+          {"divergence_penalty", p.divergence_penalty}};
+}
+
+TuneProblem TuneScoringFromJson(const nlohmann::json& j) {
+  TuneProblem p;
+  try {
+    p.file = j.at("file").get<std::string>();
+    p.has_failure_set = j.at("has_failure_set").get<bool>();
+    p.objective = j.at("objective").get<std::string>();
+    for (const nlohmann::json& m : j.at("maxima"))
+      p.maxima.emplace_back(m.at(0).get<std::string>(), m.at(1).get<double>());
+    p.recovered_within = j.at("recovered_within").get<double>();
+    p.divergence_penalty = j.at("divergence_penalty").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(std::string("shard.json: bad tune scoring (") + e.what() + ")");
+  }
+  return p;
+}
+
 std::string TuneMarkdown(const TuneOptions& o, const std::vector<TuneRun>& runs, const TuneEvaluation& e,
                          const TuneReportMeta& m) {
+  return TuneMarkdownHead(o, runs, m) + TuneEvaluationMarkdown(o.eval_seeds, o.problem.objective, e);
+}
+
+std::string TuneMarkdownHead(const TuneOptions& o, const std::vector<TuneRun>& runs,
+                             const TuneReportMeta& m) {
   const TuneProblem& p = o.problem;
   std::string md = fmt::format("# Tuning: {}\n\n`{}`\n\n", m.scenario_file, m.command);
   std::string set = "the scenario alone (its own failures)";
@@ -170,7 +216,6 @@ std::string TuneMarkdown(const TuneOptions& o, const std::vector<TuneRun>& runs,
   md += "## Parameters\n\n";
   ParamTable(md, o, runs);
   if (!m.figure.empty()) md += fmt::format("## Convergence\n\n![objective per evaluation]({})\n\n", m.figure);
-  EvaluationTables(md, o, e);
   return md;
 }
 

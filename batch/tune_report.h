@@ -24,5 +24,14 @@ nlohmann::json TuneJson(const TuneOptions& o, const std::vector<TuneRun>& runs,
                         const nlohmann::json& tuned_doc, const TuneEvaluation& e, const TuneReportMeta& m);
 std::string TuneMarkdown(const TuneOptions& o, const std::vector<TuneRun>& runs, const TuneEvaluation& e,
                          const TuneReportMeta& m);
+// Its two halves: the protocol, parameters and convergence; the evaluation tables (what `snakesim merge` of
+// the evaluation's shards writes from the merged runs).
+std::string TuneMarkdownHead(const TuneOptions& o, const std::vector<TuneRun>& runs, const TuneReportMeta& m);
+std::string TuneEvaluationMarkdown(const std::vector<unsigned>& eval_seeds, const std::string& objective,
+                                   const TuneEvaluation& e);
+nlohmann::json TuneEvaluationJson(const std::vector<unsigned>& eval_seeds, const TuneEvaluation& e);
+// What ScoreTuneRows reads of a problem (objective, constraints, penalty, …), for a shard's shard.json.
+nlohmann::json TuneScoringJson(const TuneProblem& p);
+TuneProblem TuneScoringFromJson(const nlohmann::json& j);
 
 }  // namespace snakesim

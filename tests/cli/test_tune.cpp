@@ -104,6 +104,40 @@ TEST(CliTune, ASigintMidTuningResumesWithTheSameHistoryBitForBit) {
   EXPECT_EQ(j["best"], nlohmann::json::parse(Slurp(cli.dir + "/full/tune.json"))["best"]);
 }
 
+// The evaluation of a finished tuning in two shards (a Slurm array), merged: the same runs and the same
+// evaluation as the unsharded tuning's.
+TEST(CliTune, TheEvaluationShardsAndMergesIntoTheUnshardedReport) {
+  const Cli cli = MakeCli("cli_tune_shard");
+  if (cli.exe.empty()) return;
+  const std::string
+      d = cli.dir,
+      args =
+          " paper/case2_right_turn_truth --param controller.gains.K_w2.0 --range 50:2000 --log "
+          "--joints 3,5 --times 2 --set plant.type=model --duration 4 --budget 3 --tune-seeds 1 "
+          "--eval-seeds 2,3 --jobs 2";
+  ASSERT_EQ(cli("tune" + args + " --out " + d + "/t"), 0) << cli.log();
+  for (int i = 1; i <= 2; ++i)
+    ASSERT_EQ(cli("tune" + args + " --resume " + d + "/t --shard " + std::to_string(i) + "/2 --out " + d +
+                  "/s" + std::to_string(i)),
+              0)
+        << cli.log();
+  ASSERT_EQ(cli("merge " + d + "/s1 " + d + "/s2 --out " + d + "/m"), 0) << cli.log();
+  for (const char* f : {"eval_scenario.csv", "eval_tuned.csv"})
+    EXPECT_EQ(test::MaskCsvColumn(Slurp(d + "/m/" + f), "wall_seconds"),
+              test::MaskCsvColumn(Slurp(d + "/t/" + f), "wall_seconds"))
+        << f;
+  const nlohmann::json a = nlohmann::json::parse(Slurp(d + "/t/tune.json")),
+                       b = nlohmann::json::parse(Slurp(d + "/m/tune.json"));
+  EXPECT_EQ(a["evaluation"], b["evaluation"]);
+  EXPECT_EQ(a["best"], b["best"]);
+  const std::string md = Slurp(d + "/m/tune.md");
+  const std::string table = md.substr(md.find("## Evaluation"));
+  EXPECT_EQ(table, Slurp(d + "/t/tune.md").substr(Slurp(d + "/t/tune.md").find("## Evaluation")));
+  // A tuning that has not finished cannot be sharded.
+  EXPECT_EQ(cli("tune" + args + " --budget 5 --resume " + d + "/t --shard 1/2 --out " + d + "/s3"), 2);
+  EXPECT_NE(cli.log().find("the tuning is not finished"), std::string::npos) << cli.log();
+}
+
 // The same bad gains (K_w1 = [-1, 2, 3]) through the window's request, a script, Python and the command line:
 // one validator (CheckGains), one message.
 TEST(CliFrontEnds, TheSameBadGainsGetTheSameMessageEverywhere) {
