@@ -39,7 +39,9 @@ double Mean(const std::vector<double>& v) {
 
 // A constraint's metric: NAME itself, or max_NAME for a per-step quantity (`--max tau_norm=5`: the trace's
 // ‖τ‖ at every step ≤ 5, i.e. max_tau_norm ≤ 5).
-std::string ConstraintMetric(const std::string& name) {
+// healthy_NAME: the same over the healthy runs only (the baselines), `--max healthy_mean_err_pos=0.08`.
+std::string ConstraintMetric(std::string name) {
+  if (name.rfind("healthy_", 0) == 0) name = name.substr(8);
   const std::vector<std::string>& known = MetricNames();
   if (std::find(known.begin(), known.end(), name) == known.end() &&
       std::find(known.begin(), known.end(), "max_" + name) != known.end())
@@ -53,6 +55,9 @@ void CheckTuneProblem(const TuneProblem& p) {
   CheckMetricName(p.objective, "--objective", true);
   for (const auto& [name, limit] : p.maxima) {
     CheckMetricName(ConstraintMetric(name), "--max", false);
+    if (name.rfind("healthy_", 0) == 0 && !p.has_failure_set)
+      throw InputError("--max " + name +
+                       ": healthy runs are the failure set's baselines: give a failure set");
     if (!(limit > 0.) || !std::isfinite(limit))
       throw InputError(fmt::format("--max {}={}: the bound must be a finite number > 0", name, limit));
   }
@@ -63,7 +68,8 @@ void CheckTuneProblem(const TuneProblem& p) {
     throw InputError("--objective " + p.objective + ": needs a failure set (--joints, --times or --modes)");
 }
 
-AtlasPlan MakeTuneSetPlan(const TuneProblem& p, const nlohmann::json& doc, const std::vector<unsigned>& seeds) {
+AtlasPlan MakeTuneSetPlan(const TuneProblem& p, const nlohmann::json& doc,
+                          const std::vector<unsigned>& seeds) {
   if (p.has_failure_set) {
     AtlasOptions o;
     o.joints = p.failures.joints, o.times = p.failures.times, o.modes = p.failures.modes;
@@ -157,7 +163,9 @@ TuneScore ScoreTuneRows(const TuneProblem& p, const std::vector<AtlasRow>& rows)
                            : Mean(values);
   for (const auto& [name, limit] : p.maxima) {
     double worst = 0.;
+    const bool healthy_only = name.rfind("healthy_", 0) == 0;
     for (const AtlasRow& r : rows) {
+      if (healthy_only && !(p.has_failure_set && r.c.joints.empty())) continue;
       const double v = r.metrics.get(ConstraintMetric(name));
       worst = std::max(worst,
                        r.metrics.diverged || !std::isfinite(v) ? std::numeric_limits<double>::infinity() : v);

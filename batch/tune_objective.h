@@ -9,7 +9,9 @@
 //   recovered:       J = −(recovered cells / cells)   (a cell over the seeds given, batch/recovery.h);
 //   recovery_ratio:  J = mean over the failure runs of min(r, P), r the run's recovery ratio;
 // plus, for each constraint M_k ≤ c_k (--max M=c): P · max(0, max_runs M_k / c_k − 1) (over every run, the
-// baselines included); M is a metric, or a per-step quantity whose maximum is one (tau_norm: max_tau_norm). The penalties keep J finite and ordered for every optimiser of NLopt (the local ones
+// baselines included); M is a metric, or a per-step quantity whose maximum is one (tau_norm: max_tau_norm);
+// healthy_M: over the healthy runs only (`--max healthy_mean_err_pos=0.083` keeps the healthy baseline within
+// 10 % of 0.0754 m while the failures are tuned for). The penalties keep J finite and ordered for every optimiser of NLopt (the local ones
 // take no constraints).
 #include <functional>
 #include <nlohmann/json.hpp>

@@ -101,8 +101,14 @@ TEST(TuneObjective, MetricsRecoveryAndConstraintsScoreTheRuns) {
   const TuneScore c = ScoreTuneRows(p, rows);
   EXPECT_DOUBLE_EQ(c.penalty, p.divergence_penalty * 1.);  // max / bound − 1 = 1
   EXPECT_DOUBLE_EQ(c.objective, rows[1].metrics.get("mean_err_pos") + c.penalty);
-  p.maxima = {{"tau_norm", tau / 2.}};  // the spelling: the per-step ‖τ‖, whose maximum is max_tau_norm
+  p.maxima = {
+      {"tau_norm", tau / 2.}};  // the spelling: the per-step ‖τ‖, whose maximum is max_tau_norm
   EXPECT_DOUBLE_EQ(ScoreTuneRows(p, rows).penalty, c.penalty);
+  // healthy_M: the baselines only.
+  p.maxima = {{"healthy_mean_err_pos", rows[0].metrics.get("mean_err_pos") / 2.}};
+  EXPECT_DOUBLE_EQ(ScoreTuneRows(p, rows).penalty, p.divergence_penalty * 1.);
+  p.maxima = {{"healthy_mean_err_pos", rows[0].metrics.get("mean_err_pos")}};
+  EXPECT_EQ(ScoreTuneRows(p, rows).penalty, 0.);
   p.objective = "mean_err_pos_aftr_failure";
   EXPECT_THROW(CheckTuneProblem(p), InputError);
 }
