@@ -109,16 +109,15 @@ TEST(CliTune, ASigintMidTuningResumesWithTheSameHistoryBitForBit) {
 TEST(CliTune, TheEvaluationShardsAndMergesIntoTheUnshardedReport) {
   const Cli cli = MakeCli("cli_tune_shard");
   if (cli.exe.empty()) return;
-  const std::string
-      d = cli.dir,
-      args =
-          " paper/case2_right_turn_truth --param controller.gains.K_w2.0 --range 50:2000 --log "
-          "--joints 3,5 --times 2 --set plant.type=model --duration 4 --budget 3 --tune-seeds 1 "
-          "--eval-seeds 2,3 --jobs 2";
-  ASSERT_EQ(cli("tune" + args + " --out " + d + "/t"), 0) << cli.log();
+  const std::string d = cli.dir,
+                    args =
+                        " paper/case2_right_turn_truth --param controller.gains.K_w2.0 --range 50:2000 --log "
+                        "--joints 3,5 --times 2 --set plant.type=model --duration 4 --tune-seeds 1 "
+                        "--eval-seeds 2,3 --jobs 2";
+  ASSERT_EQ(cli("tune" + args + " --budget 3 --out " + d + "/t"), 0) << cli.log();
   for (int i = 1; i <= 2; ++i)
-    ASSERT_EQ(cli("tune" + args + " --resume " + d + "/t --shard " + std::to_string(i) + "/2 --out " + d +
-                  "/s" + std::to_string(i)),
+    ASSERT_EQ(cli("tune" + args + " --budget 3 --resume " + d + "/t --shard " + std::to_string(i) +
+                  "/2 --out " + d + "/s" + std::to_string(i)),
               0)
         << cli.log();
   ASSERT_EQ(cli("merge " + d + "/s1 " + d + "/s2 --out " + d + "/m"), 0) << cli.log();
