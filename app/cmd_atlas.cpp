@@ -18,6 +18,7 @@
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/scenario_load.h"
+#include "sim/failures.h"
 
 namespace snakesim::app {
 
@@ -176,8 +177,7 @@ Action AddAtlasCommand(CLI::App& app) {
                 "controller.type values to run, e.g. cost_descent (default: the scenario's)")
       ->delimiter(',');
   c->add_option("--modes", a->modes,
-                "Failure modes, e.g. free,locked,weak (free, locked, weak, intermittent, sensor_frozen, "
-                "sensor_bias; docs/scenarios.md)")
+                "Failure modes, e.g. free,locked,weak (" + NameList(FailureModes()) + "; docs/scenarios.md)")
       ->delimiter(',')
       ->capture_default_str();
   c->add_option("--recovered-within", a->recovered_within,

@@ -17,6 +17,7 @@
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/scenario_load.h"
+#include "sim/failures.h"
 
 namespace snakesim::app {
 
@@ -213,7 +214,9 @@ Action AddTuneCommand(CLI::App& app) {
   c->add_option("--times", a->times, "Failure set: failure times [s], e.g. 0,25,50 (default 0)")
       ->delimiter(',')
       ->check(FiniteNumber());
-  c->add_option("--modes", a->modes, "Failure set: failure modes, e.g. free,locked (default free)")
+  c->add_option(
+       "--modes", a->modes,
+       "Failure set: failure modes, e.g. free,locked (" + NameList(FailureModes()) + "; default free)")
       ->delimiter(',');
   c->add_option("--tune-seeds,--seeds", a->tune_seeds,
                 "Seeds the optimiser sees, e.g. 1-5 (default: the scenario's)");

@@ -7,28 +7,23 @@
 
 #include "io/input_error.h"
 #include "io/json_reader.h"
+#include "sim/failures.h"
 
 namespace snakesim {
 
-const std::vector<std::string>& FailureModeNames() {
-  static const std::vector<std::string> names = {"free",         "locked",        "weak",
-                                                 "intermittent", "sensor_frozen", "sensor_bias"};
-  return names;
-}
-
 namespace {
 
+// The mode's name must be one of sim/failures.h's table (the one table of failure modes).
 void CheckMode(const std::string& m, const std::string& what) {
-  const std::vector<std::string>& known = FailureModeNames();
-  if (std::find(known.begin(), known.end(), m) != known.end()) return;
-  std::string list, best;
+  if (ValueOf(FailureModes(), m)) return;
+  std::string best;
   int best_d = 1 << 30;
-  for (const std::string& k : known) {
-    list += (list.empty() ? "" : ", ") + k;
+  for (const std::string& k : NamesOf(FailureModes())) {
     const int d = EditDistance(m, k);
     if (d < best_d) best_d = d, best = k;
   }
-  throw InputError(fmt::format("{}modes: '{}' is not a failure mode (one of {}){}", what, m, list,
+  throw InputError(fmt::format("{}modes: '{}' is not a failure mode (one of {}){}", what, m,
+                               NameList(FailureModes()),
                                best_d <= 3 ? " (did you mean '" + best + "'?)" : ""));
 }
 

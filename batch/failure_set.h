@@ -15,7 +15,7 @@ namespace snakesim {
 struct FailureSetOptions {
   std::vector<int> joints;                    // 1-based; empty: every joint 1 … n − 1
   std::vector<double> times = {0.};           // failure times [s], 0 ≤ t < duration
-  std::vector<std::string> modes = {"free"};  // failures[].mode of the scenario file
+  std::vector<std::string> modes = {"free"};  // failures[].mode names (sim/failures.h FailureModes())
   bool pairs = false;                         // also every pair of joints
   bool baseline = true;                       // the healthy case first
 };
@@ -34,9 +34,6 @@ struct FailureSet {
   bool pairs = false;
   std::vector<FailureCase> cases;  // in order
 };
-
-// The failure modes of the scenario file's failures[].mode (docs/scenarios.md), "free" first.
-const std::vector<std::string>& FailureModeNames();
 
 // Checks and lists the cases for a scenario of n links and `duration` s (`file` names it in messages):
 // InputError for a joint that does not exist or is given twice, a time outside [0, duration), an empty list,

@@ -1,5 +1,6 @@
 #include "sim/gain_schedule.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace snakesim {
@@ -18,19 +19,30 @@ int MatchGainSchedule(const GainSchedule& s, const JointMask& failed) {
   return -1;
 }
 
+void FaultyJoints(const KnownFaults& known, JointMask* out) {
+  const size_t n = std::max({known.free.size(), known.locked.size(), known.sensor_dropped.size(),
+                             static_cast<size_t>(known.torque_scale.size())});
+  out->assign(n, false);
+  for (size_t j = 0; j < n; ++j) {
+    const int i = static_cast<int>(j);
+    (*out)[j] = known.is_free(i) || known.is_locked(i) || known.scale(i) != 1. || known.is_dropped(i);
+  }
+}
+
 ScheduledController::ScheduledController(std::unique_ptr<Controller> inner, GainSchedule schedule)
     : inner_(std::move(inner)),
       schedule_(std::move(schedule)),
       base_(inner_->gains().value_or(ControllerGains{})) {}
 
 const ControlOutput& ScheduledController::compute(double t, const State& x, const RefSample& ref,
-                                                  const JointMask& failed) {
-  const int k = MatchGainSchedule(schedule_, failed);
+                                                  const KnownFaults& known) {
+  FaultyJoints(known, &faulty_);
+  const int k = MatchGainSchedule(schedule_, faulty_);
   if (k != active_) {
     inner_->set_gains(k < 0 ? base_ : schedule_[k].gains);
     active_ = k;
   }
-  return inner_->compute(t, x, ref, failed);
+  return inner_->compute(t, x, ref, known);
 }
 
 void ScheduledController::set_gains(const ControllerGains& g) {

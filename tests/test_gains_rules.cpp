@@ -93,9 +93,9 @@ TEST(GainsRules, TheAdaptiveControllerTakesLiveGainsAndTheGaitSaysWhyNot) {
 // A controller that records the gains it was given last.
 class GainsSpy : public Controller {
  public:
-  const ControlOutput& compute(double, const State&, const RefSample&, const JointMask& failed) override {
+  const ControlOutput& compute(double, const State&, const RefSample&, const KnownFaults& known) override {
     seen.push_back(g_.K_w2(0));
-    u_.tau = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(failed.size()));
+    u_.tau = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(known.free.size()));
     return u_;
   }
   std::string name() const override { return "spy"; }
@@ -120,17 +120,30 @@ TEST(GainSchedule, SwitchesExactlyWhenTheFailedSetMatchesAnEntry) {
   JointMask j5 = none, j35 = none, j3 = none;
   j5[4] = true, j35[2] = true, j35[4] = true, j3[2] = true;
   for (const JointMask* m : std::vector<const JointMask*>{&none, &j5, &j5, &j35, &j3, &none})
-    c.compute(0., x, ref, *m);
+    c.compute(0., x, ref, KnownFaults::FreeJoints(*m));
   EXPECT_EQ(p->seen, (std::vector<double>{400., 100., 100., 200., 400., 400.}));
   EXPECT_EQ(p->sets, 3);  // only at the switches
+  // Whatever the mode: joint 5 locked, or weakened, is the failed set {5} too; joint 5 free with joint 3
+  // weakened is {3, 5}.
+  KnownFaults locked = KnownFaults::FreeJoints(none), weak = locked, free_weak = KnownFaults::FreeJoints(j5);
+  locked.locked[4] = true;
+  weak.torque_scale(4) = 0.3;
+  free_weak.torque_scale(2) = 0.5;
+  c.compute(0., x, ref, locked);
+  c.compute(0., x, ref, weak);
+  c.compute(0., x, ref, free_weak);
+  c.compute(0., x, ref, KnownFaults::FreeJoints(none));
+  EXPECT_EQ(std::vector<double>(p->seen.begin() + 6, p->seen.end()),
+            (std::vector<double>{100., 100., 200., 400.}));
+  p->seen.resize(6);
   EXPECT_EQ(MatchGainSchedule(sched, j35), 1);
   EXPECT_EQ(MatchGainSchedule(sched, j3), -1);
   // Live gains set the base; the entries keep theirs.
   ControllerGains live;
   live.K_w2(0) = 50.;
   c.set_gains(live);
-  c.compute(0., x, ref, none);
-  c.compute(0., x, ref, j5);
+  c.compute(0., x, ref, KnownFaults::FreeJoints(none));
+  c.compute(0., x, ref, KnownFaults::FreeJoints(j5));
   EXPECT_EQ(p->seen[6], 50.);
   EXPECT_EQ(p->seen[7], 100.);
   EXPECT_EQ(c.gains()->K_w2(0), 50.);
