@@ -154,7 +154,9 @@ void AtlasRecoveredSummary(std::string& md, const std::vector<AtlasRow>& rows, c
   md += "\n";
 }
 
-// Most critical first (highest mean error; a NaN mean, from a non-finite error, first).
+// Most critical first: the most diverged runs, then the highest mean error (a NaN mean, from a non-finite
+// error, first). A diverged run's mean error covers only the time before it stopped, so it ranks by its
+// divergence, not by that error.
 void AtlasRanking(std::string& md, const CellMap& cell, const AtlasAxes& a, const std::string& mode) {
   std::map<int, AtlasStat> per_joint;
   for (const auto& [key, s] : cell) {
@@ -167,10 +169,14 @@ void AtlasRanking(std::string& md, const CellMap& cell, const AtlasAxes& a, cons
     const double v = per_joint[j].mean();
     return std::isfinite(v) ? v : 1e300;
   };
-  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return key(x) > key(y); });
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    const int dx = per_joint[x].diverged, dy = per_joint[y].diverged;
+    return dx != dy ? dx > dy : key(x) > key(y);
+  });
   md += fmt::format(
       "#### Most and least critical joints (mode `{}`)\n\n| rank | joint | mean_err_pos [m] (over times and "
-      "seeds) | success rate | recovered runs | worst failure time [s] |\n|---|---|---|---|---|---|\n",
+      "seeds) | success rate | recovered runs | diverged runs | worst failure time [s] |\n"
+      "|---|---|---|---|---|---|---|\n",
       mode);
   for (size_t i = 0; i < order.size(); ++i) {
     const int j = order[i];
@@ -178,17 +184,21 @@ void AtlasRanking(std::string& md, const CellMap& cell, const AtlasAxes& a, cons
     for (double t : a.times) {
       const auto it = cell.find({j, t});
       if (it == cell.end()) continue;
-      const double v = std::isfinite(it->second.mean()) ? it->second.mean() : 1e300;
+      const double v =
+          it->second.diverged * 1e200 + (std::isfinite(it->second.mean()) ? it->second.mean() : 1e100);
       if (v > worst) worst = v, worst_t = t;
     }
-    md +=
-        fmt::format("| {} | {} | {} | {:.0f} % | {:.0f} % | {} |\n", i + 1, j, AtlasCell(per_joint[j].mean()),
-                    100. * per_joint[j].rate(), 100. * per_joint[j].recovered_rate(),
-                    std::isfinite(worst_t) ? fmt::format("{}", worst_t) : "–");
+    md += fmt::format("| {} | {} | {} | {:.0f} % | {:.0f} % | {} | {} |\n", i + 1, j,
+                      AtlasCell(per_joint[j].mean()), 100. * per_joint[j].rate(),
+                      100. * per_joint[j].recovered_rate(), per_joint[j].diverged,
+                      std::isfinite(worst_t) ? fmt::format("{}", worst_t) : "–");
   }
-  md += fmt::format("\nMost critical ({}): joint {} ({} m); least critical: joint {} ({} m).\n\n", mode,
-                    order.front(), AtlasCell(per_joint[order.front()].mean()), order.back(),
-                    AtlasCell(per_joint[order.back()].mean()));
+  const auto what = [&](int j) {
+    const int dv = per_joint[j].diverged;
+    return AtlasCell(per_joint[j].mean()) + " m" + (dv ? fmt::format(", {} diverged", dv) : "");
+  };
+  md += fmt::format("\nMost critical ({}): joint {} ({}); least critical: joint {} ({}).\n\n", mode,
+                    order.front(), what(order.front()), order.back(), what(order.back()));
 }
 
 // The two heatmaps of one controller and mode: mean error and success rate.

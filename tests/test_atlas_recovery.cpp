@@ -150,5 +150,32 @@ TEST(AtlasRecovery, RecoveredFollowsFromTheRowsAndSurvivesTheCsv) {
       << rep.markdown;
 }
 
+// A diverged run's mean error covers only the time before it stopped: the ranking puts the joint with the
+// diverged run first even though its mean error is the lowest.
+TEST(AtlasReport, ADivergedJointRanksMostCriticalWhateverItsMeanError) {
+  std::vector<AtlasRow> rows;
+  auto row = [&](std::vector<int> joints, double mean, bool diverged) {
+    AtlasRow r;
+    r.c.joints = std::move(joints);
+    r.c.seed = 1;
+    r.c.controller = "cost_descent";
+    r.c.mode = "weak";
+    r.metrics.set("mean_err_pos", mean);
+    r.metrics.diverged = diverged;
+    rows.push_back(r);
+  };
+  row({}, 0.1, false);
+  row({3}, 0.8, false);
+  row({7}, 0.5, true);
+  row({9}, 0.3, false);
+  AtlasReportMeta meta;
+  meta.name = "x";
+  const std::string md = MakeAtlasReport(rows, meta).markdown;
+  EXPECT_NE(md.find("Most critical (weak): joint 7 (0.5 m, 1 diverged); least critical: joint 9 (0.3 m)"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 2 | 3 | 0.8 |"), std::string::npos) << md;
+}
+
 }  // namespace
 }  // namespace snakesim

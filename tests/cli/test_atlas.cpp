@@ -38,8 +38,8 @@ TEST(CliAtlas, RowsEqualSingleRunsOfTheSameFailures) {
     ADD_FAILURE() << "no column " << name;
     return 0;
   };
-  for (const char* c : {"joints", "times", "mode", "seed", "controller", "tracked", "recovered", "recovery_ratio",
-                        "healthy_windows", "diverged", "wall_seconds"})
+  for (const char* c : {"joints", "times", "mode", "seed", "controller", "tracked", "recovered",
+                        "recovery_ratio", "healthy_windows", "diverged", "wall_seconds"})
     col(c);
   for (const std::string& m : MetricNames()) col(m);
   const std::vector<std::pair<std::string, std::string>> expect = {
@@ -76,10 +76,9 @@ TEST(CliAtlas, RowsEqualSingleRunsOfTheSameFailures) {
   }
   // The report and its heatmaps.
   const std::string md = Slurp(d + "/atlas/atlas.md");
-  for (const char* s :
-       {"# Failure atlas: case2_right_turn_truth", "## Baseline (no failure)",
-        "fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png", "Most critical (free): joint",
-        "## Recovered cells"})
+  for (const char* s : {"# Failure atlas: case2_right_turn_truth", "## Baseline (no failure)",
+                        "fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png",
+                        "Most critical (free): joint", "## Recovered cells"})
     EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
   for (const char* f : {"fig/mean_err_pos_cost_descent.png", "fig/tracked_cost_descent.png"})
     EXPECT_GT(std::filesystem::file_size(d + "/atlas/" + f), 5000u) << f;
@@ -103,6 +102,53 @@ TEST(CliAtlas, PairsAddAJointByJointHeatmap) {
   const std::string md = Slurp(d + "/atlas.md");
   EXPECT_NE(md.find("fig/pairs_cost_descent_t1.png"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(d + "/fig/pairs_cost_descent_t1.png"));
+}
+
+// Issue 22's done-when shape (`--joints 3,7 --times 0,50 --seeds 1 --modes free,locked,weak`: 13 rows),
+// short: a mode column, the rows mode-major, a locked row equal to `run` with that failure entry, and a
+// heatmap section and a ranking per mode.
+TEST(CliAtlas, ModesAddAModeColumnAndASectionPerMode) {
+  const Cli cli = MakeCli("cli_atlas_modes");
+  if (cli.exe.empty()) return;
+  const std::string d = cli.dir;
+  ASSERT_EQ(
+      cli("atlas paper/case2_right_turn_truth --joints 3,7 --times 0,2 --seeds 1 --modes free,locked,weak "
+          "--duration 4 --jobs 2 --out " +
+          d + "/atlas"),
+      0)
+      << cli.log();
+  const auto rows = CsvRows(Slurp(d + "/atlas/atlas.csv"));
+  ASSERT_EQ(rows.size(), 1u + 13u);  // header, 1 + 2 joints x 2 times x 3 modes
+  int mode = -1, mean = -1;
+  for (size_t i = 0; i < rows[0].size(); ++i) {
+    if (rows[0][i] == "mode") mode = static_cast<int>(i);
+    if (rows[0][i] == "mean_err_pos") mean = static_cast<int>(i);
+  }
+  ASSERT_GE(mode, 0);
+  ASSERT_GE(mean, 0);
+  const std::vector<std::string> modes = {"free",   "free",   "free", "free", "free", "locked", "locked",
+                                          "locked", "locked", "weak", "weak", "weak", "weak"};
+  for (size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r][mode], modes[r - 1]) << r;
+  EXPECT_EQ(rows[6][0], "3");  // joint 3 locked at 0 s
+  EXPECT_EQ(rows[6][1], "0");
+  EXPECT_NE(rows[6][mean], rows[2][mean]);  // the same joint and time free
+  ASSERT_EQ(cli("run paper/case2_right_turn_truth --duration 4 --trace none --set "
+                "'failures=[{\"joint\":3,\"at\":0,\"mode\":\"locked\"}]' --out " +
+                d + "/run"),
+            0)
+      << cli.log();
+  const nlohmann::json m = nlohmann::json::parse(Slurp(d + "/run/metrics.json"));
+  EXPECT_EQ(std::stod(rows[6][mean]), m["mean_err_pos"].get<double>());
+  const std::string md = Slurp(d + "/atlas/atlas.md");
+  for (const char* s : {"### Single failures, mode `free`", "### Single failures, mode `locked`",
+                        "### Single failures, mode `weak`", "Most critical (locked): joint",
+                        "Most critical (weak): joint", "fig/mean_err_pos_cost_descent_locked.png"})
+    EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
+  EXPECT_EQ(cli("atlas paper/case2_right_turn_truth --joints 3 --modes free,lockd --duration 1 --out " + d +
+                "/bad"),
+            2);
+  EXPECT_NE(cli.log().find("--modes: 'lockd' is not a failure mode"), std::string::npos) << cli.log();
+  EXPECT_NE(cli.log().find("did you mean 'locked'"), std::string::npos) << cli.log();
 }
 
 TEST(CliAtlas, BadInputExitsTwoNamingTheValue) {
