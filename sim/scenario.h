@@ -14,6 +14,7 @@
 #include "sim/ekf.h"
 #include "sim/enum_table.h"
 #include "sim/failures.h"
+#include "sim/gain_schedule.h"
 #include "sim/gait_controller.h"
 #include "sim/los_path_following.h"
 #include "sim/plant.h"
@@ -100,6 +101,7 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kGait;
   GaitOptions gait;       // kGait
   ControllerGains gains;  // kCostDescent, kCostDescentAdaptive (paper eqs. 9, 14, 15); serpenoid for LOS too
+  GainSchedule schedule;  // controller.schedule: gains per failed set (sim/gain_schedule.h); cost-descent ones
   LosOptions los;         // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
   AdaptiveOptions adaptive;  // kCostDescentAdaptive
   ReferenceSpec reference;

@@ -86,8 +86,10 @@ if(SNAKESIM_PYTHON)
     set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${SNAKESIM_PYTHON_DIR};SNAKESIM_EXE=$<TARGET_FILE:snakesim>;MPLBACKEND=Agg")
   endforeach()
-  # `snakesim bench --quick` then measures py_step_us too (tests/cli/test_bench.cpp): the module is built first.
-  target_compile_definitions(snakesim_cli_tests PRIVATE SNAKESIM_PYTHON_BUILT=1)
+  # `snakesim bench --quick` then measures py_step_us too (tests/cli/test_bench.cpp): the module is built first;
+  # tests/cli/test_tune.cpp runs it through the same interpreter.
+  target_compile_definitions(snakesim_cli_tests PRIVATE SNAKESIM_PYTHON_BUILT=1
+                             SNAKESIM_PYTHON_DIR="${SNAKESIM_PYTHON_DIR}" SNAKESIM_PYTHON_EXE="${SNAKESIM_PYTHON_EXECUTABLE}")
   add_dependencies(snakesim_cli_tests snakesim_python)
 endif()
 # No heap traffic in the per-step path (tests/alloc/): a binary of its own, because it replaces malloc with
