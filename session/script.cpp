@@ -206,6 +206,70 @@ Script LoadScript(const std::string& path) {
   return ParseScript(ss.str(), path);
 }
 
+namespace {
+
+// The script verb `gain NAME V...`: the gains with one changed, checked by the gains validator so that a bad
+// gain stops the script at its line (or the control period, which is the Simulation's, not a gain).
+void ScriptGain(const ScriptAction& a, const std::string& f, const Session& s, RequestQueue& q) {
+  auto num = [&](std::size_t i) { return ScriptNumber(a, i, f); };
+  ControllerGains g = s.gains();
+  const std::string& name = a.args[0];
+  const std::size_t k = a.args.size() - 1;
+  auto vec3 = [&](Eigen::Vector3d& d) {
+    if (k != 3) throw InputError(fmt::format("{}:{}: {} takes 3 values (x, y, θ)", f, a.line, name));
+    d = Eigen::Vector3d(num(1), num(2), num(3));
+  };
+  if (name == "K_w1")
+    vec3(g.K_w1);
+  else if (name == "K_w2")
+    vec3(g.K_w2);
+  else if (name == "K_phi") {
+    const int joints = s.scenario().robot.n - 1;
+    if (k != 1 && static_cast<int>(k) != joints)
+      throw InputError(fmt::format("{}:{}: K_phi takes 1 or {} values", f, a.line, joints));
+    g.K_phi.resize(joints);
+    for (int j = 0; j < joints; ++j) g.K_phi(j) = num(k == 1 ? 1 : 1 + j);
+  } else if (k != 1)
+    throw InputError(fmt::format("{}:{}: {} takes one value", f, a.line, name));
+  else if (name == "alpha")
+    g.serpenoid.alpha = num(1);
+  else if (name == "v")
+    g.serpenoid.v = num(1);
+  else if (name == "T")
+    g.serpenoid.T = num(1);
+  else if (name == "period") {
+    q.post(SetControlPeriod{num(1)});  // the Simulation's, not a gain (sim/simulation.h)
+    return;
+  } else if (name == "torque_limit")
+    g.torque_limit = num(1);
+  else
+    throw InputError(fmt::format("{}:{}: unknown gain '{}'", f, a.line, name));
+  // The validator of Session::set_gains, here too so that a bad gain stops the script at its line.
+  if (const std::string e = CheckGains(g, s.scenario().robot.n); !e.empty())
+    throw InputError(fmt::format("{}:{}: gain {}: {}", f, a.line, name, e));
+  q.post(SetGains{g});
+}
+
+// The script verb `reference operator [VX OMEGA]` or `reference scripted [K]`.
+void ScriptReference(const ScriptAction& a, const std::string& f, const Session& s, RequestQueue& q) {
+  auto num = [&](std::size_t i) { return ScriptNumber(a, i, f); };
+  if (a.args[0] == "operator") {
+    OperatorCommand c = s.operator_command();
+    if (a.args.size() == 3) c = {num(1), num(2)};
+    q.post(UseOperator{c});
+  } else if (a.args[0] == "scripted") {
+    const int src = a.args.size() > 1 ? static_cast<int>(num(1)) : 0;
+    if (src < 0 || src >= static_cast<int>(s.sources().size()))
+      throw InputError(
+          fmt::format("{}:{}: scripted reference {} (0 … {})", f, a.line, src, s.sources().size() - 1));
+    q.post(UseScripted{src});
+  } else {
+    throw InputError(fmt::format("{}:{}: reference operator|scripted", f, a.line));
+  }
+}
+
+}  // namespace
+
 bool PlaySessionAction(const ScriptAction& a, const std::string& f, const Session& s, FrontEnd& fe,
                        RequestQueue& q) {
   auto num = [&](std::size_t i) { return ScriptNumber(a, i, f); };
@@ -214,56 +278,9 @@ bool PlaySessionAction(const ScriptAction& a, const std::string& f, const Sessio
   if (v == "fail" || v == "repair") {
     q.post(SetJointFailed{joint(0), v == "fail", v == "fail" ? ScriptFailure(a, f) : FailureSpec{}});
   } else if (v == "gain") {
-    ControllerGains g = s.gains();
-    const std::string& name = a.args[0];
-    const std::size_t k = a.args.size() - 1;
-    auto vec3 = [&](Eigen::Vector3d& d) {
-      if (k != 3) throw InputError(fmt::format("{}:{}: {} takes 3 values (x, y, θ)", f, a.line, name));
-      d = Eigen::Vector3d(num(1), num(2), num(3));
-    };
-    if (name == "K_w1")
-      vec3(g.K_w1);
-    else if (name == "K_w2")
-      vec3(g.K_w2);
-    else if (name == "K_phi") {
-      const int joints = s.scenario().robot.n - 1;
-      if (k != 1 && static_cast<int>(k) != joints)
-        throw InputError(fmt::format("{}:{}: K_phi takes 1 or {} values", f, a.line, joints));
-      g.K_phi.resize(joints);
-      for (int j = 0; j < joints; ++j) g.K_phi(j) = num(k == 1 ? 1 : 1 + j);
-    } else if (k != 1)
-      throw InputError(fmt::format("{}:{}: {} takes one value", f, a.line, name));
-    else if (name == "alpha")
-      g.serpenoid.alpha = num(1);
-    else if (name == "v")
-      g.serpenoid.v = num(1);
-    else if (name == "T")
-      g.serpenoid.T = num(1);
-    else if (name == "period") {
-      q.post(SetControlPeriod{num(1)});  // the Simulation's, not a gain (sim/simulation.h)
-      return true;
-    } else if (name == "torque_limit")
-      g.torque_limit = num(1);
-    else
-      throw InputError(fmt::format("{}:{}: unknown gain '{}'", f, a.line, name));
-    // The validator of Session::set_gains, here too so that a bad gain stops the script at its line.
-    if (const std::string e = CheckGains(g, s.scenario().robot.n); !e.empty())
-      throw InputError(fmt::format("{}:{}: gain {}: {}", f, a.line, name, e));
-    q.post(SetGains{g});
+    ScriptGain(a, f, s, q);
   } else if (v == "reference") {
-    if (a.args[0] == "operator") {
-      OperatorCommand c = s.operator_command();
-      if (a.args.size() == 3) c = {num(1), num(2)};
-      q.post(UseOperator{c});
-    } else if (a.args[0] == "scripted") {
-      const int src = a.args.size() > 1 ? static_cast<int>(num(1)) : 0;
-      if (src < 0 || src >= static_cast<int>(s.sources().size()))
-        throw InputError(
-            fmt::format("{}:{}: scripted reference {} (0 … {})", f, a.line, src, s.sources().size() - 1));
-      q.post(UseScripted{src});
-    } else {
-      throw InputError(fmt::format("{}:{}: reference operator|scripted", f, a.line));
-    }
+    ScriptReference(a, f, s, q);
   } else if (v == "command") {
     q.post(s.operator_reference() ? Request(SetOperatorCommand{{num(0), num(1)}})
                                   : Request(UseOperator{{num(0), num(1)}}));
