@@ -31,6 +31,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       meta.scenario_source = scenario.source;
       meta.trace_every = std::max(1, options.trace_every);
       meta.control_dt = scenario.control_dt();
+      meta.extra_columns = DiagnosisTraceColumns(scenario);
       trace = OpenTraceWriter(options.trace_format, options.out_dir, meta);
       res.trace_path = trace->path();
     }
@@ -38,7 +39,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scenario);
   MetricsAccumulator acc;
-  std::vector<double> values(TraceWidth(scenario.robot.n));
+  const int base_width = TraceWidth(scenario.robot.n);
+  const std::size_t extra = DiagnosisTraceColumns(scenario).size();
+  std::vector<double> values(base_width + extra);
   // Simulation time is counted in plant steps (exact); stop at the first control step at or after duration.
   const double t_end = scenario.duration - 0.5 * scenario.plant.dt;
   while (sim.time() < t_end) {
@@ -46,6 +49,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     acc.add(sim.last_row());
     if (trace && (sim.steps() - 1) % std::max(1, options.trace_every) == 0) {
       TraceValues(sim.last_row(), values.data());
+      DiagnosisTraceValues(sim.last_row(), extra, values.data() + base_width);
       trace->row(values.data());
     }
     if (options.on_step && !options.on_step(sim)) break;

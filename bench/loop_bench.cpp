@@ -47,9 +47,11 @@ std::unique_ptr<Simulation> WarmSimulation(const Scenario& s) {
   return sim;
 }
 
-// Simulated seconds per CPU second of a whole scenario run (median over repeats).
-double RealTimeFactor(const std::string& scenario, const BenchOptions& o) {
+// Simulated seconds per CPU second of a whole scenario run (median over repeats), with the residual fault
+// detector when `residual` (issue 23).
+double RealTimeFactor(const std::string& scenario, const BenchOptions& o, bool residual = false) {
   Scenario s = LoadScenario(ResolveScenarioPath(scenario));
+  if (residual) s.diagnosis.detector = DetectorKind::kResidual;
   std::vector<double> rtf;
   for (int r = 0; r < std::max(1, o.repeats / 2); ++r) {
     Simulation sim(s);
@@ -148,6 +150,10 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
         n == 20   ? 500.
         : n == 10 ? 15.
                   : 0.);
+    // The same loop with the residual fault detector (sim/diagnosis.h) following the EKF (issue 23).
+    Scenario sd = ScenarioOfSize(n, PlantType::kBox2d, true);
+    sd.diagnosis.detector = DetectorKind::kResidual;
+    add("loop_ekf_diagnosis", n, LoopMicroseconds(sd, o), n == 10 ? 120. : 0.);
   }
   // The paper's right turn with the true state at n = 100 on Box2D (Table I links, the default K_φ): the real
   // closed loop of docs/model.md "Long bodies on Box2D", Box2dSolverRule's 8 world steps per plant step.
@@ -162,6 +168,8 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
     if (pts.size() >= 2) out.push_back(MakeFigure("exponent." + part, GrowthExponent(pts), ""));
   out.push_back(MakeFigure("rtf_case1_truth", RealTimeFactor("case1_right_turn_truth", o), "x", 150., true));
   out.push_back(MakeFigure("rtf_case3_ekf", RealTimeFactor("case3_right_turn", o), "x", 40., true));
+  out.push_back(
+      MakeFigure("rtf_case3_diagnosis", RealTimeFactor("case3_right_turn", o, true), "x", 20., true));
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/assets.h"
+#include "io/scenario_diagnosis.h"
 #include "sim/metrics.h"
 
 namespace snakesim {
@@ -329,8 +330,9 @@ void ReadEstimator(JsonReader& r, Scenario& s) {
   k.transition = r.choice("transition", "euler", {"euler", "rk4"}) == "rk4" ? TransitionJacobian::kRk4
                                                                             : TransitionJacobian::kEuler;
   k.jacobian_every = r.integer("jacobian_every", k.jacobian_every, 1, 1000);
-  k.mean = r.choice("mean", "taylor2", {"taylor2", "rk4"}) == "rk4" ? MeanPropagation::kRk4
-                                                                    : MeanPropagation::kTaylor2;
+  k.mean = r.choice("mean", MeanPropagationName(k.mean), {"taylor2", "rk4"}) == "rk4"
+               ? MeanPropagation::kRk4
+               : MeanPropagation::kTaylor2;
   k.jacobian = r.choice("jacobian", "analytic", {"analytic", "autodiff"}) == "autodiff"
                    ? JacobianMethod::kAutoDiff
                    : JacobianMethod::kAnalytic;
@@ -371,6 +373,7 @@ Scenario ParseScenario(const nlohmann::json& j, const std::string& file) {
   ReadFailures(r, s);
   if (auto o = r.object("estimator")) ReadEstimator(*o, s);
   if (auto o = r.object("noise")) ReadNoise(*o, s);
+  if (auto o = r.object("diagnosis")) ReadDiagnosis(*o, s);
   if (auto p = r.object("paper")) {
     // Only names of metrics (sim/metrics.h): reading each one marks it known, finish() rejects the rest.
     for (const std::string& key : MetricNames()) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "io/scenario_diagnosis.h"
+
 namespace snakesim {
 
 namespace {
@@ -85,7 +87,7 @@ json EstimatorJson(const Scenario& s) {
   e["max_substep"] = k.max_substep;
   e["transition"] = k.transition == TransitionJacobian::kRk4 ? "rk4" : "euler";
   e["jacobian_every"] = k.jacobian_every;
-  e["mean"] = k.mean == MeanPropagation::kRk4 ? "rk4" : "taylor2";
+  e["mean"] = MeanPropagationName(k.mean);
   e["jacobian"] = k.jacobian == JacobianMethod::kAutoDiff ? "autodiff" : "analytic";
   e["covariance_update"] = k.covariance_update == CovarianceUpdate::kJoseph ? "joseph" : "standard";
   e["wrap_angle_innovation"] = k.wrap_angle_innovation;
@@ -190,6 +192,9 @@ json ScenarioToJson(const Scenario& s) {
   if (!failures.empty()) j["failures"] = failures;
   j["estimator"] = EstimatorJson(s);
   j["noise"] = {{"torque_sigma", s.noise.torque_sigma}, {"measurement_sigma", s.noise.measurement_sigma}};
+  // (Only when it is not the default oracle, so that every document before the block stays as it was.)
+  if (DiagnosisJson(s.diagnosis) != DiagnosisJson(DiagnosisOptions{}))
+    j["diagnosis"] = DiagnosisJson(s.diagnosis);
   if (!s.paper.empty()) {
     json p = json::object();
     for (const auto& [k, v] : s.paper) p[k] = v;

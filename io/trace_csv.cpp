@@ -59,6 +59,21 @@ void TraceValues(const TraceRow& r, double* out) {
   for (Eigen::Index i = 0; i < n; ++i) *out++ = i < r.contact_force.size() ? r.contact_force(i) : 0.;
 }
 
+std::vector<std::string> DiagnosisTraceColumns(const Scenario& s) {
+  if (s.diagnosis.detector == DetectorKind::kOracle) return {};
+  std::vector<std::string> c = {"diagnosis_state"};
+  if (s.diagnosis.detector == DetectorKind::kResidual)
+    for (const std::string& h : HypothesisColumns(s.robot.n)) c.push_back(h);
+  return c;
+}
+
+void DiagnosisTraceValues(const TraceRow& r, std::size_t count, double* out) {
+  if (count == 0) return;
+  *out++ = static_cast<double>(r.diagnosis_state);
+  for (std::size_t i = 1; i < count; ++i)
+    *out++ = static_cast<Eigen::Index>(i - 1) < r.hypothesis_p.size() ? r.hypothesis_p(i - 1) : NAN;
+}
+
 std::string TraceLine(const double* v, int width) {
   // "{}" prints the shortest decimal that reads back to the same double (1 and 0 for the failed flags).
   fmt::memory_buffer b;

@@ -26,6 +26,14 @@ int TraceWidth(int n);
 void TraceValues(const TraceRow& row, double* out);
 std::string TraceLine(const double* values, int width);
 
+// The diagnosis columns written after those when the scenario's detector is not the oracle (issue 23):
+// diagnosis_state (0 nominal, 1 suspect, 2 a fault declared: sim/diagnosis.h) and, with `residual`, one
+// probability per hypothesis (HypothesisColumns: p_healthy, p_free_1 … p_free_{n−1}). Empty with the oracle,
+// so that every trace before them is unchanged.
+std::vector<std::string> DiagnosisTraceColumns(const Scenario& s);
+// The row's values of those columns, into out (DiagnosisTraceColumns(s).size() of them).
+void DiagnosisTraceValues(const TraceRow& row, std::size_t count, double* out);
+
 // A trace read back (`snakesim plot`, the reproduction report's figures): every column by name.
 struct TraceData {
   std::string source;

@@ -63,6 +63,7 @@ class H5TraceWriter final : public TraceWriter {
  public:
   H5TraceWriter(const std::string& path, const TraceMeta& meta)
       : TraceWriter(path), meta_(meta), columns_(TraceColumns(meta.n)) {
+    columns_.insert(columns_.end(), meta.extra_columns.begin(), meta.extra_columns.end());
     QuietHdf5();
     tmp_ = path + ".tmp." + std::to_string(::getpid());
     slot_ = RegisterTemporary(tmp_);

@@ -13,8 +13,14 @@ namespace {
 
 class CsvTraceWriter final : public TraceWriter {
  public:
-  CsvTraceWriter(const std::string& path, int n) : TraceWriter(path), file_(path), width_(TraceWidth(n)) {
-    file_.write(TraceHeader(n));
+  CsvTraceWriter(const std::string& path, const TraceMeta& meta)
+      : TraceWriter(path),
+        file_(path),
+        width_(TraceWidth(meta.n) + static_cast<int>(meta.extra_columns.size())) {
+    std::string header = TraceHeader(meta.n);
+    header.pop_back();  // its newline
+    for (const std::string& c : meta.extra_columns) header += "," + c;
+    file_.write(header + "\n");
   }
   void row(const double* v) override { file_.write(TraceLine(v, width_)); }
   void commit() override { file_.commit(); }
@@ -40,7 +46,7 @@ std::unique_ptr<TraceWriter> OpenTraceWriter(TraceFormat format, const std::stri
                                              const TraceMeta& meta) {
   const std::string path = (std::filesystem::path(dir) / TraceFileName(format)).string();
   if (format == TraceFormat::kH5) return OpenTraceH5(path, meta);
-  return std::make_unique<CsvTraceWriter>(path, meta.n);
+  return std::make_unique<CsvTraceWriter>(path, meta);
 }
 
 }  // namespace snakesim

@@ -6,6 +6,7 @@
 // temporary file.
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace snakesim {
 
@@ -25,6 +26,9 @@ struct TraceMeta {
   std::string scenario_source;  // the file it came from
   int trace_every = 1;          // one row per this many control steps
   double control_dt = 0.;       // [s]
+  // Columns after TraceColumns(n) (DiagnosisTraceColumns, io/trace_csv.h): rows then have TraceWidth(n) +
+  // extra_columns.size() values.
+  std::vector<std::string> extra_columns;
 };
 
 // Which trace a writer of traces (the Session's export) writes: --trace none, --trace-format, --trace-every.

@@ -14,7 +14,7 @@ each setting, and each setting's ratio to the reference (the first of --filters)
 
 Standard library only. Example (the table in docs/reproduction/ekf_accuracy.md):
   nice -n 10 python3 scripts/ekf_accuracy_grid.py --snakesim build/app/snakesim \
-      --filters rk4/1,midpoint/8,taylor2/8 --jobs 1 --work /tmp/ekf_grid \
+      --filters rk4/1,taylor2/8,rk4/1/joseph --jobs 1 --work /tmp/ekf_grid \
       --out docs/reproduction/ekf_accuracy.md
 Runs already in --work (a sweep.csv with every seed) are reused, so an interrupted grid resumes.
 """
@@ -43,7 +43,7 @@ METRICS = [  # (sweep.csv column, table heading)
 ]
 
 
-def scenario_of(root, stem, keep_failure, n, mean, every):
+def scenario_of(root, stem, keep_failure, n, mean, every, extra):
     path = os.path.join(root, "assets", "scenarios", "paper", stem + ".json")
     with open(path) as f:
         s = json.load(f)
@@ -56,13 +56,16 @@ def scenario_of(root, stem, keep_failure, n, mean, every):
     s.setdefault("estimator", {})
     s["estimator"]["mean"] = mean
     s["estimator"]["jacobian_every"] = every
+    if extra == "joseph":  # the same filter to rounding (the noise floor of the chaotic closed loop)
+        s["estimator"]["covariance_update"] = "joseph"
     return s
 
 
 def run_cell(args, work, label, stem, keep, n, filt):
-    mean, every = filt.split("/")
+    mean, every, *extra = filt.split("/")
     every = int(every)
-    name = f"{stem}_n{n}_{mean}_{every}" + ("" if keep else "_nofail")
+    extra = extra[0] if extra else ""
+    name = f"{stem}_n{n}_{mean}_{every}" + (f"_{extra}" if extra else "") + ("" if keep else "_nofail")
     out = os.path.join(work, name)
     csv_path = os.path.join(out, "sweep.csv")
     seeds = list(range(1, args.seeds + 1))
@@ -74,7 +77,7 @@ def run_cell(args, work, label, stem, keep, n, filt):
     os.makedirs(out, exist_ok=True)
     spath = os.path.join(out, "scenario.json")
     with open(spath, "w") as f:
-        json.dump(scenario_of(args.root, stem, keep, n, mean, every), f, indent=1)
+        json.dump(scenario_of(args.root, stem, keep, n, mean, every, extra), f, indent=1)
     cmd = [args.snakesim, "sweep", spath, "--param", "seed", "--from", "1", "--to", str(args.seeds),
            "--step", "1", "--jobs", str(args.jobs), "--out", out]
     if args.duration:
@@ -95,7 +98,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--snakesim", default="build/app/snakesim")
     p.add_argument("--root", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-    p.add_argument("--filters", default="rk4/1,taylor2/8", help="mean/jacobian_every, the first is the reference")
+    p.add_argument("--filters", default="rk4/1,taylor2/8",
+                   help="mean/jacobian_every[/joseph], the first is the reference")
     p.add_argument("--sizes", default="10,15,20")
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--duration", type=float, default=0., help="override every scenario's duration [s]")

@@ -70,6 +70,11 @@ Scene DescribeScene(const Session& s, const SceneOptions& o) {
   sc.body = SnakeGeometryOf(robot, x);
   for (int j = 0; j < robot.n - 1; ++j)
     sc.failed.push_back(at ? j < static_cast<int>(at->failed.size()) && at->failed[j] : s.joint_failed(j));
+  // (A recorded row carries no declarations: drawn as the oracle's.)
+  const bool oracle = s.scenario().diagnosis.detector == DetectorKind::kOracle || (at && at->known.empty());
+  for (int j = 0; j < robot.n - 1; ++j)
+    sc.known.push_back(oracle ? sc.failed[static_cast<size_t>(j)]
+                              : j < static_cast<int>(row.known.size()) && row.known[static_cast<size_t>(j)]);
   if (o.ghost && row.estimate.q.size() == x.q.size() && s.scenario().estimator != EstimatorKind::kTruth)
     sc.ghost = SnakeGeometryOf(robot, row.estimate);
   if (o.friction) {

@@ -63,7 +63,11 @@ struct Scene {
   std::optional<Eigen::Vector2d> target;          // the operator's steering target
   SnakeGeometry body;                             // the true state
   std::vector<bool> failed;                       // per joint, counting requests not yet applied
-  std::optional<SnakeGeometry> ghost;             // the estimate the controller used
+  // Per joint: the controller is told it failed (= failed with the oracle; the detector's declarations with
+  // diagnosis.detector residual): a failed joint not known is an undetected failure, a known joint not
+  // failed a false alarm.
+  std::vector<bool> known;
+  std::optional<SnakeGeometry> ghost;                                 // the estimate the controller used
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> friction;  // per link: centre, centre + scale F
   std::vector<Obstacle> obstacles;  // the world's static shapes (sim/world.h)
   std::vector<bool> in_contact;     // per link: touched an obstacle or another link during the last step

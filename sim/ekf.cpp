@@ -28,6 +28,7 @@ void SnakeEkf::reset(const State& x0) {
   filter_.reset(x0.eta(), InitialCovariance());
   linearised_ago_ = -1;
   have_time_ = false;
+  predicted_ = false;
   t_prev_ = 0.;
   updates_ = 0;
   last_update_ = KalmanUpdateInfo{};
@@ -68,7 +69,9 @@ void SnakeEkf::predict(const Eigen::VectorXd& tau, double T_c) {
   else
     u_.setZero(robot_.n - 1);
   const int substeps = std::max(1, static_cast<int>(std::ceil(T_c / options_.max_substep - 1e-9)));
-  if (substeps == 1 && options_.transition == TransitionJacobian::kEuler) {
+  T_last_ = T_c;
+  last_one_step_ = substeps == 1 && options_.transition == TransitionJacobian::kEuler;
+  if (last_one_step_) {
     predict_one_step(T_c);
     return;
   }
@@ -137,7 +140,27 @@ KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
   return last_update_;
 }
 
+void SnakeEkf::transition_times(const Eigen::VectorXd& d, Eigen::VectorXd& out) const {
+  // F d = [d_q + h d_v; d_v + h A_b d] (A = [0 I; A_b]).
+  if (!last_one_step_) {
+    out.noalias() = transition_.F * d;
+    return;
+  }
+  const Eigen::Index k = d.size() / 2;
+  const double h = T_last_;
+  out.resize(2 * k);
+  out.head(k) = d.head(k) + h * d.tail(k);
+  out.tail(k) = d.tail(k);
+  out.tail(k).noalias() += h * (A_b_ * d);
+}
+
+Eigen::Ref<const Eigen::MatrixXd> SnakeEkf::input_matrix() const {
+  const Eigen::MatrixXd& B = last_one_step_ ? propagation_.l1.B : transition_.B;
+  return B.bottomRows(B.rows() / 2);
+}
+
 const State& SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State&) {
+  predicted_ = have_time_ && t - t_prev_ > 0.;
   if (have_time_) predict(tau_prev, t - t_prev_);
   have_time_ = true;
   t_prev_ = t;

@@ -29,7 +29,10 @@
 // below the model's mismatch with the plant). Instructions per update() at n = 10 (callgrind, the bench's
 // `ekf` loop): 215k with jacobian_every = 1 and the RK4 mean, 180k with the Taylor mean, 136k / 115k / 104k
 // with jacobian_every = 2 / 4 / 8. Estimation errors on the three tracking setups of tests/test_ekf.cpp
-// (matched plant, joint 5 passive, Case 3 mismatch) change by at most 1 % at 8 (the test prints them).
+// (matched plant, joint 5 passive, Case 3 mismatch) change by at most 1 % at 8 (the test prints them), and
+// in the paper's closed loop, fed the exact filter's data on its trajectory, by at most 1 % in every paired
+// run of tests/test_ekf_accuracy.cpp (n = 10-20, Cases 2-3; docs/reproduction/ekf_accuracy.md: single
+// closed-loop runs of the two filters differ by far more, as any two runs that differ by rounding do).
 // The covariance products then cost most of the rest (F P Fᵀ 35k, the correction 43k of the 104k: Eigen's
 // general products pack and block 24 × 24 operands); sim/small_products.h does them with register
 // accumulators, AVX2 where the CPU has it: 59.5k instructions per update() in the Simulation's loop at n = 10
@@ -60,6 +63,10 @@ namespace snakesim {
 //   kRk4:     the RK4 step of η̇ (three more evaluations of the dynamics)
 //   kTaylor2: η̂ + h f + ½ h² A f, f = η̇(η̂), A = ∂η̇/∂η (the linearisation the covariance uses): O(h³) per step
 enum class MeanPropagation { kRk4, kTaylor2 };
+// The scenario key's spelling (`estimator.mean`): "rk4", "taylor2".
+inline const char* MeanPropagationName(MeanPropagation m) {
+  return m == MeanPropagation::kRk4 ? "rk4" : "taylor2";
+}
 
 struct EkfOptions {
   double sigma_tau = 1e-3;   // torque noise per joint [N m] (paper Sec. V)
@@ -121,6 +128,22 @@ class SnakeEkf : public Estimator {
   const Eigen::VectorXd& eta() const { return filter_.x(); }
   const Eigen::MatrixXd& covariance() const { return filter_.P(); }
   const KalmanUpdateInfo& last_update() const { return last_update_; }
+  // What the last update() used, for a detector that follows the filter's error dynamics (sim/diagnosis.h):
+  // the measured components of η and their innovation ν (angles wrapped), the innovation's factor L and the
+  // gain's Mᵀ (ExtendedKalmanFilter::innovation_factor, gain_factor), and whether it predicted (not the first
+  // update after reset()).
+  const std::vector<int>& measured_rows() const { return rows_; }
+  const Eigen::VectorXd& innovation() const { return nu_; }
+  const ExtendedKalmanFilter& core() const { return filter_; }
+  bool predicted() const { return predicted_; }
+  // η̂ ← η̂ + d, P kept: the detector's handover to the declared hypothesis' filter mean (D7, sim/diagnosis.h).
+  void shift_estimate(const Eigen::VectorXd& d) { filter_.shift(d); }
+  // The last prediction's period h and its transition applied to a vector, out = F d (F = I + h A with the
+  // kept linearisation in one substep, else PropagateEtaInto's F), and the input matrix M = H⁻¹E (k × (n −
+  // 1), B's lower block) at that linearisation.
+  double last_period() const { return T_last_; }
+  void transition_times(const Eigen::VectorXd& d, Eigen::VectorXd& out) const;
+  Eigen::Ref<const Eigen::MatrixXd> input_matrix() const;
   const EkfOptions& options() const { return options_; }
   // Q for one period of length T_c, given B(η̂) (formula in the header comment).
   Eigen::MatrixXd ProcessNoise(const Eigen::MatrixXd& B, double T_c) const;
@@ -134,6 +157,9 @@ class SnakeEkf : public Estimator {
   EkfOptions options_;
   ExtendedKalmanFilter filter_;
   bool have_time_ = false;
+  bool predicted_ = false;      // the last update() predicted
+  bool last_one_step_ = false;  // ... through predict_one_step (else through transition_)
+  double T_last_ = 0.;
   double t_prev_ = 0.;
   long updates_ = 0;  // since reset()
   KalmanUpdateInfo last_update_;

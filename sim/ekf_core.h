@@ -67,7 +67,15 @@ class ExtendedKalmanFilter {
   KalmanUpdateInfo update_selected(const Eigen::VectorXd& nu, const std::vector<int>& rows,
                                    const Eigen::MatrixXd& R);
 
+  // After update_selected in the standard form, the factors of that update: L with S = L Lᵀ (lower triangle
+  // of an m × m matrix; the upper one is stale) and Mᵀ = (P⁻ Cᵀ) L⁻ᵀ (N × m), so that the gain is
+  // K = P⁻ Cᵀ S⁻¹ = Mᵀ L⁻¹ (a fault detector's signatures, sim/diagnosis.h, use them).
+  const Eigen::MatrixXd& innovation_factor() const { return S_; }
+  const Eigen::MatrixXd& gain_factor() const { return PCt_; }
+
   const Eigen::VectorXd& x() const { return x_; }
+  // x ← x + d (a model switch that takes another filter's mean, sim/diagnosis.h); P is kept.
+  void shift(const Eigen::VectorXd& d) { x_ += d; }
   const Eigen::MatrixXd& P() const { return P_; }
   int size() const { return static_cast<int>(x_.size()); }
   CovarianceUpdate form() const { return form_; }

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "sim/angles.h"
+#include "sim/diagnosis_metrics.h"
 
 namespace snakesim {
 
@@ -64,6 +65,7 @@ void MetricsAccumulator::add(const TraceRow& row) {
     t_max_eth_ = row.t;
   }
   if (row.t >= 10.) max_eth_10_ = std::max(max_eth_10_, eth_);
+  diagnosis_.add(row.t, row.failed, row.known, ep_, row.detector_statistic);
 
   if (row.estimate.q.size() == row.x.q.size()) {
     sum_est_pos2_ += (row.estimate.q.head(2) - row.x.q.head(2)).squaredNorm();
@@ -109,7 +111,12 @@ const std::vector<std::string>& MetricNames() {
                                                  "contact_time",
                                                  "max_contact_force",
                                                  "diverged_at"};
-  return names;
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> v = names;
+    for (const std::string& k : DiagnosisMetricNames()) v.push_back(k);
+    return v;
+  }();
+  return all;
 }
 
 Metrics MetricsAccumulator::finish(const Simulation& sim) const {
@@ -159,6 +166,7 @@ Metrics MetricsAccumulator::finish(double tf, const State& xf, long steps, bool 
   m.diverged = diverged;
   m.divergence = divergence;
   m.set("diverged_at", diverged ? tf : nan);
+  a.diagnosis_.finish(tf, m);
   return m;
 }
 

@@ -14,11 +14,13 @@
 //   Estimation error of the estimate the controller used (0 with the truth estimator), over the rows:
 //   contact_time: time with any contact force on a link (obstacles or other links, sim/world.h) [s];
 //   max_contact_force = max_{t,i} contact_force_i [N].
+//   Then the diagnosis metrics of sim/diagnosis_metrics.h (detect_delay, ..., mean_err_pos_after_failure).
 //   rms_est_err_pos = √(mean_t ‖p̂_h − p_h‖²) [m], rms_est_err_phi = √(mean_{t,i} wrap(φ̂_i − φ_i)²) [rad].
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "sim/diagnosis_metrics.h"
 #include "sim/simulation.h"
 
 namespace snakesim {
@@ -63,6 +65,7 @@ class MetricsAccumulator {
   double contact_time_ = 0., max_contact_force_ = 0.;
   double sum_est_pos2_ = 0., sum_est_phi2_ = 0.;
   long est_rows_ = 0, est_phi_count_ = 0;
+  DiagnosisMetricsAccumulator diagnosis_;  // detect_delay, false_alarms, ... (sim/diagnosis_metrics.h)
 };
 
 }  // namespace snakesim

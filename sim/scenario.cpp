@@ -157,6 +157,24 @@ std::string ValidateScenario(const Scenario& s) {
     const double fc = s.pseudo_diff.cutoff_hz;
     if (!(fc > 0. && std::isfinite(fc))) e << "estimator.cutoff_hz = " << fc << ": must be > 0";
   }
+  const DiagnosisOptions& dg = s.diagnosis;
+  if (!e.str().empty()) {
+  } else if (dg.status_words && dg.detector != DetectorKind::kResidual)
+    e << "diagnosis.status_words = true: needs diagnosis.detector = residual (the oracle is told anyway, "
+         "none is "
+         "never told)";
+  else if (dg.detector != DetectorKind::kResidual) {
+  } else if (s.estimator != EstimatorKind::kEkf)
+    e << "diagnosis.detector = residual: needs estimator.type = ekf (the detector reads the EKF's "
+         "innovations)";
+  else if (s.ekf.covariance_update != CovarianceUpdate::kStandard)
+    e << "diagnosis.detector = residual: needs estimator.covariance_update = standard (sim/diagnosis.h)";
+  else if (!(dg.threshold > 0. && std::isfinite(dg.threshold)))
+    e << "diagnosis.threshold = " << dg.threshold << ": must be > 0";
+  else if (!(dg.dwell >= 0. && std::isfinite(dg.dwell)))
+    e << "diagnosis.dwell = " << dg.dwell << ": must be >= 0";
+  else if (!(dg.nis_window > 0. && std::isfinite(dg.nis_window)))
+    e << "diagnosis.nis_window = " << dg.nis_window << ": must be > 0";
   return e.str();
 }
 

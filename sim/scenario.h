@@ -11,6 +11,7 @@
 
 #include "sim/controller_gains.h"
 #include "sim/cost_descent_adaptive_controller.h"
+#include "sim/diagnosis_options.h"
 #include "sim/ekf.h"
 #include "sim/gait_controller.h"
 #include "sim/los_path_following.h"
@@ -97,7 +98,7 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kGait;
   GaitOptions gait;       // kGait
   ControllerGains gains;  // kCostDescent, kCostDescentAdaptive (paper eqs. 9, 14, 15); serpenoid for LOS too
-  LosOptions los;          // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
+  LosOptions los;         // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
   AdaptiveOptions adaptive;  // kCostDescentAdaptive
   ReferenceSpec reference;
   std::vector<FailureSpec> failures;
@@ -105,6 +106,7 @@ struct Scenario {
   EkfOptions ekf;                 // kEkf; the filter's model uses controller_friction
   PseudoDiffOptions pseudo_diff;  // kPseudoDiff
   NoiseSpec noise;
+  DiagnosisOptions diagnosis;  // who tells the controller that a joint failed (sim/diagnosis_options.h)
   unsigned seed = 1;
   // Figures the paper reports for this case (metric name → value), shown beside the measured ones.
   std::vector<std::pair<std::string, double>> paper;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sim/box2d_plant.h"
+#include "sim/ekf.h"
 #include "sim/energy.h"
 #include "sim/factories.h"
 #include "sim/snake_model.h"
@@ -30,6 +31,12 @@ void Simulation::reset() {
   const int joints = scenario_.robot.n - 1;
   tau_prev_ = Eigen::VectorXd::Zero(joints);
   failed_.assign(joints, false);
+  known_.assign(joints, false);
+  status_.assign(joints, false);
+  by_status_.assign(joints, false);
+  detector_.reset();
+  if (scenario_.diagnosis.detector == DetectorKind::kResidual && dynamic_cast<SnakeEkf*>(estimator_.get()))
+    detector_ = std::make_unique<ResidualDetector>(scenario_.robot.n, scenario_.diagnosis);
   override_.assign(joints, -1);
   divergence_.clear();
   rng_.seed(scenario_.seed);
@@ -55,6 +62,8 @@ void Simulation::update_failures() {
     if (t_ >= f.at && t_ < f.until) failed_[f.joint] = true;
   for (size_t i = 0; i < override_.size(); ++i)
     if (override_[i] >= 0) failed_[i] = override_[i] == 1;
+  // The oracle tells the controller at once; a detector's declarations stay until it takes them back.
+  if (scenario_.diagnosis.detector == DetectorKind::kOracle) known_ = failed_;
 }
 
 std::string Simulation::check_finite(const State& x, const Eigen::VectorXd& tau) const {
@@ -121,9 +130,26 @@ bool Simulation::step() {
   Measurement& y = y_;
   y.q = x_.q;
   for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += gaussian(scenario_.noise.measurement_sigma);
-  y.phi_measured.resize(failed_.size());
-  for (size_t i = 0; i < failed_.size(); ++i) y.phi_measured[i] = !failed_[i];
+  // A failed joint's angle is lost once the controller knows of it (the paper's recipe; with the oracle at
+  // the failure): until then its encoder reports as before.
+  y.phi_measured.resize(known_.size());
+  for (size_t i = 0; i < known_.size(); ++i) y.phi_measured[i] = !known_[i];
   xhat_ = estimator_->update(t_, tau_prev_, y, x_);
+  if (detector_ && scenario_.diagnosis.status_words) {
+    for (size_t j = 0; j < known_.size(); ++j) {  // the words sent over the last control step
+      if (status_[j] && !known_[j]) known_[j] = by_status_[j] = true;
+      if (!status_[j] && by_status_[j]) known_[j] = by_status_[j] = false;  // repaired: taken back
+    }
+  }
+  if (detector_) {
+    SnakeEkf& ekf = static_cast<SnakeEkf&>(*estimator_);
+    const int j = detector_->update(t_, ekf, tau_prev_, known_);
+    if (j >= 0) {  // cut_power: switched off, treated as free from now on
+      known_[j] = true;
+      ekf.shift_estimate(detector_->handover());  // D7
+      xhat_ = ekf.estimate();
+    }
+  }
   const State& xhat = xhat_;
   divergence_ = estimator_->failure();
   if (divergence_.empty() && (!xhat.q.allFinite() || !xhat.qd.allFinite()))
@@ -134,20 +160,24 @@ bool Simulation::step() {
     divergence_ = m.str();
     return false;
   }
-  u_ = controller_->compute(t_, xhat, ref, failed_);
+  u_ = controller_->compute(t_, xhat, ref, known_);
   ControlOutput& u = u_;
-  for (size_t i = 0; i < failed_.size(); ++i)
-    if (failed_[i]) u.tau(i) = 0.;  // a failed joint is passive, whatever the controller says
+  for (size_t i = 0; i < known_.size(); ++i)
+    if (known_[i]) u.tau(i) = 0.;  // a joint known to have failed is commanded nothing
   divergence_ = check_finite(x_, u.tau);
   if (!divergence_.empty()) return false;
   // plant
   ActuatorCommand& cmd = cmd_;
   cmd.tau = u.tau;
   // Torque noise, one draw per joint and control step (failed joints draw too, so that failing a joint does
-  // not shift the other joints' noise, but stay at exactly 0).
+  // not shift the other joints' noise, but stay at exactly 0). A failed joint is passive whatever it is
+  // commanded (it may not be known yet).
   for (Eigen::Index i = 0; i < cmd.tau.size(); ++i) {
     const double w = gaussian(scenario_.noise.torque_sigma);
-    if (!failed_[i]) cmd.tau(i) += w;
+    if (failed_[i])
+      cmd.tau(i) = 0.;
+    else if (!known_[i])
+      cmd.tau(i) += w;
   }
   if (scenario_.plant.actuation == Actuation::kServo) {
     // Velocity servos (paper Sec. VI): each motor tracks the joint velocity that the controller's model
@@ -184,6 +214,15 @@ bool Simulation::step() {
   last_.V = u.V;
   last_.tau_norm = applied.norm();
   last_.failed = failed_;
+  last_.known = known_;
+  status_ = failed_;  // what each actuator's status word says about this control step
+  if (detector_) {
+    last_.diagnosis_state = detector_->state();
+    last_.hypothesis_p = detector_->probabilities();
+    last_.detector_statistic = detector_->statistics().size() ? detector_->statistics().maxCoeff() : 0.;
+  } else {
+    last_.diagnosis_state = CountFailed(known_) > 0 ? DiagnosisState::kDeclared : DiagnosisState::kNominal;
+  }
   // measure
   plant_->state_into(x_);
   tau_prev_ = u.tau;

@@ -7,12 +7,14 @@
 // Noise (Scenario::noise, paper Sec. V): the measurement y = q + v is drawn before the estimate, the torque
 // noise w after the control, from one generator seeded with Scenario::seed (recreated by reset()); the plant
 // receives τ + w held over the control period, the estimator is told the commanded τ.
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "sim/controller.h"
+#include "sim/diagnosis.h"
 #include "sim/estimator.h"
 #include "sim/joint_mask.h"
 #include "sim/plant.h"
@@ -33,6 +35,12 @@ struct TraceRow {
   double V = 0.;            // cost (paper eq. 9); NaN for controllers without one
   double tau_norm = 0.;     // ‖τ‖ of the applied torque
   JointMask failed;
+  // What the controller and the estimator were told (sim/diagnosis_options.h): = failed with the oracle, the
+  // detector's declarations with `residual`, none with `none`.
+  JointMask known;
+  DiagnosisState diagnosis_state = DiagnosisState::kNominal;
+  Eigen::VectorXd hypothesis_p;  // the detector's probabilities (HypothesisColumns); empty unless residual
+  double detector_statistic = std::numeric_limits<double>::quiet_NaN();  // max_j g_j (residual), else NaN
   Eigen::VectorXd contact_force;  // n: mean over [t, t + T_c) of ‖contact force‖ on each link [N] (world.h)
 };
 
@@ -51,9 +59,15 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   const State& true_state() const { return x_; }
   const TraceRow& last_row() const { return last_; }
+  // The measurement the estimator got in the last step (y = q + noise; phi_measured as it was then).
+  const Measurement& last_measurement() const { return y_; }
   bool diverged() const { return !divergence_.empty(); }
   const std::string& divergence_message() const { return divergence_; }
   const JointMask& failed() const { return failed_; }
+  // The joints the controller and the estimator treat as failed (TraceRow::known), and the detector (null
+  // unless diagnosis.detector is residual).
+  const JointMask& known() const { return known_; }
+  const ResidualDetector* detector() const { return detector_.get(); }
 
   // Requests, applied at the next control step: force joint i (0-based) failed or active, overriding the
   // scenario's failure schedule from now on.
@@ -94,6 +108,10 @@ class Simulation {
   State x_;
   Eigen::VectorXd tau_prev_;
   JointMask failed_;
+  JointMask known_;
+  std::unique_ptr<ResidualDetector> detector_;
+  JointMask status_;     // the actuators' status words over the last control step (diagnosis.status_words)
+  JointMask by_status_;  // declared through its status word (taken back when it clears)
   std::vector<int> override_;  // −1: follow the schedule, 0: active, 1: failed
   TraceRow last_;
   // step()'s storage, kept so that a step allocates nothing once sized (measurement, estimate, control

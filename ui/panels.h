@@ -36,6 +36,9 @@ void ViewSection(UiState& ui, const Session& s);
 // The obstacle tool and the joint stops, live: the end of the scenario section.
 void WorldSection(UiState& ui, const Session& s, RequestQueue& q);
 void ExportSection(UiState& ui, const Session& s, RequestQueue& q);
+// Who tells the controller of a failure, and the residual detector's hypothesis probabilities
+// (ui/panels_diagnosis.cpp).
+void DiagnosisSection(UiState& ui, const Session& s);
 // The live plots along the bottom.
 void DrawPlots(UiState& ui, const Session& s);
 // F1: every key and mouse binding.

@@ -59,6 +59,8 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.f);  // room for the labels on the right
   if (Section(ui, "Steering", "steering", true)) SteeringSection(ui, s, q);
   if (Section(ui, "Joints", "joints", true)) JointsSection(ui, s, q);
+  if (s.scenario().diagnosis.detector != DetectorKind::kOracle && Section(ui, "Diagnosis", "diagnosis", true))
+    DiagnosisSection(ui, s);
   if (Section(ui, "Gains", "gains", false)) GainsSection(ui, s, q);
   if (Section(ui, "Scenario, plant, friction", "scenario", false)) ScenarioSection(ui, s, q);
   if (Section(ui, "View", "view", false)) ViewSection(ui, s);

@@ -27,6 +27,7 @@ constexpr ImU32 kHeadLink = IM_COL32(70, 200, 170, 255);
 constexpr ImU32 kLinkOutline = IM_COL32(15, 25, 35, 255);
 constexpr ImU32 kJoint = IM_COL32(225, 232, 240, 255);
 constexpr ImU32 kFailed = IM_COL32(235, 50, 50, 255);
+constexpr ImU32 kUndetected = IM_COL32(255, 170, 20, 255);  // failed, the controller not yet told
 constexpr ImU32 kHover = IM_COL32(255, 255, 120, 255);
 constexpr ImU32 kGhost = IM_COL32(255, 255, 255, 70);
 constexpr ImU32 kFriction = IM_COL32(130, 230, 120, 220);
@@ -118,7 +119,7 @@ void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obs
 
 void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
                const std::vector<bool>& failed, int hovered_joint, bool ghost,
-               const std::vector<bool>& in_contact = {}) {
+               const std::vector<bool>& in_contact = {}, const std::vector<bool>& known = {}) {
   const float r = std::max(3.f, static_cast<float>(v.to_pixels(0.014)));
   for (std::size_t i = g.links.size(); i-- > 0;) {
     const LinkSegment& L = g.links[i];
@@ -142,7 +143,19 @@ void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
   for (std::size_t j = 0; j < g.joints.size(); ++j) {
     const ImVec2 p = ToIm(v.to_screen(g.joints[j]));
     const bool hovered = static_cast<int>(j) == hovered_joint;
-    if (j < failed.size() && failed[j]) {
+    // known empty: every failure is known (the oracle).
+    const bool is_known = known.empty() || (j < known.size() && known[j]);
+    const bool is_failed = j < failed.size() && failed[j];
+    if (is_failed && !is_known) {  // an undetected failure: an amber ring, no cross
+      const float fr = std::max(6.f, 1.25f * r);
+      dl->AddCircleFilled(p, jr, col::kJoint);
+      dl->AddCircle(p, fr, col::kUndetected, 0, 3.f);
+      dl->AddCircle(p, fr + 3.f, col::kUndetected, 0, 1.5f);
+    } else if (!is_failed && is_known && !known.empty()) {  // a false alarm: switched off, healthy
+      const float fr = std::max(6.f, 1.25f * r);
+      dl->AddCircleFilled(p, jr, col::kJoint);
+      dl->AddCircle(p, fr, col::kFailed, 0, 2.f);
+    } else if (is_failed) {
       const float fr = std::max(6.f, 1.25f * r), c = 0.75f * fr;
       dl->AddCircleFilled(p, fr, col::kFailed);
       dl->AddLine(ImVec2(p.x - c, p.y - c), ImVec2(p.x + c, p.y + c), IM_COL32(255, 255, 255, 255), 2.5f);
@@ -233,7 +246,7 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
     dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
   }
-  DrawSnake(dl, v, scene.body, scene.failed, ui.hovered_joint, false, scene.in_contact);
+  DrawSnake(dl, v, scene.body, scene.failed, ui.hovered_joint, false, scene.in_contact, scene.known);
   // The estimate over the truth, translucent: where they differ the ghost stands out.
   if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.failed, ui.hovered_joint, true);
   if (scene.drag) {  // the drag's spring: grabbed point → cursor
