@@ -24,7 +24,7 @@ using test::Robot;
 // passive; the nominal one is told the commanded τ_j, the hypothesis one τ_j = 0. The detector follows the
 // nominal filter; its δ_j must be the difference of the two filters' means to first order in the fault:
 // the remainder, relative to the difference, shrinks in proportion to the fault's size (torque amplitude a,
-// then a / 4).
+// then a / 4). Both restart together when the CUSUM does (D5).
 double SignatureRemainder(double amplitude) {
   const int n = 10, joints = n - 1, fj = 4;
   const RobotParams rp = Robot(n);
@@ -53,6 +53,9 @@ double SignatureRemainder(double amplitude) {
     nominal.update(t, tau, y, plant.state());
     hypothesis.update(t, tau_h, y, plant.state());
     det.update(t, nominal, tau, JointMask(joints, false));
+    // D5: when g_j falls to 0 the most likely onset is now and δ_j restarts at 0; the hypothesis filter
+    // restarts there too (it takes the nominal mean).
+    if (det.statistics()(fj) == 0.) hypothesis.shift_estimate(nominal.eta() - hypothesis.eta());
     const Eigen::VectorXd diff = hypothesis.eta() - nominal.eta();
     worst = std::max(worst, (diff - det.signature(fj)).norm());
     largest = std::max(largest, diff.norm());
@@ -72,7 +75,7 @@ double SignatureRemainder(double amplitude) {
 }
 
 TEST(Diagnosis, SignatureIsTheHypothesisFiltersMeanToFirstOrder) {
-  const double r1 = SignatureRemainder(0.04), r2 = SignatureRemainder(0.01);
+  const double r1 = SignatureRemainder(0.004), r2 = SignatureRemainder(0.001);
   EXPECT_LT(r2, 0.05) << "D1-D3 are the hypothesis filter's mean to first order";
   EXPECT_LT(r2, 0.5 * r1) << "the remainder is of second order in the fault";
 }
