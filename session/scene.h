@@ -63,6 +63,7 @@ struct Scene {
   std::optional<Eigen::Vector2d> target;          // the operator's steering target
   SnakeGeometry body;                             // the true state
   std::vector<bool> failed;                       // per joint, counting requests not yet applied
+  std::vector<int> fault;                         // per joint: 0, or FaultCode of its mode (sim/simulation.h)
   // Per joint: the controller is told it failed (= failed with the oracle; the detector's declarations with
   // diagnosis.detector residual): a failed joint not known is an undetected failure, a known joint not
   // failed a false alarm.

@@ -42,7 +42,7 @@ double SignatureRemainder(double amplitude) {
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0., 1e-2);
   Measurement y;
-  y.phi_measured.assign(joints, true);
+  y.known = KnownFaults{};  // every angle measured
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(joints), tau_h = tau;
   const double T = 1e-3;
   double worst = 0., largest = 0.;

@@ -35,14 +35,14 @@ TEST(UiDiagnosis, PanelShowsTheHypothesesConverging) {
   EXPECT_GT(det->probabilities()(5), 0.5) << "p_free_5";
   EXPECT_LT(det->probabilities()(0), 0.5) << "p_healthy";
   EXPECT_TRUE(s.sim().failed()[4]);
-  EXPECT_FALSE(s.sim().known()[4]) << "not yet declared";
+  EXPECT_FALSE(s.sim().last_row().known[4]) << "not yet declared";
   const Scene scene = DescribeScene(s, SceneOptions{});
   EXPECT_TRUE(scene.failed[4]);
   EXPECT_FALSE(scene.known[4]) << "drawn as an undetected failure";
   testing::ExpectMatchesReference("diagnosis_suspect", im);
   // A tenth of a second later the dwell is over: joint 5 declared, drawn as a detected failure.
   while (s.sim().time() < 5.2) ASSERT_TRUE(s.step());
-  EXPECT_TRUE(s.sim().known()[4]);
+  EXPECT_TRUE(s.sim().last_row().known[4]);
   EXPECT_TRUE(DescribeScene(s, SceneOptions{}).known[4]);
 }
 

@@ -35,7 +35,7 @@ void DiagnosisSection(UiState& ui, const Session& s) {
   const int joints = s.scenario().robot.n - 1;
   for (int j = 0; j < joints; ++j) {
     const bool failed = j < static_cast<int>(sim.failed().size()) && sim.failed()[j];
-    const bool known = j < static_cast<int>(sim.known().size()) && sim.known()[j];
+    const bool known = j < static_cast<int>(sim.last_row().known.size()) && sim.last_row().known[j];
     if (failed && !known)
       ImGui::TextColored(ImVec4(1.f, 0.7f, 0.1f, 1.f), "joint %d failed, not detected", j + 1);
     else if (failed && known)
@@ -56,8 +56,8 @@ void DiagnosisSection(UiState& ui, const Session& s) {
   const float w = ImGui::GetContentRegionAvail().x;
   char overlay[48];
   for (Eigen::Index k = 0; k < p.size() && k < static_cast<Eigen::Index>(names.size()); ++k) {
-    const bool declared =
-        k > 0 && k - 1 < static_cast<Eigen::Index>(sim.known().size()) && sim.known()[k - 1];
+    const bool declared = k > 0 && k - 1 < static_cast<Eigen::Index>(sim.last_row().known.size()) &&
+                          sim.last_row().known[k - 1];
     std::snprintf(overlay, sizeof overlay, "%s %.3f%s", names[static_cast<size_t>(k)].c_str() + 2, p(k),
                   declared ? " (declared)" : "");
     const ImVec4 c = k == 0     ? ImVec4(0.25f, 0.65f, 0.35f, 1.f)
