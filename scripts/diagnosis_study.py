@@ -77,7 +77,10 @@ def failure_run(args, stem, joint, mode, seed, detector):
            "--set", "diagnosis=" + json.dumps(diag)]
     if args.failure_duration > 0:
         cmd += ["--duration", str(args.failure_duration)]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    # (A run that diverges, e.g. with `none`, still writes its metrics and exits 3: kept, marked diverged.)
+    r = subprocess.run(cmd, stdout=subprocess.DEVNULL)
+    if r.returncode not in (0, 3) or not os.path.exists(mpath):
+        raise SystemExit(f"{' '.join(cmd)}: exit {r.returncode}")
     with open(mpath) as f:
         return json.load(f)
 
@@ -158,10 +161,12 @@ def main():
             delays, cost = [], {"residual": [], "oracle": [], "none": []}
             for j in joints:
                 iso, d, fa, e = 0, [], 0, {"residual": [], "oracle": [], "none": []}
+                div = {"residual": 0, "oracle": 0, "none": 0}
                 for seed in range(1, args.failure_seeds + 1):
                     for det in ("residual", "oracle", "none"):
                         m = failure_run(args, stem, j, mode, seed, det)
                         e[det].append(num(m.get("mean_err_pos_after_failure")))
+                        div[det] += bool(m.get("diverged"))
                         if det != "residual":
                             continue
                         ok = num(m.get("detected_joint")) == j and num(m.get("detected_mode")) == (
@@ -176,9 +181,10 @@ def main():
                 for k in cost:
                     cost[k] += e[k]
                 med = statistics.median(d) if d else math.nan
+                def cell(k):  # (a diverged run's mean is up to its divergence)
+                    return fmt(statistics.mean(e[k])) + (f" ({div[k]} diverged)" if div[k] else "")
                 L.append(f"| {label} | {j} | {iso}/{args.failure_seeds} | {fmt(med)} / {fmt(max(d) if d else math.nan)} "
-                         f"| {fa:g} | {fmt(statistics.mean(e['residual']))} | {fmt(statistics.mean(e['oracle']))} | "
-                         f"{fmt(statistics.mean(e['none']))} |")
+                         f"| {fa:g} | {cell('residual')} | {cell('oracle')} | {cell('none')} |")
             med = statistics.median(delays) if delays else math.nan
             r = statistics.mean(cost["residual"]) / statistics.mean(cost["oracle"])
             L.append(f"| **{label}** | all | **{all_iso}/{all_runs}** | **{fmt(med)} / "
