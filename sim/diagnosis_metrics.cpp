@@ -27,7 +27,7 @@ void DiagnosisMetricsAccumulator::integrate_to(double t) {
 }
 
 void DiagnosisMetricsAccumulator::add(double t, const JointMask& failed, const JointMask& known,
-                                      double err_pos, double statistic) {
+                                      const std::vector<int>& known_mode, double err_pos, double statistic) {
   integrate_to(t);
   if (statistic >= 0.) max_statistic_ = std::max(max_statistic_, statistic);
   const size_t joints = failed.size();
@@ -46,7 +46,7 @@ void DiagnosisMetricsAccumulator::add(double t, const JointMask& failed, const J
       if (onset_ >= 0. && detect_t_ < 0.) {
         detect_t_ = t;
         detected_joint_ = static_cast<int>(j) + 1;
-        detected_mode_ = 1;  // free: the only mode declared so far
+        detected_mode_ = j < known_mode.size() && known_mode[j] > 0 ? known_mode[j] : 1;
       }
     }
     known_prev_[j] = k;

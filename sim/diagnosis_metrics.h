@@ -4,7 +4,7 @@
 //   detect_delay     time from the first failure's onset to the first declaration at or after it [s] (0 with
 //                    the oracle; NaN if nothing was declared after it)
 //   detected_joint   that declaration's joint (1-based; the failed one if isolation was right), NaN if none
-//   detected_mode    its mode: 1 free (the trace's failed_i code), NaN if none
+//   detected_mode    the mode it declared, as the trace's failed_i code (1 free, 2 locked), NaN if none
 //   false_alarms     declarations of a joint that had not failed at the time (before the failure or of the
 //                    wrong joint), a count;  first_false_alarm: the time of the first [s], NaN if none
 //   time_undetected  time during which some joint had failed and was not declared [s]
@@ -28,8 +28,10 @@ const std::vector<std::string>& DiagnosisMetricNames();
 
 class DiagnosisMetricsAccumulator {
  public:
-  // One row at t: its true failures, what was known, and its head position error e_p [m].
-  void add(double t, const JointMask& failed, const JointMask& known, double err_pos, double statistic);
+  // One row at t: its true failures, what was known (and as which mode: FaultCode, 0 = none; empty: free),
+  // its head position error e_p [m] and the detector's largest statistic (NaN without one).
+  void add(double t, const JointMask& failed, const JointMask& known, const std::vector<int>& known_mode,
+           double err_pos, double statistic);
   // Sets the keys of DiagnosisMetricNames() in m, integrating the last row to t_f.
   void finish(double t_f, Metrics& m) const;
 

@@ -65,7 +65,7 @@ void MetricsAccumulator::add(const TraceRow& row) {
     t_max_eth_ = row.t;
   }
   if (row.t >= 10.) max_eth_10_ = std::max(max_eth_10_, eth_);
-  diagnosis_.add(row.t, row.failed, row.known, ep_, row.detector_statistic);
+  diagnosis_.add(row.t, row.failed, row.known, row.known_mode, ep_, row.detector_statistic);
 
   if (row.estimate.q.size() == row.x.q.size()) {
     sum_est_pos2_ += (row.estimate.q.head(2) - row.x.q.head(2)).squaredNorm();

@@ -321,9 +321,13 @@ bool Simulation::step() {
                                                     : y.q(3 + static_cast<Eigen::Index>(j));
   }
   last_.known.resize(failed_.size());
+  last_.known_mode.resize(failed_.size());
   for (std::size_t j = 0; j < failed_.size(); ++j) {
     const int i = static_cast<int>(j);
     last_.known[j] = known_.is_free(i) || known_.is_locked(i);
+    last_.known_mode[j] = known_.is_free(i)     ? FaultCode(FailureMode::kFree)
+                          : known_.is_locked(i) ? FaultCode(FailureMode::kLocked)
+                                                : 0;
   }
   status_ = conditions_.free;  // what each actuator's status word says about this control step (free: off)
   if (detector_) {

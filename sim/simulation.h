@@ -43,6 +43,7 @@ struct TraceRow {
   // What the controller and the estimator were told, per joint: free or locked (sim/diagnosis_options.h: the
   // true failures with the oracle, the detector's declarations with `residual`, none with `none`).
   JointMask known;
+  std::vector<int> known_mode;  // per joint: 0, or the FaultCode of the mode told (free, locked)
   DiagnosisState diagnosis_state = DiagnosisState::kNominal;
   Eigen::VectorXd hypothesis_p;  // the detector's probabilities (HypothesisColumns); empty unless residual
   double detector_statistic = std::numeric_limits<double>::quiet_NaN();  // max_j g_j (residual), else NaN

@@ -132,5 +132,41 @@ TEST(Diagnosis, IsolatesAFreeJointInTheClosedLoop) {
   }
 }
 
+// The seam (Simulation::known_faults_at): `none` is never told, so the controller keeps commanding the failed
+// joint and the estimator keeps its angle; the oracle is told at the failure, with the mode (locked here).
+TEST(Diagnosis, NoneIsNeverToldAndTheOracleIsToldTheMode) {
+  Scenario s = DiagPaperCase("case2_right_turn");
+  s.duration = 2.;
+  FailureSpec f;
+  f.joint = 4;
+  f.at = 1.;
+  f.mode = FailureMode::kLocked;
+  s.failures = {f};
+  for (DetectorKind d : {DetectorKind::kNone, DetectorKind::kOracle}) {
+    s.diagnosis.detector = d;
+    Simulation sim(s);
+    MetricsAccumulator acc;
+    double tau_after = 0.;
+    while (sim.time() < s.duration - 1e-9 && sim.step()) {
+      acc.add(sim.last_row());
+      if (sim.time() > f.at + 0.01) tau_after = std::max(tau_after, std::abs(sim.last_row().tau_cmd(4)));
+    }
+    const Metrics m = acc.finish(sim);
+    if (d == DetectorKind::kNone) {
+      EXPECT_FALSE(sim.last_row().known[4]);
+      EXPECT_GT(tau_after, 0.) << "still commanded";
+      EXPECT_TRUE(std::isnan(m.get("detect_delay")));
+      EXPECT_NEAR(m.get("time_undetected"), 1., 2e-3);
+    } else {
+      EXPECT_TRUE(sim.known_faults().is_locked(4));
+      EXPECT_EQ(tau_after, 0.) << "a known lock is not commanded";
+      EXPECT_EQ(m.get("detect_delay"), 0.);
+      EXPECT_EQ(m.get("detected_joint"), 5.);
+      EXPECT_EQ(m.get("detected_mode"), 2.) << "locked";
+      EXPECT_EQ(m.get("time_undetected"), 0.);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace snakesim

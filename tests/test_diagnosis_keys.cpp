@@ -80,13 +80,13 @@ TEST(DiagnosisKeys, MetricsFromTheRows) {
   for (int k = 0; k < 10; ++k) {
     const double t = k;
     JointMask failed = {false, k >= 3, false}, known = {k >= 1, k >= 5, false};
-    a.add(t, failed, known, k >= 3 ? 2. : 1., k == 4 ? 7. : 1.);
+    a.add(t, failed, known, {k >= 1 ? 1 : 0, k >= 5 ? 2 : 0, 0}, k >= 3 ? 2. : 1., k == 4 ? 7. : 1.);
   }
   Metrics m;
   a.finish(10., m);
   EXPECT_EQ(m.get("detect_delay"), 2.);
   EXPECT_EQ(m.get("detected_joint"), 2.);
-  EXPECT_EQ(m.get("detected_mode"), 1.);
+  EXPECT_EQ(m.get("detected_mode"), 2.) << "declared locked";
   EXPECT_EQ(m.get("false_alarms"), 1.);
   EXPECT_EQ(m.get("first_false_alarm"), 1.);
   EXPECT_EQ(m.get("time_undetected"), 2.);  // [3, 5)
@@ -94,7 +94,7 @@ TEST(DiagnosisKeys, MetricsFromTheRows) {
   EXPECT_EQ(m.get("max_detector_statistic"), 7.);
 
   DiagnosisMetricsAccumulator healthy;
-  for (int k = 0; k < 5; ++k) healthy.add(k, JointMask(3, false), JointMask(3, false), 1., NAN);
+  for (int k = 0; k < 5; ++k) healthy.add(k, JointMask(3, false), JointMask(3, false), {}, 1., NAN);
   Metrics h;
   healthy.finish(5., h);
   EXPECT_TRUE(std::isnan(h.get("detect_delay")));
