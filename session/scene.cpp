@@ -77,6 +77,11 @@ Scene DescribeScene(const Session& s, const SceneOptions& o) {
                        : m ? FaultCode(*m)
                            : 0);
   }
+  // (A recorded row carries no declarations: drawn as the oracle's.)
+  const bool oracle = s.scenario().diagnosis.detector == DetectorKind::kOracle || (at && at->known.empty());
+  for (int j = 0; j < robot.n - 1; ++j)
+    sc.known.push_back(oracle ? sc.failed[static_cast<size_t>(j)]
+                              : j < static_cast<int>(row.known.size()) && row.known[static_cast<size_t>(j)]);
   if (o.ghost && row.estimate.q.size() == x.q.size() && s.scenario().estimator != EstimatorKind::kTruth)
     sc.ghost = SnakeGeometryOf(robot, row.estimate);
   if (o.friction) {

@@ -11,6 +11,7 @@
 
 #include "sim/controller_gains.h"
 #include "sim/cost_descent_adaptive_controller.h"
+#include "sim/diagnosis_options.h"
 #include "sim/ekf.h"
 #include "sim/enum_table.h"
 #include "sim/failures.h"
@@ -110,6 +111,7 @@ struct Scenario {
   EkfOptions ekf;                 // kEkf; the filter's model uses controller_friction
   PseudoDiffOptions pseudo_diff;  // kPseudoDiff
   NoiseSpec noise;
+  DiagnosisOptions diagnosis;  // who tells the controller that a joint failed (sim/diagnosis_options.h)
   unsigned seed = 1;
   // Figures the paper reports for this case (metric name → value), shown beside the measured ones.
   std::vector<std::pair<std::string, double>> paper;

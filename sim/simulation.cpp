@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "sim/ekf.h"
 #include "sim/energy.h"
 #include "sim/factories.h"
 #include "sim/snake_model.h"
@@ -30,6 +31,12 @@ void Simulation::reset() {
   const int joints = scenario_.robot.n - 1;
   tau_prev_ = Eigen::VectorXd::Zero(joints);
   failed_.assign(joints, false);
+  declared_.assign(joints, false);
+  status_.assign(joints, false);
+  by_status_.assign(joints, false);
+  detector_.reset();
+  if (scenario_.diagnosis.detector == DetectorKind::kResidual && dynamic_cast<SnakeEkf*>(estimator_.get()))
+    detector_ = std::make_unique<ResidualDetector>(scenario_.robot.n, scenario_.diagnosis);
   override_.assign(joints, -1);
   override_spec_.assign(joints, FailureSpec{});
   active_.assign(joints, nullptr);
@@ -126,9 +133,16 @@ void Simulation::update_failures() {
 }
 
 void Simulation::known_faults_at(KnownFaults& k) const {
-  // The oracle (told at `at`, with the true mode). A fault detector replaces this function.
+  // diagnosis.detector (sim/diagnosis_options.h): the oracle is told at `at`, with the true mode; `none` is
+  // never told; `residual` knows what the detector (or a status word) declared: free joints, their angle
+  // dropped.
   const int joints = static_cast<int>(now_.size());
   if (static_cast<int>(k.free.size()) != joints) k.clear(joints);
+  if (scenario_.diagnosis.detector != DetectorKind::kOracle) {
+    k.clear(joints);
+    for (int j = 0; j < joints; ++j) k.free[j] = k.sensor_dropped[j] = declared_[j];
+    return;
+  }
   for (int j = 0; j < joints; ++j) {
     const JointFaultNow& f = now_[j];
     k.free[j] = f.actuator == ActuatorState::kFree;
@@ -224,6 +238,22 @@ bool Simulation::step() {
   measure();
   const Measurement& y = y_;
   xhat_ = estimator_->update(t_, tau_prev_, y, x_);
+  if (detector_ && scenario_.diagnosis.status_words) {
+    for (size_t j = 0; j < declared_.size(); ++j) {  // the words sent over the last control step
+      if (status_[j] && !declared_[j]) declared_[j] = by_status_[j] = true;
+      if (!status_[j] && by_status_[j]) declared_[j] = by_status_[j] = false;  // repaired: taken back
+    }
+  }
+  if (detector_) {
+    SnakeEkf& ekf = static_cast<SnakeEkf&>(*estimator_);
+    const int j = detector_->update(t_, ekf, tau_prev_, declared_);
+    if (j >= 0) {  // cut_power: switched off, treated as free from now on
+      declared_[j] = true;
+      ekf.shift_estimate(detector_->handover());  // D7
+      xhat_ = ekf.estimate();
+    }
+    known_faults_at(known_);
+  }
   const State& xhat = xhat_;
   divergence_ = estimator_->failure();
   if (divergence_.empty() && (!xhat.q.allFinite() || !xhat.qd.allFinite()))
@@ -245,10 +275,11 @@ bool Simulation::step() {
   ActuatorCommand& cmd = cmd_;
   cmd.tau = u.tau;
   // Torque noise, one draw per joint and control step (free joints draw too, so that failing a joint does
-  // not shift the other joints' noise, but stay at exactly 0).
+  // not shift the other joints' noise, but stay at exactly 0; so does a healthy joint whose power a detector
+  // cut).
   for (Eigen::Index i = 0; i < cmd.tau.size(); ++i) {
     const double w = gaussian(scenario_.noise.torque_sigma);
-    if (!conditions_.is_free(static_cast<int>(i))) cmd.tau(i) += w;
+    if (!conditions_.is_free(static_cast<int>(i)) && !cut_off(static_cast<int>(i))) cmd.tau(i) += w;
   }
   if (scenario_.plant.actuation == Actuation::kServo) {
     // Velocity servos (paper Sec. VI): each motor tracks the joint velocity that the controller's model
@@ -292,6 +323,24 @@ bool Simulation::step() {
     last_.fault[j] = m ? FaultCode(*m) : 0;
     last_.y_phi(static_cast<Eigen::Index>(j)) = now_[j].sensor_lost ? std::numeric_limits<double>::quiet_NaN()
                                                                     : y.q(3 + static_cast<Eigen::Index>(j));
+  }
+  last_.known.resize(failed_.size());
+  last_.known_mode.resize(failed_.size());
+  for (std::size_t j = 0; j < failed_.size(); ++j) {
+    const int i = static_cast<int>(j);
+    last_.known[j] = known_.is_free(i) || known_.is_locked(i);
+    last_.known_mode[j] = known_.is_free(i)     ? FaultCode(FailureMode::kFree)
+                          : known_.is_locked(i) ? FaultCode(FailureMode::kLocked)
+                                                : 0;
+  }
+  status_ = conditions_.free;  // what each actuator's status word says about this control step (free: off)
+  if (detector_) {
+    last_.diagnosis_state = detector_->state();
+    last_.hypothesis_p = detector_->probabilities();
+    last_.detector_statistic = detector_->statistics().size() ? detector_->statistics().maxCoeff() : 0.;
+  } else {
+    last_.diagnosis_state =
+        CountFailed(last_.known) > 0 ? DiagnosisState::kDeclared : DiagnosisState::kNominal;
   }
   // measure
   plant_->state_into(x_);

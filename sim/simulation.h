@@ -7,6 +7,7 @@
 // Noise (Scenario::noise, paper Sec. V): the measurement y = q + v is drawn before the estimate, the torque
 // noise w after the control, from one generator seeded with Scenario::seed (recreated by reset()); the plant
 // receives τ + w held over the control period, the estimator is told the commanded τ.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <random>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "sim/controller.h"
+#include "sim/diagnosis.h"
 #include "sim/estimator.h"
 #include "sim/failures.h"
 #include "sim/joint_mask.h"
@@ -38,6 +40,13 @@ struct TraceRow {
   JointMask failed;         // joints with an active failure (any mode) at t
   std::vector<int> fault;   // per joint: 0 healthy, else FaultCode (1 + FailureMode): the trace's failed_i
   Eigen::VectorXd y_phi;    // the measured joint angles y_i the estimator got (NaN where dropped)
+  // What the controller and the estimator were told, per joint: free or locked (sim/diagnosis_options.h: the
+  // true failures with the oracle, the detector's declarations with `residual`, none with `none`).
+  JointMask known;
+  std::vector<int> known_mode;  // per joint: 0, or the FaultCode of the mode told (free, locked)
+  DiagnosisState diagnosis_state = DiagnosisState::kNominal;
+  Eigen::VectorXd hypothesis_p;  // the detector's probabilities (HypothesisColumns); empty unless residual
+  double detector_statistic = std::numeric_limits<double>::quiet_NaN();  // max_j g_j (residual), else NaN
   Eigen::VectorXd contact_force;  // n: mean over [t, t + T_c) of ‖contact force‖ on each link [N] (world.h)
 };
 
@@ -60,6 +69,8 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   const State& true_state() const { return x_; }
   const TraceRow& last_row() const { return last_; }
+  // The measurement the estimator got in the last step (y = q + noise; phi_measured as it was then).
+  const Measurement& last_measurement() const { return y_; }
   bool diverged() const { return !divergence_.empty(); }
   const std::string& divergence_message() const { return divergence_; }
   // Joints with an active failure of any mode (the truth), and the mode of joint j's (nullopt: healthy;
@@ -69,6 +80,10 @@ class Simulation {
   // What the plant does at each joint now, and what the controller and the estimator were told.
   const JointConditions& joint_conditions() const { return conditions_; }
   const KnownFaults& known_faults() const { return known_; }
+  // The residual fault detector (null unless diagnosis.detector is residual) and the joints it (or a status
+  // word) declared free.
+  const ResidualDetector* detector() const { return detector_.get(); }
+  const JointMask& declared() const { return declared_; }
 
   // Requests, applied at the next control step: force joint i (0-based) failed (free) or active, overriding
   // the scenario's failure schedule from now on.
@@ -132,6 +147,14 @@ class Simulation {
   std::vector<const FailureSpec*> locked_by_;  // the entry whose lock angle lock_angle_ holds (or null)
   std::vector<const FailureSpec*> frozen_by_;  // the entry whose frozen reading frozen_ holds (or null)
   Eigen::VectorXd frozen_;                     // a frozen sensor's reading [rad]
+  // diagnosis.detector = residual: the detector, the joints it or a status word declared free (their power
+  // cut: cut_off), the actuators' status words over the last control step (diagnosis.status_words), and the
+  // joints declared through their word (taken back when it clears).
+  std::unique_ptr<ResidualDetector> detector_;
+  JointMask declared_;
+  JointMask status_;
+  JointMask by_status_;
+  bool cut_off(int j) const { return detector_ && declared_[static_cast<size_t>(j)]; }
   TraceRow last_;
   // step()'s storage, kept so that a step allocates nothing once sized (measurement, estimate, control
   // output, actuator command, applied torque).

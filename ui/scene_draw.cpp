@@ -27,6 +27,8 @@ constexpr ImU32 kLink = IM_COL32(90, 160, 210, 255);
 constexpr ImU32 kHeadLink = IM_COL32(70, 200, 170, 255);
 constexpr ImU32 kLinkOutline = IM_COL32(15, 25, 35, 255);
 constexpr ImU32 kJoint = IM_COL32(225, 232, 240, 255);
+constexpr ImU32 kFailed = IM_COL32(235, 50, 50, 255);       // a false alarm's ring (healthy, switched off)
+constexpr ImU32 kUndetected = IM_COL32(255, 170, 20, 255);  // failed, the controller not yet told
 constexpr ImU32 kHover = IM_COL32(255, 255, 120, 255);
 constexpr ImU32 kGhost = IM_COL32(255, 255, 255, 70);
 constexpr ImU32 kFriction = IM_COL32(130, 230, 120, 220);
@@ -117,7 +119,8 @@ void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obs
 }
 
 void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, const std::vector<int>& fault,
-               int hovered_joint, bool ghost, const std::vector<bool>& in_contact = {}) {
+               int hovered_joint, bool ghost, const std::vector<bool>& in_contact = {},
+               const std::vector<bool>& known = {}) {
   const float r = std::max(3.f, static_cast<float>(v.to_pixels(0.014)));
   for (std::size_t i = g.links.size(); i-- > 0;) {
     const LinkSegment& L = g.links[i];
@@ -141,10 +144,22 @@ void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, c
   for (std::size_t j = 0; j < g.joints.size(); ++j) {
     const ImVec2 p = ToIm(v.to_screen(g.joints[j]));
     const bool hovered = static_cast<int>(j) == hovered_joint;
-    if (j < fault.size() && fault[j] > 0) {
+    // known empty: every failure is known (the oracle).
+    const bool is_known = known.empty() || (j < known.size() && known[j]);
+    const bool is_failed = j < fault.size() && fault[j] > 0;
+    if (is_failed) {
       // Each mode its own mark (ui/fault_marks.h), oriented along link j (screen y points down).
       const double th = j < g.links.size() ? g.links[j].theta : g.heading;
       DrawFaultMark(dl, p, r, fault[j], Eigen::Vector2d(std::cos(th), -std::sin(th)));
+      if (!is_known) {  // not yet detected: an amber double ring around the mode's mark
+        const float fr = std::max(6.f, 1.25f * r) + 4.f;
+        dl->AddCircle(p, fr, col::kUndetected, 0, 3.f);
+        dl->AddCircle(p, fr + 3.f, col::kUndetected, 0, 1.5f);
+      }
+    } else if (is_known && !known.empty()) {  // a false alarm: healthy, its power cut
+      const float fr = std::max(6.f, 1.25f * r);
+      dl->AddCircleFilled(p, jr, col::kJoint);
+      dl->AddCircle(p, fr, col::kFailed, 0, 2.f);
     } else {
       dl->AddCircleFilled(p, jr, col::kJoint);
       dl->AddCircle(p, jr, col::kLinkOutline, 0, 1.f);
@@ -230,7 +245,7 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
     dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
   }
-  DrawSnake(dl, v, scene.body, scene.fault, ui.hovered_joint, false, scene.in_contact);
+  DrawSnake(dl, v, scene.body, scene.fault, ui.hovered_joint, false, scene.in_contact, scene.known);
   // The estimate over the truth, translucent: where they differ the ghost stands out.
   if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.fault, ui.hovered_joint, true);
   if (scene.drag) {  // the drag's spring: grabbed point → cursor
