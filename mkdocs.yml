@@ -43,11 +43,14 @@ nav:
   - File formats: file-formats.md
   - Model and equations: model.md
   - Failures and diagnosis: failures.md
+  - Tuning gains: tuning.md
   - Reproducing the paper:
       - Overview: reproduction.md
       - Report: reproduction/report.md
       - Summary: reproduction/summary.md
       - Controllers: reproduction/controllers.md
+      - Tuning: reproduction/tuning.md
+      - Failure modes: reproduction/failure_modes.md
       - Self-collision: reproduction/self_collision.md
       - Atlas of Case 2: reproduction/atlas_case2/atlas.md
       - Atlas of Case 3: reproduction/atlas_case3/atlas.md

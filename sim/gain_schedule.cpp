@@ -1,6 +1,7 @@
 #include "sim/gain_schedule.h"
 
 #include <algorithm>
+#include <string>
 #include <utility>
 
 namespace snakesim {
@@ -17,6 +18,15 @@ int MatchGainSchedule(const GainSchedule& s, const JointMask& failed) {
     if (same && next == s[k].failed.size()) return static_cast<int>(k);
   }
   return -1;
+}
+
+std::string ValidateGainSchedule(const GainSchedule& s, int n) {
+  for (const GainScheduleEntry& en : s)
+    for (int j : en.failed)
+      if (j < 0 || j >= n - 1)
+        return "controller.schedule: joint " + std::to_string(j + 1) + " does not exist (joints are 1.." +
+               std::to_string(n - 1) + ")";
+  return "";
 }
 
 void FaultyJoints(const KnownFaults& known, JointMask* out) {

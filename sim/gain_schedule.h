@@ -9,6 +9,7 @@
 // controller computes eq. 7 (or 13) with the gains of the step; with an empty F(t) and no entry for it the
 // run is the unscheduled one bit for bit. `snakesim tune --per-joint` writes one entry per joint.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/controller.h"
@@ -23,6 +24,10 @@ using GainSchedule = std::vector<GainScheduleEntry>;
 
 // The first entry whose failed set equals the mask's, or -1.
 int MatchGainSchedule(const GainSchedule& s, const JointMask& failed);
+
+// "" or what is wrong with the schedule for a robot of n links (ValidateScenario's check): a joint that does
+// not exist.
+std::string ValidateGainSchedule(const GainSchedule& s, int n);
 
 // F(t): the joints the controller is told are free, locked, weakened (torque_scale ≠ 1) or without their
 // sensor, into *out (resized; no allocation once sized).

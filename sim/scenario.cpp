@@ -144,10 +144,7 @@ std::string ValidateScenario(const Scenario& s) {
     e << "reference.vx = " << rf.vx << ": must be > 0";
   else if (rf.kind == ReferenceKind::kCircle && !(rf.radius > 0.))
     e << "reference.radius = " << rf.radius << ": must be > 0";
-  for (const GainScheduleEntry& en : s.schedule)
-    for (int j : en.failed)
-      if (e.str().empty() && (j < 0 || j >= r.n - 1))
-        e << "controller.schedule: joint " << j + 1 << " does not exist (joints are 1.." << r.n - 1 << ")";
+  if (e.str().empty()) e << ValidateGainSchedule(s.schedule, r.n);
   for (const FailureSpec& f : s.failures) {
     if (!e.str().empty()) break;
     e << ValidateFailure(f, r.n);
