@@ -45,13 +45,18 @@ nav:
   - Failures and diagnosis:
       - Overview: failures.md
       - Failure modes: failure_modes.md
+  - Tuning gains: tuning.md
   - Reproducing the paper:
       - Overview: reproduction.md
       - Report: reproduction/report.md
       - Summary: reproduction/summary.md
       - Controllers: reproduction/controllers.md
+      - Tuning: reproduction/tuning.md
+      - Failure modes: reproduction/failure_modes.md
       - Self-collision: reproduction/self_collision.md
       - Locked joint: reproduction/locked_joint.md
+      - EKF accuracy: reproduction/ekf_accuracy.md
+      - Diagnosis: reproduction/diagnosis.md
       - Atlas of Case 2: reproduction/atlas_case2/atlas.md
       - Atlas of Case 3: reproduction/atlas_case3/atlas.md
   - Cluster runs: cluster.md
