@@ -75,6 +75,54 @@ double LoopMicroseconds(const Scenario& s, const BenchOptions& o) {
       o);
 }
 
+// One plant step of s's plant from x under cmd, the plant reset to x every 2000 steps.
+double PlantMicroseconds(const Scenario& s, const State& x, const ActuatorCommand& cmd,
+                         const BenchOptions& o) {
+  auto plant = MakePlant(s.plant, s.robot, s.plant_friction);
+  plant->reset(x);
+  long k = 0;
+  return MedianMicroseconds(
+      [&] {
+        if (++k % 2000 == 0) plant->reset(x);
+        plant->step(cmd, s.plant.dt);
+      },
+      o);
+}
+
+// One cost-descent control step at the warm run's state and reference, no joint failed.
+double ControllerMicroseconds(const Scenario& s, const Simulation& warm, const BenchOptions& o) {
+  const int n = s.robot.n;
+  CostDescentController c(s.robot, s.controller_friction, s.gains);
+  const State x = warm.true_state();
+  const RefSample ref = warm.last_row().ref;
+  const KnownFaults none = KnownFaults::FreeJoints(JointMask(n - 1, false));
+  double t = warm.time();
+  return MedianMicroseconds([&] { c.compute(t += 1e-9, x, ref, none); }, o);
+}
+
+// One EKF update. The filter follows a measurement a little off the state (a fixed draw of the paper's
+// noise), so that the correction has work to do; restarted every 2 simulated seconds so that it stays near x.
+double EkfMicroseconds(const Scenario& s, const State& x, const Eigen::VectorXd& tau, const BenchOptions& o) {
+  const int n = s.robot.n;
+  SnakeEkf ekf(s.robot, s.controller_friction, EkfOptions{});
+  Measurement y;
+  y.q = x.q;
+  for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += 1e-2 * std::sin(1. + 7. * i);
+  y.known.sensor_dropped.assign(n - 1, false);
+  ekf.reset(x);
+  long k = 0;
+  double t = 0.;
+  return MedianMicroseconds(
+      [&] {
+        if (++k % 2000 == 0) {
+          ekf.reset(x);
+          t = 0.;
+        }
+        ekf.update(t += 1e-3, tau, y, x);
+      },
+      o);
+}
+
 }  // namespace
 
 std::vector<Figure> LoopFigures(const BenchOptions& o) {
@@ -91,60 +139,10 @@ std::vector<Figure> LoopFigures(const BenchOptions& o) {
     const State x = warm->true_state();
     ActuatorCommand cmd;
     cmd.tau = warm->last_row().tau;
-    {
-      auto plant = MakePlant(sb.plant, sb.robot, sb.plant_friction);
-      plant->reset(x);
-      long k = 0;
-      add("plant_box2d", n,
-          MedianMicroseconds(
-              [&] {
-                if (++k % 2000 == 0) plant->reset(x);
-                plant->step(cmd, sb.plant.dt);
-              },
-              o));
-    }
-    {
-      auto plant = MakePlant(sm.plant, sm.robot, sm.plant_friction);
-      plant->reset(x);
-      long k = 0;
-      add("plant_model", n,
-          MedianMicroseconds(
-              [&] {
-                if (++k % 2000 == 0) plant->reset(x);
-                plant->step(cmd, sm.plant.dt);
-              },
-              o));
-    }
-    {
-      CostDescentController c(sb.robot, sb.controller_friction, sb.gains);
-      const RefSample ref = warm->last_row().ref;
-      const KnownFaults none = KnownFaults::FreeJoints(JointMask(n - 1, false));
-      double t = warm->time();
-      add("controller", n, MedianMicroseconds([&] { c.compute(t += 1e-9, x, ref, none); }, o));
-    }
-    {
-      // The filter follows a measurement a little off the state (a fixed draw of the paper's noise), so
-      // that the correction has work to do; restarted every 2 simulated seconds so that it stays near x.
-      SnakeEkf ekf(sb.robot, sb.controller_friction, EkfOptions{});
-      Measurement y;
-      y.q = x.q;
-      for (Eigen::Index i = 0; i < y.q.size(); ++i) y.q(i) += 1e-2 * std::sin(1. + 7. * i);
-      y.known.sensor_dropped.assign(n - 1, false);
-      ekf.reset(x);
-      const Eigen::VectorXd tau = cmd.tau;
-      long k = 0;
-      double t = 0.;
-      add("ekf", n,
-          MedianMicroseconds(
-              [&] {
-                if (++k % 2000 == 0) {
-                  ekf.reset(x);
-                  t = 0.;
-                }
-                ekf.update(t += 1e-3, tau, y, x);
-              },
-              o));
-    }
+    add("plant_box2d", n, PlantMicroseconds(sb, x, cmd, o));
+    add("plant_model", n, PlantMicroseconds(sm, x, cmd, o));
+    add("controller", n, ControllerMicroseconds(sb, *warm, o));
+    add("ekf", n, EkfMicroseconds(sb, x, cmd.tau, o));
     add("loop_truth", n, LoopMicroseconds(sb, o), n == 100 ? 1000. : 0.);
     add("loop_ekf", n, LoopMicroseconds(ScenarioOfSize(n, PlantType::kBox2d, true), o),
         n == 20   ? 500.

@@ -12,6 +12,7 @@
 #include "io/trace_csv.h"
 #include "json_py.h"
 #include "py_module.h"
+#include "sim/angles.h"
 #include "sim/metrics.h"
 
 using namespace pybind11::literals;
@@ -74,6 +75,7 @@ void BindScenarioFunctions(py::module_& m) {
       "Raises InputError (a ValueError) with the file reader's message if the scenario is not valid.");
   m.def("trace_columns", &TraceColumns, "n"_a, "The columns of trace.csv for n links, in order.");
   m.def("metric_names", &MetricNames, "Every metric of metrics.json, in order.");
+  m.def("wrap_angle", &WrapAngle, "a"_a, "The angle a wrapped into (-pi, pi] (sim/angles.h, the C++ side's own).");
   m.def(
       "_read_trace_csv",
       [](const std::string& path) {

@@ -84,7 +84,14 @@ int ResidualDetector::update(double t, const SnakeEkf& ekf, const Eigen::VectorX
       above_since_[j] = -1.;
     }
   }
-  // Confirmation by the dwell, isolation by the likelihood: once any statistic has stayed over the threshold
+  return decide(t, declared, any_declared);
+}
+
+// Confirmation by the dwell, isolation by the likelihood (after the statistics' update at t): the joint
+// declared now, or −1.
+int ResidualDetector::decide(double t, const JointMask& declared, bool any_declared) {
+  const int joints = n_ - 1;
+  // Once any statistic has stayed over the threshold
   // for the dwell, the largest one is declared (a neighbour's signature is correlated with the failed
   // joint's and may cross first).
   int declare = -1, largest = -1;

@@ -72,6 +72,7 @@ class ResidualDetector {
 
  private:
   void update_probabilities(const JointMask& declared);
+  int decide(double t, const JointMask& declared, bool any_declared);
 
   int n_;
   DiagnosisOptions options_;

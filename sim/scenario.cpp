@@ -98,7 +98,10 @@ int ControlSubsteps(double period, double plant_dt) {
   return static_cast<int>(std::clamp(std::round(period / plant_dt), 1., 1e9));
 }
 
-std::string ValidateScenario(const Scenario& s) {
+namespace {
+
+// The robot's parameters, the plant and its world (ValidateScenario's first part).
+std::string ValidateRobotAndPlant(const Scenario& s) {
   std::ostringstream e;
   const RobotParams& r = s.robot;
   if (r.n < 2)
@@ -132,11 +135,16 @@ std::string ValidateScenario(const Scenario& s) {
   else if (!(s.plant.box2d.link_width > 0. && s.plant.box2d.link_width <= kMaxLinkLength))
     e << "plant.box2d.link_width = " << s.plant.box2d.link_width << ": must be in (0, " << kMaxLinkLength
       << "]";
+  return e.str();
+}
+
+// The controller's gains and the reference's parameters.
+std::string ValidateControlAndReference(const Scenario& s) {
+  std::ostringstream e;
+  const int n = s.robot.n;
   const ReferenceSpec& rf = s.reference;
   const ControllerGains& g = s.gains;
-  if (!e.str().empty()) {
-  } else if (const std::string ge = s.controller != ControllerKind::kGait ? CheckGains(g, r.n) : "";
-             !ge.empty())
+  if (const std::string ge = s.controller != ControllerKind::kGait ? CheckGains(g, n) : ""; !ge.empty())
     e << ge;
   else if (!(g.torque_limit > 0.))
     e << "controller.gains.torque_limit = " << g.torque_limit << ": must be > 0";
@@ -144,14 +152,14 @@ std::string ValidateScenario(const Scenario& s) {
     e << "reference.vx = " << rf.vx << ": must be > 0";
   else if (rf.kind == ReferenceKind::kCircle && !(rf.radius > 0.))
     e << "reference.radius = " << rf.radius << ": must be > 0";
-  if (e.str().empty()) e << ValidateGainSchedule(s.schedule, r.n);
-  for (const FailureSpec& f : s.failures) {
-    if (!e.str().empty()) break;
-    e << ValidateFailure(f, r.n);
-  }
+  return e.str();
+}
+
+// The noise and the estimator's options.
+std::string ValidateNoiseAndEstimator(const Scenario& s) {
+  std::ostringstream e;
   const NoiseSpec& nz = s.noise;
-  if (!e.str().empty()) {
-  } else if (!(nz.torque_sigma >= 0.) || !std::isfinite(nz.torque_sigma))
+  if (!(nz.torque_sigma >= 0.) || !std::isfinite(nz.torque_sigma))
     e << "noise.torque_sigma = " << nz.torque_sigma << ": must be >= 0";
   else if (!(nz.measurement_sigma >= 0.) || !std::isfinite(nz.measurement_sigma))
     e << "noise.measurement_sigma = " << nz.measurement_sigma << ": must be >= 0";
@@ -177,9 +185,14 @@ std::string ValidateScenario(const Scenario& s) {
     const double fc = s.pseudo_diff.cutoff_hz;
     if (!(fc > 0. && std::isfinite(fc))) e << "estimator.cutoff_hz = " << fc << ": must be > 0";
   }
+  return e.str();
+}
+
+// The diagnosis block (sim/diagnosis_options.h).
+std::string ValidateDiagnosisOptions(const Scenario& s) {
+  std::ostringstream e;
   const DiagnosisOptions& dg = s.diagnosis;
-  if (!e.str().empty()) {
-  } else if (dg.status_words && dg.detector != DetectorKind::kResidual)
+  if (dg.status_words && dg.detector != DetectorKind::kResidual)
     e << "diagnosis.status_words = true: needs diagnosis.detector = residual (the oracle is told anyway, "
          "none is "
          "never told)";
@@ -196,6 +209,19 @@ std::string ValidateScenario(const Scenario& s) {
   else if (!(dg.nis_window > 0. && std::isfinite(dg.nis_window)))
     e << "diagnosis.nis_window = " << dg.nis_window << ": must be > 0";
   return e.str();
+}
+
+}  // namespace
+
+std::string ValidateScenario(const Scenario& s) {
+  for (std::string (*part)(const Scenario&) : {ValidateRobotAndPlant, ValidateControlAndReference})
+    if (std::string e = part(s); !e.empty()) return e;
+  if (std::string e = ValidateGainSchedule(s.schedule, s.robot.n); !e.empty()) return e;
+  for (const FailureSpec& f : s.failures)
+    if (std::string e = ValidateFailure(f, s.robot.n); !e.empty()) return e;
+  for (std::string (*part)(const Scenario&) : {ValidateNoiseAndEstimator, ValidateDiagnosisOptions})
+    if (std::string e = part(s); !e.empty()) return e;
+  return "";
 }
 
 }  // namespace snakesim

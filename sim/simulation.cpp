@@ -229,15 +229,9 @@ std::string Simulation::check_energy(double work) {
 
 double Simulation::gaussian(double sigma) { return sigma > 0. ? sigma * normal_(rng_) : 0.; }
 
-bool Simulation::step() {
-  if (diverged()) return false;
-  update_failures();
-  // reference → estimate → control
-  // (Every vector below is a member, sized by the first step: a step allocates nothing after it.)
-  const RefSample ref = reference_->sample(t_);
-  measure();
-  const Measurement& y = y_;
-  xhat_ = estimator_->update(t_, tau_prev_, y, x_);
+// The diagnosis between the estimate and the control (issue 23): the actuators' status words, if the scenario
+// reads them, then the detector; a joint it declares is switched off and handed over (D7).
+void Simulation::diagnose() {
   if (detector_ && scenario_.diagnosis.status_words) {
     for (size_t j = 0; j < declared_.size(); ++j) {  // the words sent over the last control step
       if (status_[j] && !declared_[j]) declared_[j] = by_status_[j] = true;
@@ -254,24 +248,11 @@ bool Simulation::step() {
     }
     known_faults_at(known_);
   }
-  const State& xhat = xhat_;
-  divergence_ = estimator_->failure();
-  if (divergence_.empty() && (!xhat.q.allFinite() || !xhat.qd.allFinite()))
-    divergence_ = "non-finite estimate from the " + estimator_->name() + " estimator";
-  if (!divergence_.empty()) {
-    std::ostringstream m;
-    m << divergence_ << " at t = " << t_ << " s";
-    divergence_ = m.str();
-    return false;
-  }
-  u_ = controller_->compute(t_, xhat, ref, known_);
-  ControlOutput& u = u_;
-  for (int i = 0; i < static_cast<int>(u.tau.size()); ++i)
-    if (known_.is_free(i) || known_.is_locked(i))
-      u.tau(i) = 0.;  // not commanded, whatever the controller says
-  divergence_ = check_finite(x_, u.tau);
-  if (!divergence_.empty()) return false;
-  // plant
+}
+
+// The actuator command from the control output: the torques with their noise (one draw per joint and control
+// step), and the servo targets of Sec. VI.
+void Simulation::actuator_command(const ControlOutput& u, const State& xhat) {
   ActuatorCommand& cmd = cmd_;
   cmd.tau = u.tau;
   // Torque noise, one draw per joint and control step (free joints draw too, so that failing a joint does
@@ -290,23 +271,34 @@ bool Simulation::step() {
     cmd.servo_speed = xhat.qd.tail(nj) + (substeps_ * scenario_.plant.dt) * qdd.tail(nj);
     cmd.servo_max_torque = cmd.tau.cwiseAbs();
   }
+}
+
+// The plant's substeps of one control step: applied_ and the contact forces averaged over them; returns a
+// drag's work over the step (sim/perturbation.h; plants with external forces), for the energy check.
+double Simulation::step_plant() {
   Eigen::VectorXd& applied = applied_;
-  applied.setZero(u.tau.size());
+  applied.setZero(cmd_.tau.size());
   Eigen::VectorXd& contact = last_.contact_force;
   contact.setZero(x_.links());
   const double dt = scenario_.plant.dt;
-  // A drag's work (sim/perturbation.h; plants with external forces), for the energy check below.
   double external_work = 0.;
   const bool external = plant_->features().external_forces;
   for (int k = 0; k < substeps_; ++k) {
-    plant_->step(cmd, dt);
+    plant_->step(cmd_, dt);
     if (external) external_work += plant_->perturbation_work();
     applied += plant_->applied_torque();
     contact += plant_->contact_force();
   }
   applied /= substeps_;
   contact /= substeps_;
-  // log the row for [t, t + T_c)
+  return external_work;
+}
+
+// The trace row of [t, t + T_c): state, estimate, reference, torques, the faults and what is known of them,
+// the measured joint angles and the diagnosis.
+void Simulation::log_row(const RefSample& ref, const State& xhat, const ControlOutput& u,
+                         const Measurement& y) {
+  const Eigen::VectorXd& applied = applied_;
   last_.t = t_;
   last_.x = x_;
   last_.estimate = xhat;
@@ -333,7 +325,6 @@ bool Simulation::step() {
                           : known_.is_locked(i) ? FaultCode(FailureMode::kLocked)
                                                 : 0;
   }
-  status_ = conditions_.free;  // what each actuator's status word says about this control step (free: off)
   if (detector_) {
     last_.diagnosis_state = detector_->state();
     last_.hypothesis_p = detector_->probabilities();
@@ -342,6 +333,42 @@ bool Simulation::step() {
     last_.diagnosis_state =
         CountFailed(last_.known) > 0 ? DiagnosisState::kDeclared : DiagnosisState::kNominal;
   }
+}
+
+bool Simulation::step() {
+  if (diverged()) return false;
+  update_failures();
+  // reference → estimate → control
+  // (Every vector below is a member, sized by the first step: a step allocates nothing after it.)
+  const RefSample ref = reference_->sample(t_);
+  measure();
+  const Measurement& y = y_;
+  xhat_ = estimator_->update(t_, tau_prev_, y, x_);
+  diagnose();
+  const State& xhat = xhat_;
+  divergence_ = estimator_->failure();
+  if (divergence_.empty() && (!xhat.q.allFinite() || !xhat.qd.allFinite()))
+    divergence_ = "non-finite estimate from the " + estimator_->name() + " estimator";
+  if (!divergence_.empty()) {
+    std::ostringstream m;
+    m << divergence_ << " at t = " << t_ << " s";
+    divergence_ = m.str();
+    return false;
+  }
+  u_ = controller_->compute(t_, xhat, ref, known_);
+  ControlOutput& u = u_;
+  for (int i = 0; i < static_cast<int>(u.tau.size()); ++i)
+    if (known_.is_free(i) || known_.is_locked(i))
+      u.tau(i) = 0.;  // not commanded, whatever the controller says
+  divergence_ = check_finite(x_, u.tau);
+  if (!divergence_.empty()) return false;
+  // plant
+  actuator_command(u, xhat);
+  const double external_work = step_plant();
+  const Eigen::VectorXd& applied = applied_;
+  const double dt = scenario_.plant.dt;
+  log_row(ref, xhat, u, y);
+  status_ = conditions_.free;  // what each actuator's status word says about this control step (free: off)
   // measure
   plant_->state_into(x_);
   tau_prev_ = u.tau;

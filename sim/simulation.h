@@ -117,6 +117,12 @@ class Simulation {
   void known_faults_at(KnownFaults& known) const;
   // The measurement y of q at t_ (noise and the sensor faults), into y_.
   void measure();
+  // The parts of step(), in its order: diagnose after the estimate; the actuator command from the control;
+  // the plant's substeps (returns a drag's work); the trace row.
+  void diagnose();
+  void actuator_command(const ControlOutput& u, const State& xhat);
+  double step_plant();
+  void log_row(const RefSample& ref, const State& xhat, const ControlOutput& u, const Measurement& y);
   std::string check_finite(const State& x, const Eigen::VectorXd& tau) const;
   // "" or the divergence message when the last step gained more kinetic energy than its torques did work
   // (sim/energy.h).

@@ -53,6 +53,7 @@ try:
         scenario_path,
         sweep_values,
         trace_columns,
+        wrap_angle,
     )
 except ImportError as _e:
     raise ImportError(
@@ -83,4 +84,5 @@ __all__ = [
     "sweep_values",
     "trace_columns",
     "tune",
+    "wrap_angle",
 ]

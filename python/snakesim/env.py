@@ -60,15 +60,11 @@ def _box(low, high):
         return Box(low, high)
 
 
-def _wrap(a):
-    return math.atan2(math.sin(a), math.cos(a))
-
-
 def tracking_reward(sim):
     """-(|p_h - p^r| + 0.1 |wrap(theta_1 - theta^r)|) at sim.t."""
     x = sim.state()
     w = sim.reference()
-    return -(math.hypot(x[0] - w[0], x[1] - w[1]) + 0.1 * abs(_wrap(x[2] - w[2])))
+    return -(math.hypot(x[0] - w[0], x[1] - w[1]) + 0.1 * abs(_snakesim.wrap_angle(x[2] - w[2])))
 
 
 class Env:
@@ -118,7 +114,7 @@ class Env:
     def _info(self):
         x = self.sim.state()
         w = self.sim.reference()
-        return {"t": self.sim.t, "err_pos": math.hypot(x[0] - w[0], x[1] - w[1]), "err_theta": _wrap(x[2] - w[2]),
+        return {"t": self.sim.t, "err_pos": math.hypot(x[0] - w[0], x[1] - w[1]), "err_theta": _snakesim.wrap_angle(x[2] - w[2]),
                 "divergence": self.sim.divergence}
 
     def reset(self, *, seed=None, options=None):

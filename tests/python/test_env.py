@@ -87,3 +87,15 @@ def test_bad_arguments():
         snakesim.Env("default", observe="pixels")
     with pytest.raises(snakesim.InputError, match="no such scenario"):
         snakesim.Env("nope")
+
+
+def test_wrap_angle_is_the_cpp_one():
+    """snakesim.wrap_angle is sim/angles.h's WrapAngle: (-pi, pi], pi itself kept, -pi sent to pi."""
+    assert snakesim.wrap_angle(math.pi) == math.pi
+    assert snakesim.wrap_angle(-math.pi) == math.pi
+    assert snakesim.wrap_angle(1.5 * math.pi) == pytest.approx(-0.5 * math.pi, abs=1e-15)
+    assert snakesim.wrap_angle(-7.0) == pytest.approx(-7.0 + 2 * math.pi, abs=1e-15)
+    for a in numpy.linspace(-20.0, 20.0, 101):
+        w = snakesim.wrap_angle(float(a))
+        assert -math.pi < w <= math.pi
+        assert math.cos(w) == pytest.approx(math.cos(a), abs=1e-12)
