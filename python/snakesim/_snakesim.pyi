@@ -101,3 +101,6 @@ def sweep_values(start: float, stop: float, step: float) -> List[float]:
 
 def trace_columns(n: int) -> List[str]:
     """The columns of trace.csv for n links, in order."""
+
+def wrap_angle(a: float) -> float:
+    """The angle a wrapped into (-pi, pi] (sim/angles.h, the C++ side's own)."""
