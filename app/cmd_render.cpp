@@ -88,6 +88,19 @@ ui::RenderOptions RenderOptionsOf(const RenderArgs& a) {
   return o;
 }
 
+// The UI of session as ui shows it, rendered headless and saved as the PNG out; an empty image after a
+// render error (said on stderr).
+ui::Image RenderPng(Session& session, ui::UiState& ui, const ui::RenderOptions& o, const std::string& out) {
+  std::string err;
+  ui::Image im = ui::RenderSession(session, ui, o, &err);
+  if (im.empty()) {
+    std::cerr << "snakesim: render: " << err << "\n";
+    return im;
+  }
+  if (const std::string e = ui::SavePng(out, im); !e.empty()) throw InputError(e);
+  return im;
+}
+
 // render --trace: the UI at a time of a recorded trace, as a PNG.
 int RenderTrace(const RenderArgs& a, ui::RenderOptions o) {
   if (!a.video.empty() || !a.fail.empty())
@@ -106,13 +119,8 @@ int RenderTrace(const RenderArgs& a, ui::RenderOptions o) {
   ui.timeline.replay = true;
   ui.timeline.row = RecordRowAtTime(session, a.at);
   o.at = 0.;
-  std::string err;
-  const ui::Image im = ui::RenderSession(session, ui, o, &err);
-  if (im.empty()) {
-    std::cerr << "snakesim: render: " << err << "\n";
-    return 1;
-  }
-  if (const std::string e = ui::SavePng(a.out, im); !e.empty()) throw InputError(e);
+  const ui::Image im = RenderPng(session, ui, o, a.out);
+  if (im.empty()) return 1;
   std::cout << fmt::format("wrote {} ({}x{}, {} at t = {:.3f} s of {})\n", a.out, im.width, im.height,
                            src.scenario.name, ShownTime(ui.timeline, session), src.trace);
   return 0;
@@ -167,13 +175,8 @@ int DoRender(const RenderArgs& a) {
   }
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
-  std::string err;
-  const ui::Image im = ui::RenderSession(session, ui, o, &err);
-  if (im.empty()) {
-    std::cerr << "snakesim: render: " << err << "\n";
-    return 1;
-  }
-  if (const std::string e = ui::SavePng(a.out, im); !e.empty()) throw InputError(e);
+  const ui::Image im = RenderPng(session, ui, o, a.out);
+  if (im.empty()) return 1;
   std::cout << fmt::format("wrote {} ({}x{}, {} at t = {:.3f} s{})\n", a.out, im.width, im.height, s.name,
                            session.sim().time(), session.sim().diverged() ? ", diverged" : "");
   return 0;
