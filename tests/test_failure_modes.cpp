@@ -1,8 +1,8 @@
 // Failure modes on both plants (sim/failures.h, sim/plant.h JointConditions): each mode's defining property.
 //   locked        φ̇_i = 0: exactly on the model plant (reduced coordinates, docs/model.md eq. L3), within
-//                 1e-3 rad/s on Box2D (a rigid weld) over 20 s under 0.5 and 5 N m on the locked joint, from
-//                 the second plant step on (the first, which jams the moving start without Box2D's warm
-//                 start, within 5e-3 rad/s);
+//                 1e-3 rad/s on Box2D (a rigid weld) on every step of 20 s under 0.5, 5 and 50 N m on the
+//                 locked joint, the first step included (it jams the moving start with a weld that has no
+//                 warm start: docs/model.md eq. L8);
 //                 the jam of eq. L5 keeps the other coordinates' generalised momentum; the constrained model
 //                 plant balances energy, dT/dt = q̇ᵀ(Eτ + Q_f), at fourth order;
 //   weak          applied = torque_scale × commanded, clamped at torque_limit;
@@ -101,14 +101,17 @@ TEST(FailureModes, LockedJointHasExactlyZeroRateOnTheModelPlant) {
 TEST(FailureModes, LockedJointHoldsOnBox2d) {
   const RobotParams rp;
   Box2dPlant plant(rp, FrictionParams{}, PlantOptions{});
-  for (double push : {0.5, 5.}) {
+  for (double push : {0.5, 5., 50.}) {
     const LockRun r = RunLocked(plant, 4, push);
     std::cout << "box2d plant, joint 5 locked, " << push << " N m on it, 20 s: |φ̇_5| " << r.first_rate
-              << " rad/s after the first step (the jam, no warm start), then max " << r.max_rate
+              << " rad/s after the first step (the jam, a cold weld), then max " << r.max_rate
               << " rad/s; max |φ_5 − φ_5*| = " << r.max_drift << " rad, head moved " << r.travelled << " m\n";
-    RecordProperty(push < 1. ? "box2d_lock_rate_0_5Nm" : "box2d_lock_rate_5Nm", std::to_string(r.max_rate));
+    RecordProperty(push < 1.    ? "box2d_lock_rate_0_5Nm"
+                   : push < 10. ? "box2d_lock_rate_5Nm"
+                                : "box2d_lock_rate_50Nm",
+                   std::to_string(std::max(r.first_rate, r.max_rate)));
+    EXPECT_LE(r.first_rate, 1e-3) << push << " N m: the first step";
     EXPECT_LE(r.max_rate, 1e-3) << push << " N m";
-    EXPECT_LE(r.first_rate, 5e-3) << push << " N m";
     EXPECT_LE(r.max_drift, 1e-3) << push << " N m";
     EXPECT_GT(r.travelled, 0.1);
   }
