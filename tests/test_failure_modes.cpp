@@ -67,7 +67,9 @@ struct LockRun {
 // 20 s of the gait with joint j locked where it starts and `push` N m commanded on it.
 LockRun RunLocked(Plant& plant, int j, double push, double seconds = 20.) {
   const int n = plant.robot().n;
-  const State s0 = FmMovingStart(n);
+  State s0 = FmMovingStart(n);
+  s0.qd(3 + j) =
+      1.;  // a jam: the joint turns at 1 rad/s when it locks (the serpenoid's rate at joint 5 is 0)
   plant.set_joint_conditions(FmLocked(n - 1, j, s0.q(3 + j)));
   plant.reset(s0);
   LockRun r;

@@ -1,11 +1,13 @@
 // A locked joint on both plants (the experiment of tests/test_plant_agreement.cpp with joint 5 locked): the
 // model plant with the constraint in its equations of motion (reduced coordinates, docs/model.md eq. L3) is
-// the reference; the Box2D plant holds the joint with closed revolute limits. Torques come from the same
-// closed-loop serpenoid gait (k_p = 2, k_d = 0.05, α = π/6, v = 2, T = 1.5) on the other joints, run on the
-// locked model plant, and 2 N m commanded on the locked joint itself, which the lock must absorb. Each 1 s
-// window resets both plants to the recorded state and replays the recorded torques open loop.
-// The remaining difference is Box2D's time discretisation: replayed with 4 world steps per plant step it
-// shrinks about as dt (the last test, from the hard straight start at rest).
+// the reference; the Box2D plant holds the joint with a rigid weld (sim/box2d_plant.h). Torques come from the
+// same closed-loop serpenoid gait (k_p = 2, k_d = 0.05, α = π/6, v = 2, T = 1.5) on the other joints, run on
+// the locked model plant, and 2 N m commanded on the locked joint itself, which the lock must absorb. Each 1
+// s window resets both plants to the recorded state and replays the recorded torques open loop. The remaining
+// difference is Box2D's time discretisation: replayed with 4 world steps per plant step it shrinks about as
+// dt (Box2dConvergesToModelAsDtShrinks, from the hard straight start at rest). The jam (JamMatchesEqL5): a
+// joint locked while the body moves stops at once on both plants; the model plant's velocities after it are
+// eq. L5's, and Box2D's first step (the cold weld, eq. L8) gives the same velocities up to its time step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -128,6 +130,53 @@ TEST(PlantAgreementLocked, Box2dConvergesToModelAsDtShrinks) {
             << " m at dt/4; θ_1 " << d1.theta1 << " rad, " << d4.theta1 << " rad\n";
   EXPECT_LT(d4.head, 0.4 * d1.head);  // first order: 0.25
   EXPECT_LT(d4.theta1, 0.4 * d1.theta1);
+}
+
+// The serpenoid shape with its joint rates, the head moving and turning, and joint 5 turning at 1 rad/s (the
+// serpenoid's own rate there is 0 at t = 0).
+State LaMovingStart(int n) {
+  State s(n);
+  for (int i = 1; i < n; ++i) {
+    const double ph = -2. * M_PI * 1.5 * i / n;
+    s.q(2 + i) = M_PI / 6. * std::sin(ph);
+    s.qd(2 + i) = M_PI / 3. * std::cos(ph);
+  }
+  s.qd(0) = 0.05, s.qd(1) = -0.02, s.qd(2) = 0.3;
+  s.qd(3 + kLaLocked) = 1.;
+  return s;
+}
+
+// max |q̇ − q̇_model| after one step of dt from the moving start, joint 5 locked where it is at reset (the
+// model plant's reset applies eq. L5), 2 N m commanded on it and nothing elsewhere.
+double LaJamDifference(double dt, double* jump) {
+  const RobotParams r;
+  const State s0 = LaMovingStart(r.n);
+  ModelPlant model(r, FrictionParams{});
+  Box2dPlant box2d(r, FrictionParams{}, PlantOptions{});
+  ActuatorCommand cmd;
+  cmd.tau = Eigen::VectorXd::Zero(r.n - 1);
+  cmd.tau(kLaLocked) = 2.;
+  for (Plant* p : {static_cast<Plant*>(&model), static_cast<Plant*>(&box2d)}) {
+    p->set_joint_conditions(LaLock(r.n - 1, s0.q(3 + kLaLocked)));
+    p->reset(s0);
+  }
+  *jump = (model.state().qd - s0.qd).cwiseAbs().maxCoeff();
+  model.step(cmd, dt);
+  box2d.step(cmd, dt);
+  EXPECT_EQ(model.state().qd(3 + kLaLocked), 0.);
+  EXPECT_LE(std::abs(box2d.state().qd(3 + kLaLocked)), 1e-5) << "dt " << dt;
+  return (box2d.state().qd - model.state().qd).cwiseAbs().maxCoeff();
+}
+
+TEST(PlantAgreementLocked, JamMatchesEqL5) {
+  double jump = 0.;
+  const double d1 = LaJamDifference(1e-3, &jump), d4 = LaJamDifference(2.5e-4, &jump);
+  std::cout << "jam of joint 5 turning at 1 rad/s: eq. L5 changes q̇ by up to " << jump
+            << "; Box2D after one step against the model plant: max |Δq̇| " << d1 << " at dt, " << d4
+            << " at dt/4\n";
+  EXPECT_GT(jump, 0.1) << "the jam should change the velocities";
+  EXPECT_LT(d1, 0.05 * jump);
+  EXPECT_LT(d4, 0.4 * d1);  // first order in dt: Box2D's step, not the jam
 }
 
 }  // namespace
