@@ -49,8 +49,8 @@ struct PlantOptions {
 // of sim/failures.h) and applied exactly by both plants:
 //   free    τ_i = 0 (servo: no motor torque);
 //   locked  φ̇_i = 0 and φ_i = lock_angle(i): model plant, the holonomic constraint in the equations of
-//           motion (reduced coordinates, docs/model.md eqs. L1-L6); Box2D, the revolute joint's limits
-//           closed at lock_angle. Locking a moving joint is an inelastic jam (eq. L5). The commanded torque
+//           motion (reduced coordinates, docs/model.md eqs. L1-L6); Box2D, a rigid weld at lock_angle
+//           (eq. L8). Locking a moving joint is an inelastic jam (eq. L5). The commanded torque
 //           still acts on the two links, and the joint's reaction holds it;
 //   weak    applied τ_i = clamp(torque_scale(i) τ_i, ±torque_limit(i)) (servo: the motor's torque cap alike).
 // Empty masks and vectors mean every joint healthy.
