@@ -17,7 +17,7 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr float kShiftDistance = 1.f;
 // Velocity iterations of the first world step after a weld is made (at least; docs/model.md eq. L8): the new
 // weld has no accumulated impulse to warm-start from, and 20 Gauss-Seidel sweeps over the chain leave
-// 2.4e-5 of the relative rate it must remove (the jam and τ_i h (1/I_A + 1/I_B), 45 rad/s at 5 N m).
+// about 2.3e-5 of the relative rate it must remove (the jam and τ_i h (1/I_A + 1/I_B), 45 rad/s at 5 N m).
 constexpr int kColdWeldVelocityIterations = 100;
 
 b2Vec2 ToB2(const Eigen::Vector2d& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
