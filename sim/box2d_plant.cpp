@@ -15,10 +15,12 @@ constexpr double kTwoPi = 6.283185307179586;
 // Box2D's origin follows the head once it is this far away [m]: float rounding of body positions, and with it
 // the joint separation, grows with distance from the origin (about 2e-5 m at 100 m, 1e-6 m within 1 m).
 constexpr float kShiftDistance = 1.f;
-// Velocity iterations of the first world step after a weld is made (at least; docs/model.md eq. L8): the new
-// weld has no accumulated impulse to warm-start from, and 20 Gauss-Seidel sweeps over the chain leave
-// about 2.3e-5 of the relative rate it must remove (the jam and τ_i h (1/I_A + 1/I_B), 45 rad/s at 5 N m).
+// Velocity iterations of the first two world steps after a weld is made (at least; docs/model.md eq. L8): the
+// new weld has no accumulated impulse to warm-start its first step from, and 20 Gauss-Seidel sweeps over the
+// chain leave about 2.3e-5 of the relative rate it must remove (the jam and τ_i h (1/I_A + 1/I_B), 45 rad/s
+// at 5 N m); the second step's warm start applies the first step's impulse again, the one-off jam included.
 constexpr int kColdWeldVelocityIterations = 100;
+constexpr int kColdWeldSteps = 2;
 
 b2Vec2 ToB2(const Eigen::Vector2d& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 Eigen::Vector2d ToEigen(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
@@ -70,7 +72,7 @@ void Box2dPlant::make_joint(int i) {
     wd.damping = 0.f;
     wd.collideConnected = false;
     welds_[i] = static_cast<b2WeldJoint*>(world_->CreateJoint(&wd));
-    cold_weld_ = true;
+    cold_weld_steps_ = kColdWeldSteps;
     return;
   }
   const Box2dOptions& o = options_.box2d;
@@ -320,9 +322,10 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
         links_[i]->ApplyTorque(-tau, true);
         links_[i + 1]->ApplyTorque(tau, true);
       }
-    const int iterations = cold_weld_ ? std::max(solver_.velocity_iterations, kColdWeldVelocityIterations)
-                                      : solver_.velocity_iterations;
-    cold_weld_ = false;
+    const int iterations = cold_weld_steps_ > 0
+                               ? std::max(solver_.velocity_iterations, kColdWeldVelocityIterations)
+                               : solver_.velocity_iterations;
+    if (cold_weld_steps_ > 0) --cold_weld_steps_;
     world_->Step(static_cast<float>(h), iterations, solver_.position_iterations);
     accumulate_contact_impulses();
     if (perturbation_) perturbation_work_ += 0.5 * h * (power_before + perturbation_power());

@@ -28,9 +28,10 @@
 // max(C, 0)/dt), so with an angle error e any rate in [−e/dt, 0] satisfies both, and the float angle error
 // of a few 1e-6 rad let φ̇_i reach 4.5e-3 rad/s (measured, tests/test_failure_modes.cpp); the weld solves the
 // point and the angle together with no slack (Cdot = 0 in its 3 × 3 block). Measured drift in docs/model.md.
-// A new weld has no accumulated impulse to warm-start from, so the first world step after one is made runs
-// at least 100 velocity iterations: its impulse is then the jam of eq. L5 and the reaction to the torques
-// (docs/model.md eq. L8), not a 20-sweep approximation whose error the warm start carries on.
+// A new weld has no accumulated impulse to warm-start from, so the first two world steps after one is made
+// run at least 100 velocity iterations: the first one's impulse is then the jam of eq. L5 and the reaction
+// to the torques, not a 20-sweep approximation whose error the warm start carries on, and the second one
+// undoes the jam that its warm start applies again (docs/model.md eq. L8).
 #include <box2d/box2d.h>
 
 #include <memory>
@@ -101,7 +102,7 @@ class Box2dPlant : public Plant {
   std::vector<b2Body*> links_;
   std::vector<b2RevoluteJoint*> joints_;  // null where welded
   std::vector<b2WeldJoint*> welds_;       // the locked joints' welds, null elsewhere
-  bool cold_weld_ = false;                // a weld was made since the last world step (no warm start)
+  int cold_weld_steps_ = 0;               // world steps left with the cold weld's iterations (eq. L8)
   std::vector<b2Body*> obstacles_;        // the static bodies of options_.world.obstacles, in order
   Eigen::VectorXd applied_;
   Eigen::VectorXd contact_;   // ‖contact force‖ per link over the last step [N]

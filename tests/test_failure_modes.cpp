@@ -1,8 +1,9 @@
 // Failure modes on both plants (sim/failures.h, sim/plant.h JointConditions): each mode's defining property.
 //   locked        φ̇_i = 0: exactly on the model plant (reduced coordinates, docs/model.md eq. L3), within
 //                 1e-3 rad/s on Box2D (a rigid weld) on every step of 20 s under 0.5, 5 and 50 N m on the
-//                 locked joint, the first step included (it jams the moving start with a weld that has no
-//                 warm start: docs/model.md eq. L8);
+//                 locked joint and at a 2.3 rad bend, the first step included (it jams the moving start with
+//                 a weld that has no warm start: docs/model.md eq. L8), and within 1e-5 rad/s for a lock made
+//                 mid-run;
 //                 the jam of eq. L5 keeps the other coordinates' generalised momentum; the constrained model
 //                 plant balances energy, dT/dt = q̇ᵀ(Eτ + Q_f), at fourth order;
 //   weak          applied = torque_scale × commanded, clamped at torque_limit;
@@ -13,6 +14,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <utility>
 
 #include "sim/box2d_plant.h"
 #include "sim/energy.h"
@@ -23,6 +26,7 @@ namespace snakesim {
 namespace {
 
 constexpr double kFmDt = 1e-3;
+constexpr double kNoAngle = std::numeric_limits<double>::quiet_NaN();
 
 // The serpenoid shape and its rates: a body in motion (head at rest).
 State FmMovingStart(int n) {
@@ -64,12 +68,15 @@ struct LockRun {
   double travelled = 0.;   // head displacement [m]
 };
 
-// 20 s of the gait with joint j locked where it starts and `push` N m commanded on it.
-LockRun RunLocked(Plant& plant, int j, double push, double seconds = 20.) {
+// 20 s of the gait with joint j locked where it starts (or at `angle`) and `push` N m commanded on it.
+LockRun RunLocked(Plant& plant, int j, double push, double seconds = 20.,
+                  double angle = std::numeric_limits<double>::quiet_NaN()) {
   const int n = plant.robot().n;
   State s0 = FmMovingStart(n);
-  s0.qd(3 + j) =
-      1.;  // a jam: the joint turns at 1 rad/s when it locks (the serpenoid's rate at joint 5 is 0)
+  // A jam: the joint turns at 1 rad/s when it locks (the serpenoid's rate at joint 5 is 0); at `angle` if
+  // given, else where the serpenoid shape has it.
+  s0.qd(3 + j) = 1.;
+  if (!std::isnan(angle)) s0.q(3 + j) = angle;
   plant.set_joint_conditions(FmLocked(n - 1, j, s0.q(3 + j)));
   plant.reset(s0);
   LockRun r;
@@ -103,20 +110,54 @@ TEST(FailureModes, LockedJointHasExactlyZeroRateOnTheModelPlant) {
 TEST(FailureModes, LockedJointHoldsOnBox2d) {
   const RobotParams rp;
   Box2dPlant plant(rp, FrictionParams{}, PlantOptions{});
-  for (double push : {0.5, 5., 50.}) {
-    const LockRun r = RunLocked(plant, 4, push);
-    std::cout << "box2d plant, joint 5 locked, " << push << " N m on it, 20 s: |φ̇_5| " << r.first_rate
+  // The lock where the serpenoid start has joint 5 (0.52 rad) under 0.5, 5 and 50 N m, and bent to 2.3 rad
+  // (132°; the weld's hold degrades beyond that as the pair folds: docs/model.md eq. L8's table).
+  for (const auto& [push, angle] : {std::pair{0.5, kNoAngle}, {5., kNoAngle}, {50., kNoAngle}, {5., 2.3}}) {
+    const LockRun r = RunLocked(plant, 4, push, 20., angle);
+    std::cout << "box2d plant, joint 5 locked at " << plant.state().q(7) << " rad, " << push
+              << " N m on it, 20 s: |φ̇_5| " << r.first_rate
               << " rad/s after the first step (the jam, a cold weld), then max " << r.max_rate
               << " rad/s; max |φ_5 − φ_5*| = " << r.max_drift << " rad, head moved " << r.travelled << " m\n";
-    RecordProperty(push < 1.    ? "box2d_lock_rate_0_5Nm"
-                   : push < 10. ? "box2d_lock_rate_5Nm"
-                                : "box2d_lock_rate_50Nm",
-                   std::to_string(std::max(r.first_rate, r.max_rate)));
+    if (std::isnan(angle))
+      RecordProperty(push < 1.    ? "box2d_lock_rate_0_5Nm"
+                     : push < 10. ? "box2d_lock_rate_5Nm"
+                                  : "box2d_lock_rate_50Nm",
+                     std::to_string(std::max(r.first_rate, r.max_rate)));
     EXPECT_LE(r.first_rate, 1e-3) << push << " N m: the first step";
     EXPECT_LE(r.max_rate, 1e-3) << push << " N m";
     EXPECT_LE(r.max_drift, 1e-3) << push << " N m";
     EXPECT_GT(r.travelled, 0.1);
   }
+}
+
+// A lock made between steps of a running plant (set_joint_conditions, as the Simulation does at `at`) while
+// the joint turns, with 50 N m on it from then on: the weld's first two steps are eq. L8's cold ones. With
+// only the first one cold, the second step's warm start applied the jam's impulse again and |φ̇_5| reached
+// 1.4e-4 rad/s (measured); the bound 1e-5 checks that this is gone.
+TEST(FailureModes, LockMadeMidRunHoldsFromItsFirstStepOnBox2d) {
+  const RobotParams rp;
+  Box2dPlant plant(rp, FrictionParams{}, PlantOptions{});
+  const int n = rp.n, j = 4;
+  plant.reset(FmMovingStart(n));
+  ActuatorCommand cmd;
+  State s = plant.state();
+  double first = -1., worst = 0., rate_at_lock = 0.;
+  for (int k = 0; k < 2500; ++k) {
+    if (k == 500) {
+      rate_at_lock = std::abs(s.qd(3 + j));
+      plant.set_joint_conditions(FmLocked(n - 1, j, s.q(3 + j)));
+    }
+    cmd.tau = FmGaitTorque(s, k * kFmDt, j, k < 500 ? 0.3 * std::sin(6. * k * kFmDt) : 50.);
+    plant.step(cmd, kFmDt);
+    plant.state_into(s);
+    (k == 500 ? first : worst) = std::max(k == 500 ? first : worst, k < 500 ? 0. : std::abs(s.qd(3 + j)));
+  }
+  std::cout << "box2d plant, joint 5 locked at 0.5 s turning at " << rate_at_lock
+            << " rad/s, 50 N m on it: |φ̇_5| " << first << " rad/s after the first step, then max " << worst
+            << " rad/s over 2 s\n";
+  EXPECT_GT(rate_at_lock, 0.5) << "the joint should be turning when it locks";
+  EXPECT_LE(first, 1e-5);
+  EXPECT_LE(worst, 1e-5);
 }
 
 TEST(FailureModes, UnlockingRestoresTheFreeJointOnBothPlants) {
