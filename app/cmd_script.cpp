@@ -28,7 +28,7 @@ int Headless(const ScriptArgs& a, const Script& script) {
     throw InputError("--size " + a.size + ": expected WxH, e.g. 1280x800");
   o.out_dir = a.out;
   const Scenario s = LoadScenario(ResolveScenarioPath(a.scenario.empty() ? script.scenario : a.scenario));
-  Session session(s, RegisteredReferences());
+  Session session(s, RegisteredReferences(), SessionOptions::EveryStep());
   ui::UiState ui;
   ui.scenario_names = ListScenarios();
   std::unique_ptr<VideoWriter> video;

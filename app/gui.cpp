@@ -34,6 +34,14 @@ Action AddGuiCommand(CLI::App& app) {
   c->add_option("--height", opt->height, "Window height (default: the saved size, or 800)")
       ->check(CLI::Range(0, 16384));
   c->add_flag("--paused", opt->paused, "Start paused");
+  c->add_option("--record-cap", opt->record_cap_mb,
+                "The session record's cap on disk [MB] ($XDG_CACHE_HOME/snakesim; oldest rows dropped)")
+      ->check(FiniteNumber() & CLI::Range(1., 1e7))
+      ->capture_default_str();
+  c->add_option("--keyframe-period", opt->keyframe_period,
+                "Simulated seconds between keyframes, from which resume starts (0: none, resume from t = 0)")
+      ->check(FiniteNumber() & CLI::Range(0., 1e6))
+      ->capture_default_str();
   return [c, opt]() -> int {
     if (!c->parsed()) return -1;
     std::string why;

@@ -48,6 +48,13 @@ ReplaySource ResolveReplay(const std::string& path, const std::string& scenario_
     r.scenario_from = "--scenario " + scenario_override;
     return r;
   }
+  // A session's export holds the world as run (obstacles with their times, live gains): scenario.json.
+  const fs::path as_run = fs::path(r.trace).parent_path() / "scenario.json";
+  if (fs::is_regular_file(as_run, ec)) {
+    r.scenario = LoadScenario(as_run.string());
+    r.scenario_from = as_run.string() + " (the session as run)";
+    return r;
+  }
   const fs::path metrics = fs::path(r.trace).parent_path() / "metrics.json";
   if (fs::is_regular_file(metrics, ec)) {
     try {

@@ -20,6 +20,8 @@ struct GuiOptions {
   std::string out_dir;        // the script's screenshots are relative to it; trace + metrics at the end
   std::string replay;         // `snakesim replay`: this trace is the session's record (nothing simulated)
   std::shared_ptr<const Scenario> replay_scenario;  // and the scenario that drew it (instead of `scenario`)
+  double record_cap_mb = 1024.;   // the record's cap on disk (session/record.h; the Export panel sets it)
+  double keyframe_period = 1.;    // [s] between keyframes (0: none; a resume resimulates from t = 0)
 };
 
 constexpr int kNoDisplay = -100;  // RunWindow could not open a window: no display, or no OpenGL 3.3

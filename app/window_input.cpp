@@ -2,6 +2,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+
 #include "imgui_impl_glfw.h"
 
 namespace snakesim::app {
@@ -13,20 +15,24 @@ void KeyRelay::install(GLFWwindow* window) {
 
 void KeyRelay::OnKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
   auto* self = static_cast<KeyRelay*>(glfwGetWindowUserPointer(window));
-  if (self && action == GLFW_PRESS) self->pressed_since_poll_ = true;
-  // Once a key went down in this batch of events, every later release waits (in order) for the frame,
-  // so that Ctrl still holds when a quick Ctrl+E's E is seen.
-  if (self && action == GLFW_RELEASE && self->pressed_since_poll_) {
-    self->held_.push_back({key, scancode, mods});
+  if (!self) {
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
     return;
   }
-  ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+  self->queue_.push_back({key, scancode, action, mods});
 }
 
-void KeyRelay::before_events(GLFWwindow* window) {
-  for (const Event& e : held_) ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, GLFW_RELEASE, e.mods);
-  held_.clear();
-  pressed_since_poll_ = false;
+void KeyRelay::deliver(GLFWwindow* window) {
+  changed_.clear();
+  while (!queue_.empty()) {
+    const Event e = queue_.front();
+    // A repeat changes nothing a frame can see twice (ImGui makes its own repeats from the held state).
+    const bool change = e.action != GLFW_REPEAT;
+    if (change && std::find(changed_.begin(), changed_.end(), e.key) != changed_.end()) break;
+    if (change) changed_.push_back(e.key);
+    queue_.pop_front();
+    ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, e.action, e.mods);
+  }
 }
 
 }  // namespace snakesim::app

@@ -7,6 +7,7 @@
 #include "io/scenario_file.h"
 #include "session/registry.h"
 #include "session/soak.h"
+#include "session/timeline.h"
 #include "ui/headless/renderer.h"
 
 namespace snakesim::bench {
@@ -104,6 +105,16 @@ std::vector<Figure> FrameFigures(const BenchOptions& o) {
   out.push_back(MakeFigure("session_fill_s_1h", fill_s, "s"));
   out.push_back(MakeFigure("frame_triangles", tri_short, ""));
   out.push_back(MakeFigure("frame_triangles_long", triangles(), ""));
+  // The record after the long session (session/record.h): its size on disk per simulated hour, and a
+  // resume from 1 s before the end (the nearest keyframe, then the resimulation: session/resume.h).
+  const double hours = session.sim().time() / 3600.;
+  const double record_mb = session.record() ? 1e-6 * session.record()->bytes() : 0.;
+  out.push_back(MakeFigure("record_mb_per_sim_hour", hours > 0. ? record_mb / hours : 0., "MB", 300.));
+  const long row = RecordRowAtTime(session, session.sim().time() - 1.);
+  const double r0 = WallSeconds();
+  const std::string m = session.begin_resume(row, false);
+  out.push_back(MakeFigure("resume_ms_after_1h", 1e3 * (WallSeconds() - r0), "ms", 500.));
+  if (m.rfind("resumed", 0) != 0) out.back().missing = m;
   return out;
 }
 

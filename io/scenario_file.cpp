@@ -271,6 +271,10 @@ void ReadWorld(JsonReader& r, Scenario& s) {
       ob.h = o.number("h", ob.h, 0., 1e5, true);
       ob.angle = o.number("angle", 0., -1e3, 1e3);
     }
+    // When it is there [s] (a session saved with obstacles added or deleted live).
+    ob.from = o.number("from", 0., 0., 1e9);
+    ob.until = o.number("until", ob.until, 0., std::numeric_limits<double>::infinity());
+    if (!(ob.until > ob.from)) o.fail("until", "must be after from (" + std::to_string(ob.from) + " s)");
     o.finish();
     w.obstacles.push_back(ob);
   }

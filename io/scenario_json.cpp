@@ -138,6 +138,8 @@ json ScenarioToJson(const Scenario& s) {
     else
       obstacles.push_back(
           {{"type", "box"}, {"x", o.x}, {"y", o.y}, {"w", o.w}, {"h", o.h}, {"angle", o.angle}});
+    if (o.from > 0.) obstacles.back()["from"] = o.from;
+    if (std::isfinite(o.until)) obstacles.back()["until"] = o.until;
   }
   j["world"] = {{"contact_friction", s.plant.world.contact_friction}, {"obstacles", obstacles}};
   json c{{"type", ToString(s.controller)},

@@ -12,7 +12,7 @@
 namespace snakesim::pyapi {
 
 SimulationCore::SimulationCore(nlohmann::json doc, std::string source, bool external_torque)
-    : doc_(std::move(doc)), source_(std::move(source)), session_(ParseScenario(doc_, source_)) {
+    : doc_(std::move(doc)), source_(std::move(source)), session_(ParseScenario(doc_, source_), {}, SessionOptions::EveryStep()) {
   if (external_torque) {
     external_ = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Zero(joints()));
     install_external();

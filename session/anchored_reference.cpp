@@ -11,6 +11,16 @@ AnchoredReference::AnchoredReference(std::unique_ptr<Reference> inner, const Eig
   start_ = inner_->sample(0.).w;
 }
 
+std::unique_ptr<Reference> AnchoredReference::clone() const {
+  std::unique_ptr<Reference> inner = inner_->clone();
+  if (!inner) return nullptr;
+  auto c = std::make_unique<AnchoredReference>(*this, std::move(inner));
+  return c;
+}
+
+AnchoredReference::AnchoredReference(const AnchoredReference& o, std::unique_ptr<Reference> inner)
+    : inner_(std::move(inner)), anchor_(o.anchor_), t_anchor_(o.t_anchor_), start_(o.start_) {}
+
 RefSample AnchoredReference::sample(double t) {
   const RefSample s = inner_->sample(std::max(0., t - t_anchor_));
   const double dth = anchor_(2) - start_(2);

@@ -16,6 +16,10 @@ class AnchoredReference : public Reference {
   AnchoredReference(std::unique_ptr<Reference> inner, const Eigen::Vector3d& anchor, double t_anchor);
   RefSample sample(double t) override;
   std::string name() const override { return inner_->name(); }
+  std::unique_ptr<Reference> clone() const override;
+
+ public:
+  AnchoredReference(const AnchoredReference& o, std::unique_ptr<Reference> inner);  // clone()'s
 
  private:
   std::unique_ptr<Reference> inner_;

@@ -83,9 +83,11 @@ Obstacle ObstacleFromDrag(Obstacle::Type type, const Eigen::Vector2d& a, const E
   return o;
 }
 
-int ObstacleUnderPoint(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& w, double slack) {
+int ObstacleUnderPoint(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& w, double slack,
+                       double t) {
   for (int k = static_cast<int>(obstacles.size()); k-- > 0;) {  // the last drawn is on top
     const Obstacle& o = obstacles[k];
+    if (!ObstacleActive(o, t)) continue;
     const Eigen::Vector2d d = w - Eigen::Vector2d(o.x, o.y);
     if (o.type == Obstacle::Type::kCircle) {
       if (d.norm() <= o.r + slack) return k;

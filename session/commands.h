@@ -39,7 +39,9 @@ void ReleaseDragAt(RequestQueue& q);
 // makes (circle: centre a, radius |b − a|; box: the axis-aligned box with corners a and b), and the index of
 // the topmost obstacle containing a world point (within slack [m]), or −1.
 Obstacle ObstacleFromDrag(Obstacle::Type type, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
-int ObstacleUnderPoint(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& world, double slack);
+// Those not present at t (ObstacleActive) are skipped.
+int ObstacleUnderPoint(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& world, double slack,
+                       double t);
 
 // One frame of live steering from held keys and the gamepad: takes over from a scripted reference when a
 // steering key is pressed (the operator reference restarts at the head, at the current reference speed)

@@ -23,6 +23,8 @@ struct RunState {
   double ui_ms = 0.;       // wall time building and submitting the UI per frame (smoothed; set by the app)
   double present_ms = 0.;  // wall time in the buffer swap (llvmpipe rasterises there; set by the app)
   double cpu_ms = 0.;      // process CPU time per frame, all threads (llvmpipe's too; set by the app)
+  double resume_frame_ms_max = 0.;  // the longest frame while the last resume ran (session/resume.h)
+  long resume_frames = 0;           // frames drawn while it ran
   bool diverged_noted = false;
 };
 
@@ -58,6 +60,9 @@ struct FrontEnd {
   std::string keep_dir;
   double keep_after_s = 60.;
   bool duration_noted = false;  // the one-time notice that the run went past the scenario's duration
+  // > 0: each playing frame advances the run by exactly this much simulated time [s], however long the
+  // frame took (a video being recorded: app/window_video.h); 0: wall time × speed within a budget.
+  double fixed_sim_step = 0.;
 };
 
 }  // namespace snakesim

@@ -14,6 +14,9 @@ struct History {
   std::size_t capacity = 200000;  // samples kept; the oldest half is dropped beyond it
 
   std::vector<double> t, x_h, y_h, theta_h, xr, yr, thetar, e_pos, e_theta, V, tau_norm;
+  // θ_h and θ_h^r wrapped to (−π, π] (sim/angles.h), NaN at the sample where a wrap jumps by more than π,
+  // so that a plot breaks its line there instead of drawing the jump (the plots' default).
+  std::vector<double> theta_hw, thetarw;
   std::vector<std::vector<double>> tau;  // [joint][sample], applied torque
 
   void clear(int joints);
@@ -21,6 +24,8 @@ struct History {
   void add(const TraceRow& row);
   std::size_t size() const { return t.size(); }
   bool empty() const { return t.empty(); }
+  // Drops the samples at t ≥ t0 (a resume to t0: the run goes on from there).
+  void truncate_from(double t0);
   // Index of the first sample with t ≥ t0 (size() if none).
   std::size_t first_at_or_after(double t0) const;
   // Samples dropped from the front since clear(), and clear()s so far: sample i of the arrays is sample

@@ -17,6 +17,7 @@ namespace snakesim {
 struct LoggedInput {
   long step = 0;  // control steps taken when it was applied (it acts from step `step` on)
   Request request;
+  double t = 0.;  // the run's time then [s] (the start of step `step`)
 };
 
 struct InputLog {
@@ -29,8 +30,8 @@ struct InputLog {
     prologue = std::move(carried);
     inputs.clear();
   }
-  void record(long step, const Request& r) {
-    if (IsRecordedInput(r)) inputs.push_back({step, r});
+  void record(long step, double t, const Request& r) {
+    if (IsRecordedInput(r)) inputs.push_back({step, r, t});
   }
   // Whether a request changes the run (and so is logged): not exports, saved scenarios, steps, resets or
   // the timeline's own.

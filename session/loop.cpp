@@ -7,6 +7,8 @@
 #include <cmath>
 #include <ctime>
 #include <iostream>
+#include <limits>
+#include <thread>
 #include <variant>
 
 namespace snakesim {
@@ -40,9 +42,52 @@ void KeepOldSession(const FrontEnd& ui, const Session& session, RequestQueue& qu
   queue.items.insert(it, e);
 }
 
+// The frame rate and frame time, smoothed over 0.5 s; returns the smoothing factor.
+double UpdateFrameStats(FrontEnd& ui, double real_dt) {
+  ui.wall_time += real_dt;
+  const double a = 1. - std::exp(-real_dt / 0.5);
+  RunState& r = ui.run;
+  if (real_dt > 0.) {
+    r.fps += a * (1. / real_dt - r.fps);
+    r.frame_ms += a * (1e3 * real_dt - r.frame_ms);
+  }
+  return a;
+}
+
+// While a resume runs (session/resume.h) the requests wait, but Cancel; when it is done, its result.
+bool WhileResuming(FrontEnd& ui, Session& session, RequestQueue& queue, double real_dt) {
+  if (!session.resuming()) return false;
+  ui.run.resume_frame_ms_max = std::max(ui.run.resume_frame_ms_max, 1e3 * real_dt);
+  ++ui.run.resume_frames;
+  const auto cancel = [](const Request& r) { return std::holds_alternative<CancelResume>(r); };
+  if (std::any_of(queue.items.begin(), queue.items.end(), cancel)) {
+    session.cancel_resume();
+    queue.items.erase(std::remove_if(queue.items.begin(), queue.items.end(), cancel), queue.items.end());
+  }
+  const std::string m = session.poll_resume();
+  if (!m.empty()) {
+    ui.log(m, IsErrorMessage(m));
+    ui.sim_time = session.sim().time();
+  }
+  return session.resuming();
+}
+
 }  // namespace
 
 void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double real_dt, double budget_s) {
+  if (WhileResuming(ui, session, queue, real_dt)) {
+    if (std::isinf(budget_s)) {
+      // A script or the soak: deterministic, so the frame waits for the resume.
+      while (session.resuming()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        WhileResuming(ui, session, queue, 0.);
+      }
+    } else {
+      UpdateFrameStats(ui, std::clamp(real_dt, 0., 0.1));
+      ui.run.rtf = 0.;
+      return;
+    }
+  }
   const bool was_diverged = session.sim().diverged();
   ui.sim_time = session.sim().time();
   KeepOldSession(ui, session, queue);
@@ -50,16 +95,17 @@ void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double re
     ui.log(m, IsErrorMessage(m));
     ui.sim_time = session.sim().time();
   }
+  if (session.resuming()) {  // a resume began: its frames are timed from here, the run waits for it
+    ui.run.resume_frame_ms_max = 0.;
+    ui.run.resume_frames = 0;
+    UpdateFrameStats(ui, std::clamp(real_dt, 0., 0.1));
+    return;
+  }
   if (session.sim().time() < session.scenario().duration) ui.duration_noted = false;
   if (was_diverged && !session.sim().diverged()) ui.run.diverged_noted = false;  // reset or rebuilt
   real_dt = std::clamp(real_dt, 0., 0.1);
-  ui.wall_time += real_dt;
-  const double a = 1. - std::exp(-real_dt / 0.5);  // 0.5 s smoothing
+  const double a = UpdateFrameStats(ui, real_dt);
   RunState& r = ui.run;
-  if (real_dt > 0.) {
-    r.fps += a * (1. / real_dt - r.fps);
-    r.frame_ms += a * (1e3 * real_dt - r.frame_ms);
-  }
   if (ui.timeline.replay) {  // a recorded trace: playing moves the instant shown, nothing is simulated
     if (r.playing) ScrubBy(ui.timeline, session, real_dt * r.speed);
     if (r.playing && ui.timeline.row >= session.rows() - 1) r.playing = false;
@@ -83,9 +129,14 @@ void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double re
     return;
   }
   // Stepping may use half the frame, within [4, 25] ms: the frame rate stays usable at high speeds.
-  const double budget = budget_s >= 0. ? budget_s : std::clamp(0.5 * real_dt, 0.004, 0.025);
+  double budget = budget_s >= 0. ? budget_s : std::clamp(0.5 * real_dt, 0.004, 0.025);
+  double want = real_dt * r.speed;
+  if (ui.fixed_sim_step > 0.) {  // a video: the frame's share of simulated time, all of it
+    want = ui.fixed_sim_step;
+    budget = std::numeric_limits<double>::infinity();
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  const AdvanceResult res = session.advance(real_dt * r.speed, budget);
+  const AdvanceResult res = session.advance(want, budget);
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.sim_ms += a * (1e3 * spent - r.sim_ms);
   if (real_dt > 0.) r.rtf += a * (res.sim_seconds / real_dt - r.rtf);

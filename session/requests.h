@@ -100,17 +100,24 @@ struct SaveScenario {
   std::string dir;
 };
 
-// The timeline (session/timeline.h): rebuild the run at row `row` of its record (the state after that many
-// control steps) by resimulating its inputs from t = 0, and continue from there.
+// The timeline (session/timeline.h, session/resume.h): rebuild the run at row `row` of its record from the
+// nearest keyframe, and continue from there. background: the resimulation runs on a thread and the loop
+// hands the result over when it is done (the window); otherwise it completes before the next request.
 struct ResumeFrom {
   long row;
+  bool background = false;
+};
+struct CancelResume {};
+// The record's cap on disk [MB] (session/record.h; the Export panel): the oldest rows beyond it are dropped.
+struct SetRecordCap {
+  double mb;
 };
 
 using Request =
     std::variant<SetJointFailed, ToggleJoint, ScheduleFailure, CancelScheduled, SetGains, SetControlPeriod,
                  ResetRun, RebuildRun, StepOnce, UseOperator, UseScripted, SetOperatorCommand, SetTarget,
                  ClearTarget, ExportSession, ResumeFrom, SetDrag, ReleaseDrag, AddObstacle, MoveObstacle,
-                 RemoveObstacle, SetJointLimits, SaveScenario>;
+                 RemoveObstacle, SetJointLimits, SaveScenario, CancelResume, SetRecordCap>;
 
 struct RequestQueue {
   std::vector<Request> items;

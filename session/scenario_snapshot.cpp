@@ -19,14 +19,6 @@ namespace snakesim {
 
 namespace {
 
-// The time at which an input applied after `step` control steps acted: the start of step `step` (the
-// record's row `step`, or now).
-double SnapshotStepTime(const Session& s, long step) {
-  if (step >= s.rows()) return s.sim().time();
-  std::vector<double> row(TraceWidth(s.scenario().robot.n));
-  return s.read_record(step, row.data()) ? row[0] : s.sim().time();
-}
-
 struct SnapshotOverride {
   double t;
   int joint;
@@ -44,24 +36,18 @@ std::vector<FailureSpec> SessionFailures(const Session& s) {
   std::vector<std::pair<double, SnapshotOverride>> fired;
   const InputLog& log = s.input_log();
   std::vector<Request> requests = log.prologue;
-  std::vector<long> steps(log.prologue.size(), 0);
+  std::vector<double> times(log.prologue.size(), 0.);
   for (const LoggedInput& in : log.inputs) {
     requests.push_back(in.request);
-    steps.push_back(in.step);
+    times.push_back(in.t);
   }
   // Scheduled failures fire at the first step start t with t + 1e-12 >= at (Session::fire_schedule).
   for (const ScheduledFailure& f : s.schedule()) {
-    double t = f.at;
-    if (f.done) {
-      long k = RecordRowAtTime(s, f.at);
-      std::vector<double> row(TraceWidth(s.scenario().robot.n));
-      while (k < s.rows() && s.read_record(k, row.data()) && row[0] + 1e-12 < f.at) ++k;
-      t = SnapshotStepTime(s, k);
-    }
+    const double t = f.done ? f.fired_t : f.at;
     fired.push_back({t, {t, f.joint, f.fail ? 1 : 0}});
   }
   for (std::size_t i = 0; i < requests.size(); ++i) {
-    const double t = SnapshotStepTime(s, steps[i]);
+    const double t = times[i];
     if (const auto* q = std::get_if<SetJointFailed>(&requests[i]))
       ov.push_back({t, q->joint, q->failed ? 1 : 0});
     else if (const auto* q = std::get_if<ToggleJoint>(&requests[i]))
@@ -118,6 +104,34 @@ std::vector<FailureSpec> SessionFailures(const Session& s) {
   return out;
 }
 
+namespace {
+
+// What the saved file holds, generated: the session it came from and what changed live.
+std::string SessionDescription(const Session& s, const Scenario& sc, const std::vector<std::string>& notes) {
+  const std::vector<Obstacle>& w = sc.plant.world.obstacles;
+  int added = 0, removed = 0, present = 0;
+  for (const Obstacle& o : w) {
+    added += o.from > 0.;
+    removed += std::isfinite(o.until);
+    present += ObstacleActive(o, s.sim().time());
+  }
+  std::string d = fmt::format("Saved from a snakesim session of '{}' at t = {:.2f} s. World: {} obstacle{}",
+                              s.scenario().name, s.sim().time(), w.size(), w.size() == 1 ? "" : "s");
+  if (added || removed)
+    d += fmt::format(" ({} added and {} deleted during the session, each with its time; {} there at the end)", added,
+                     removed, present);
+  d += fmt::format(". {} failure interval{}", sc.failures.size(), sc.failures.size() == 1 ? "" : "s");
+  d += fmt::format("; control period {:g} s", sc.control_dt());
+  if (!notes.empty()) {
+    d += ". Not held exactly: ";
+    for (std::size_t i = 0; i < notes.size(); ++i) d += (i ? "; " : "") + notes[i];
+  }
+  if (!s.scenario().description.empty()) d += ". The scenario it started from: " + s.scenario().description;
+  return d;
+}
+
+}  // namespace
+
 Scenario SessionScenario(const Session& s, std::vector<std::string>* notes) {
   Scenario sc = s.scenario();
   sc.failures = SessionFailures(s);
@@ -135,7 +149,7 @@ Scenario SessionScenario(const Session& s, std::vector<std::string>* notes) {
   }
   if (live_gains && s.gains_supported()) sc.gains = s.gains();
   if (live_period) sc.control_period = s.control_dt();
-  bool steered = false, dragged = false, gains = false, period = false, world = false;
+  bool steered = false, dragged = false, gains = false, period = false, stops = false, moved = false;
   for (const LoggedInput& in : log.inputs) {
     const Request& r = in.request;
     const bool mid = in.step > 0;
@@ -145,8 +159,9 @@ Scenario SessionScenario(const Session& s, std::vector<std::string>* notes) {
     dragged |= std::holds_alternative<SetDrag>(r);
     gains |= mid && std::holds_alternative<SetGains>(r);
     period |= mid && std::holds_alternative<SetControlPeriod>(r);
-    world |= mid && (std::holds_alternative<AddObstacle>(r) || std::holds_alternative<MoveObstacle>(r) ||
-                     std::holds_alternative<RemoveObstacle>(r) || std::holds_alternative<SetJointLimits>(r));
+    // Obstacles added and deleted live keep their times (world.obstacles[].from, .until); moves do not.
+    moved |= std::holds_alternative<MoveObstacle>(r);
+    stops |= mid && std::holds_alternative<SetJointLimits>(r);
   }
   for (const Request& r : log.prologue)
     steered |= std::holds_alternative<UseOperator>(r) || std::holds_alternative<UseScripted>(r);
@@ -163,9 +178,12 @@ Scenario SessionScenario(const Session& s, std::vector<std::string>* notes) {
   if (dragged) n.push_back("drags are not in the file");
   if (gains) n.push_back("gains changed during the run: the file has those in force now, from t = 0");
   if (period) n.push_back("the control period changed during the run: the file has the one now, from t = 0");
-  if (world)
-    n.push_back(
-        "obstacles or joint stops changed during the run: the file has them as they are now, from t = 0");
+  if (moved)
+    n.push_back("obstacles moved during the run are in the file at their place now, over their whole time");
+  if (stops) n.push_back("joint stops changed during the run: the file has them as they are now, from t = 0");
+  sc.name = s.scenario().name + "-session";
+  sc.source.clear();
+  sc.description = SessionDescription(s, sc, n);
   if (notes) *notes = n;
   return sc;
 }

@@ -82,6 +82,8 @@ Scene DescribeScene(const Session& s, const SceneOptions& o) {
   }
   if (o.reference && row.ref.w.allFinite() && (at || s.rows() > 0)) sc.reference_pose = row.ref.w;
   sc.obstacles = s.scenario().plant.world.obstacles;
+  const double t_shown = at ? at->t : s.sim().time();
+  for (const Obstacle& ob : sc.obstacles) sc.obstacle_present.push_back(ObstacleActive(ob, t_shown));
   for (Eigen::Index i = 0; i < row.contact_force.size(); ++i)
     sc.in_contact.push_back(row.contact_force(i) > 0.);
   if (!at)

@@ -65,7 +65,8 @@ struct Scene {
   std::vector<bool> failed;                       // per joint, counting requests not yet applied
   std::optional<SnakeGeometry> ghost;             // the estimate the controller used
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> friction;  // per link: centre, centre + scale F
-  std::vector<Obstacle> obstacles;  // the world's static shapes (sim/world.h)
+  std::vector<Obstacle> obstacles;  // the world's static shapes (sim/world.h), by their index in the world
+  std::vector<char> obstacle_present;  // per obstacle: there at the instant shown ([from, until))
   std::vector<bool> in_contact;     // per link: touched an obstacle or another link during the last step
   // The drag (Session::drag): from the grabbed point of the link to the target it is pulled to (now only).
   std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> drag;

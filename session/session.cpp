@@ -10,6 +10,8 @@
 #include "io/scenario_json.h"
 #include "io/trace_csv.h"
 #include "session/anchored_reference.h"
+#include "session/resume.h"
+#include "session/scenario_snapshot.h"
 #include "session/scene.h"
 #include "session/timeline.h"
 #include "sim/box2d_plant.h"
@@ -30,13 +32,19 @@ bool SameFile(const Scenario& a, const Scenario& b) {
 
 }  // namespace
 
-Session::Session(const Scenario& scenario, std::vector<ScriptedSource> sources)
-    : offered_(std::move(sources)) {
+Session::Session(const Scenario& scenario, std::vector<ScriptedSource> sources, SessionOptions options)
+    : offered_(std::move(sources)), options_(std::move(options)) {
+  if (options_.record)
+    record_ = std::make_unique<Record>(TraceWidth(scenario.robot.n), options_.record_root,
+                                       1e6 * options_.record_cap_mb);
   rebuild(scenario);
 }
 
-Session::~Session() {
-  if (spool_) std::fclose(spool_);
+Session::~Session() = default;  // a running resume is stopped and joined by ResumeJob's destructor
+
+void Session::set_record_cap_mb(double mb) {
+  options_.record_cap_mb = mb;
+  if (record_) record_->set_cap_bytes(1e6 * mb);
 }
 
 void Session::rebuild(const Scenario& s) {
@@ -92,10 +100,9 @@ void Session::rebuild(const Scenario& s) {
   serpenoid_fade_ = applied_fade_ = 1.;  // the new controller has the full α
   history_.clear(joints);
   metrics_ = MetricsAccumulator{};
-  rows_ = 0;
-  if (spool_) std::fclose(spool_);
-  spool_ = std::tmpfile();
-  spool_row_.assign(TraceWidth(scenario_.robot.n), 0.);
+  if (record_) record_->clear(TraceWidth(scenario_.robot.n));
+  next_record_t_ = -1e300;
+  row_values_.assign(TraceWidth(scenario_.robot.n), 0.);
   // The timeline's log restarts with what was carried over, as the requests that give it to a fresh
   // Session in the order rebuild applied it (gains, period, reference, schedule).
   std::vector<Request> carried;
@@ -109,6 +116,10 @@ void Session::rebuild(const Scenario& s) {
   }
   for (const ScheduledFailure& f : schedule_) carried.push_back(ScheduleFailure{f.joint, f.at, f.fail});
   log_.restart(scenario_, std::move(carried));
+  keyframes_.clear();
+  next_keyframe_t_ = 0.;
+  exported_t_ = 0.;
+  take_keyframe();
 }
 
 std::string Session::set_drag(const std::optional<Perturbation>& p) {
@@ -123,9 +134,7 @@ std::string Session::set_drag(const std::optional<Perturbation>& p) {
 }
 
 std::string Session::set_obstacles(const std::vector<Obstacle>& obstacles) {
-  Box2dPlant* plant = dynamic_cast<Box2dPlant*>(&sim_->plant());
-  if (!plant) return "obstacles need the Box2D plant (the model plant has no contacts)";
-  std::string err = plant->set_obstacles(obstacles);
+  std::string err = sim_->set_obstacles(obstacles);
   if (err.empty()) scenario_.plant.world.obstacles = obstacles;
   return err;
 }
@@ -163,18 +172,20 @@ void Session::restart_fresh(const Scenario& s) {
 
 void Session::append_record(const double* values) {
   history_.add(TraceRowFromValues(values, scenario_.robot.n));
-  ++rows_;
-  if (spool_) std::fwrite(values, sizeof(double), spool_row_.size(), spool_);
+  if (record_) record_->append(record_->rows(), values);
 }
 
-bool Session::read_record(long k, double* values) const {
-  if (!spool_ || k < 0 || k >= rows_) return false;
-  const long width = static_cast<long>(spool_row_.size());
-  std::fflush(spool_);
-  const bool ok = std::fseek(spool_, k * width * static_cast<long>(sizeof(double)), SEEK_SET) == 0 &&
-                  std::fread(values, sizeof(double), spool_row_.size(), spool_) == spool_row_.size();
-  std::fseek(spool_, 0, SEEK_END);  // step() appends
-  return ok;
+bool Session::read_record(long k, double* values, long* step) const {
+  return record_ && record_->read(k, step, values);
+}
+
+void Session::record_row(const TraceRow& row) {
+  if (!record_ || row.t < next_record_t_ - 1e-12) return;
+  next_record_t_ = row.t + options_.record_period;
+  // The row's numbers as they are (TraceWidth doubles); export_to formats them as trace.csv. Formatting
+  // every step (~80 shortest round-trip decimals) took longer than the n = 10 step itself.
+  TraceValues(row, row_values_.data());
+  record_->append(sim_->steps() - 1, row_values_.data());
 }
 
 void Session::fire_schedule() {
@@ -182,6 +193,7 @@ void Session::fire_schedule() {
     if (!f.done && sim_->time() + 1e-12 >= f.at) {
       set_joint_failed(f.joint, f.fail);
       f.done = true;
+      f.fired_t = sim_->time();
     }
 }
 
@@ -214,13 +226,8 @@ bool Session::step() {
   const TraceRow& row = sim_->last_row();
   metrics_.add(row);
   history_.add(row);
-  ++rows_;
-  if (spool_) {
-    // The row's numbers as they are (TraceWidth doubles); export_to formats them as trace.csv. Formatting
-    // every step (~80 shortest round-trip decimals) took longer than the n = 10 step itself.
-    TraceValues(row, spool_row_.data());
-    std::fwrite(spool_row_.data(), sizeof(double), spool_row_.size(), spool_);
-  }
+  record_row(row);
+  if (sim_->time() >= next_keyframe_t_ - 1e-12) take_keyframe();
   return true;
 }
 
@@ -271,12 +278,15 @@ void Session::set_gains(const ControllerGains& g) {
 }
 
 void Session::set_control_period(double period) {
-  if (!gains_supported_) return;  // as set_gains: the period sits in the gains panel
   sim_->set_control_period(period);
   live_period_ = sim_->control_period();
 }
 
 double Session::control_dt() const { return sim_->control_period(); }
+
+int Session::record_stride() const {
+  return std::max(1, static_cast<int>(std::ceil(options_.record_period / control_dt() - 1e-9)));
+}
 
 Eigen::Vector3d Session::head_pose() const {
   const State& x = sim_->true_state();
@@ -341,36 +351,39 @@ std::string Session::export_to(const std::string& dir, const ExportOptions& o, s
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return dir + ": cannot create the directory (" + ec.message() + ")";
-  const bool trace = o.write_trace && spool_;
+  const bool trace = o.write_trace && record_ && record_->ok();
   const std::string tp = trace ? (fs::path(dir) / TraceFileName(o.format)).string() : "";
   const std::string mp = (fs::path(dir) / "metrics.json").string();
+  // The session as run (session/scenario_snapshot.h): obstacles with the times they came and went, the
+  // failures with theirs, the gains and the control period in force; `snakesim replay` draws that world.
+  const std::string as_run = ScenarioToJson(SessionScenario(*this)).dump(2);
   try {
+    WriteFileAtomically((fs::path(dir) / "scenario.json").string(), as_run + "\n");
     if (trace) {
       TraceMeta meta;
       meta.n = scenario_.robot.n;
-      meta.scenario_json = ScenarioToJson(scenario_).dump(2);  // as run, the panels' edits included
+      meta.scenario_json = as_run;
       meta.scenario_name = scenario_.name;
       meta.scenario_source = scenario_.source;
-      meta.trace_every = std::max(1, o.trace_every);
-      meta.control_dt = scenario_.control_dt();
+      const int every = std::max(1, o.trace_every);
+      meta.trace_every = every * record_stride();
+      meta.control_dt = control_dt();
       const std::unique_ptr<TraceWriter> out = OpenTraceWriter(o.format, dir, meta);
-      std::fflush(spool_);
-      std::rewind(spool_);
-      const int width = static_cast<int>(spool_row_.size());
-      std::vector<double> v(width);
-      for (long k = 0; k < rows_ && std::fread(v.data(), sizeof(double), width, spool_) == v.size(); ++k)
-        if (k % meta.trace_every == 0) out->row(v.data());
-      std::fseek(spool_, 0, SEEK_END);
+      std::vector<double> v(row_values_.size());
+      for (long k = first_row(); k < rows() && read_record(k, v.data()); ++k)
+        if ((k - first_row()) % every == 0) out->row(v.data());
       out->commit();
     }
     WriteFileAtomically(mp, MetricsJson(metrics(), scenario_));
   } catch (const std::exception& e) {
-    if (spool_) std::fseek(spool_, 0, SEEK_END);
     return e.what();
   }
   if (trace_path) *trace_path = tp;
   if (metrics_path) *metrics_path = mp;
-  return spool_ || !o.write_trace ? "" : "no trace: could not create a temporary file";
+  exported_t_ = sim_->time();
+  if (o.write_trace && (!record_ || !record_->ok()))
+    return "no trace: " + (record_ ? record_->error() : std::string("this session keeps no record"));
+  return "";
 }
 
 }  // namespace snakesim

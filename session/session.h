@@ -1,12 +1,14 @@
 #pragma once
 // One interactive session: the Simulation built from a scenario, plus what the app adds around it —
 // the reference the user chose (scripted or operator), failures scheduled from the joints panel, gains
-// set live, the decimated history the plots draw, and the full trace (spooled to a temporary file) with
-// its metrics for export. Plain C++: no ImGui, no GL, so tests drive it directly.
+// set live, the decimated history the plots draw, the record on disk (session/record.h: a row every
+// record_period, with its metrics for export) and keyframes (full snapshots every keyframe_period, from
+// which the timeline resumes: session/resume.h). Plain C++: no ImGui, no GL, so tests drive it directly.
 //
-// Everything here runs between control steps: the UI posts requests (ui/requests.h), the loop applies
-// them, then calls advance() (MuJoCo simulate's discipline, style.md).
+// Everything here runs between control steps: the UI posts requests (session/requests.h), the loop
+// applies them, then calls advance() (MuJoCo simulate's discipline, docs/architecture.md).
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -17,6 +19,7 @@
 #include "io/trace_writer.h"
 #include "session/history.h"
 #include "session/input_log.h"
+#include "session/record.h"
 #include "sim/metrics.h"
 #include "sim/operator_reference.h"
 #include "sim/simulation.h"
@@ -36,6 +39,7 @@ struct ScheduledFailure {
   double at = 0.;     // sim time [s]
   bool fail = true;   // fail, or repair
   bool done = false;  // fired (re-armed by reset)
+  double fired_t = 0.;  // when it fired [s] (the start of the first step at or after `at`)
 };
 
 struct AdvanceResult {
@@ -45,12 +49,37 @@ struct AdvanceResult {
   bool diverged = false;  // the run has diverged (it stays paused until reset)
 };
 
+// The record and the keyframes (docs/window.md "The record").
+struct SessionOptions {
+  std::string record_root;        // "" = DefaultRecordRoot() ($XDG_CACHE_HOME/snakesim)
+  double record_cap_mb = 1024.;   // the record's cap on disk [MB] (oldest rows dropped beyond); ≤ 0: none
+  double record_period = 0.01;    // [s] between the rows kept (≥ one control step); 0: every control step
+  double keyframe_period = 1.;    // [s] between keyframes; 0: none (a resume resimulates from t = 0)
+  double keyframe_dense_s = 60.;  // keyframes younger than this are all kept, older ones one per 10 s
+  bool record = true;             // false: no record and no keyframes (a resume's own run)
+
+  // Scripts and the Python module: every control step recorded, no cap, no keyframes (their exports are
+  // `snakesim run`'s trace, row for row; nothing resumes them).
+  static SessionOptions EveryStep() {
+    SessionOptions o;
+    o.record_period = 0.;
+    o.record_cap_mb = 0.;
+    o.keyframe_period = 0.;
+    return o;
+  }
+};
+
+struct SessionKeyframe;
+class ResumeJob;
+struct ResumeProgress;
+
 class Session {
  public:
   // sources: scripted references offered besides the scenario's own (index 0 is always the scenario's).
   // The one from the scenario's own file is left out of sources(), and put back when another scenario is
   // loaded (rebuild), so the list offers every file but the current one.
-  explicit Session(const Scenario& scenario, std::vector<ScriptedSource> sources = {});
+  explicit Session(const Scenario& scenario, std::vector<ScriptedSource> sources = {},
+                   SessionOptions options = {});
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -70,13 +99,42 @@ class Session {
   void restart_fresh(const Scenario& s);
 
   // The timeline (session/timeline.h, session/input_log.h): the inputs of the run since its last reset, and
-  // its record, row k (0 … rows() − 1) as TraceWidth(n) numbers; false if k is out of range or unreadable.
+  // its record, row k (first_row() … rows() − 1) as TraceWidth(n) numbers and the control step it is of;
+  // false if k is out of range (dropped by the cap) or unreadable.
   const InputLog& input_log() const { return log_; }
-  void record_input(const Request& r) { log_.record(sim_->steps(), r); }
-  bool read_record(long k, double* values) const;
+  void record_input(const Request& r) { log_.record(sim_->steps(), sim_->time(), r); }
+  bool read_record(long k, double* values, long* step = nullptr) const;
+  long first_row() const { return record_ ? record_->first_row() : 0; }
+  // Control steps between two rows of the record at the control period in force (≥ 1).
+  int record_stride() const;
+  const Record* record() const { return record_.get(); }
+  const SessionOptions& options() const { return options_; }
+  void set_record_cap_mb(double mb);
   // A row recorded elsewhere (a trace being replayed: session/timeline.h LoadRecord) appended to the record
   // and the history, without stepping.
   void append_record(const double* values);
+
+  // Keyframes: one at every reset and every keyframe_period of simulated time, when every part of the run
+  // can be copied (Simulation::snapshot; keyframes_supported() says whether they can).
+  std::size_t keyframe_count() const;
+  bool keyframes_supported() const { return keyframes_supported_; }
+  // The latest keyframe at or before control step `step`, or null.
+  const SessionKeyframe* keyframe_before(long step) const;
+  // The state of a keyframe (a Session of the same scenario and sources; the record is not touched).
+  void restore_keyframe(const SessionKeyframe& k);
+  // After a resume's own run reached step k (session/resume.h): this Session takes its state, keeps its
+  // record, history, keyframes and inputs before step k and drops the rest (the future is the user's).
+  void adopt(Session& resumed);
+
+  // Resume from row `row` of the record (session/resume.h): in the background (the loop polls
+  // poll_resume() each frame; a frame never waits for it) or to completion now. While a resume runs, the
+  // run does not advance and requests wait.
+  std::string begin_resume(long row, bool background);
+  bool resuming() const { return resume_ != nullptr; }
+  ResumeProgress resume_progress() const;
+  void cancel_resume();
+  // "" while nothing finished; the message of a resume that finished (or was cancelled) since.
+  std::string poll_resume();
 
   // One control step (scheduled failures fire first). False if the run has diverged.
   bool step();
@@ -150,8 +208,10 @@ class Session {
   const History& history() const { return history_; }
   // Samples the live history keeps (History::capacity; tests make it small to reach its end quickly).
   void set_history_capacity(std::size_t samples) { history_.capacity = samples; }
-  long rows() const { return rows_; }
+  long rows() const { return record_ ? record_->rows() : 0; }
   Metrics metrics() const { return metrics_.finish(*sim_); }
+  // Simulated time since the run's last export (or its start) [s]: what quitting would lose.
+  double unsaved_seconds() const { return std::max(0., sim_->time() - exported_t_); }
   // Writes DIR/trace.csv and DIR/metrics.json of the session so far (the formats of `snakesim run`).
   // Returns "" or an error message.
   std::string export_to(const std::string& dir, std::string* trace_path = nullptr,
@@ -164,6 +224,8 @@ class Session {
  private:
   void install_scripted(int source, bool anchored);
   void fire_schedule();
+  void take_keyframe();
+  void record_row(const TraceRow& row);
 
   Scenario scenario_;
   std::vector<ScriptedSource> offered_;  // every reference given to the constructor
@@ -186,12 +248,17 @@ class Session {
   double serpenoid_fade_ = 1., applied_fade_ = 1.;
   History history_;
   MetricsAccumulator metrics_;
-  long rows_ = 0;
-  std::FILE* spool_ =
-      nullptr;  // the trace rows so far, as numbers (a temporary file: a long session is large)
-  std::vector<double> spool_row_;  // one row's numbers (TraceValues)
+  SessionOptions options_;
+  std::unique_ptr<Record> record_;  // null with options_.record false
+  double next_record_t_ = -1e300;   // a row is kept when t reaches it
+  std::vector<double> row_values_;  // one row's numbers (TraceValues)
+  std::vector<std::shared_ptr<const SessionKeyframe>> keyframes_;  // by step
+  double next_keyframe_t_ = 0.;
+  bool keyframes_supported_ = false;
+  std::unique_ptr<ResumeJob> resume_;
   InputLog log_;
   std::optional<Perturbation> drag_;
+  double exported_t_ = 0.;  // sim time of the last export of this run
 };
 
 }  // namespace snakesim

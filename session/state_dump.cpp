@@ -38,6 +38,15 @@ std::string StateJson(const FrontEnd& ui, const Session& s) {
   j["joints_screen"] = screen;
   j["hovered_joint"] = ui.hovered_joint;
   j["rows"] = s.rows();
+  // The record, the keyframes and the last resume (docs/window.md).
+  j["record_first_row"] = s.first_row();
+  j["record_mb"] = s.record() ? 1e-6 * s.record()->bytes() : 0.;
+  j["record_dir"] = s.record() ? s.record()->dir() : std::string();
+  j["keyframes"] = s.keyframe_count();
+  j["resuming"] = s.resuming();
+  j["resume_frame_ms_max"] = ui.run.resume_frame_ms_max;
+  j["resume_frames"] = ui.run.resume_frames;
+  j["unsaved_s"] = s.unsaved_seconds();
   j["fps"] = ui.run.fps;
   j["frame_ms"] = ui.run.frame_ms;
   j["sim_ms"] = ui.run.sim_ms;

@@ -84,7 +84,7 @@ double RecordEndTime(const Session& s) {
 long RecordRowAtTime(const Session& s, double t) {
   const int width = TraceWidth(s.scenario().robot.n);
   std::vector<double> v(static_cast<std::size_t>(width));
-  long lo = 0, hi = s.rows();  // the answer is in [lo, hi): rows before lo have t ≤ t
+  long lo = s.first_row(), hi = s.rows();  // the answer is in [lo, hi): rows before lo have t ≤ t
   while (hi - lo > 1) {
     const long mid = lo + (hi - lo) / 2;
     if (s.read_record(mid, v.data()) && v[0] <= t + 1e-12)
@@ -97,6 +97,7 @@ long RecordRowAtTime(const Session& s, double t) {
 
 void SyncTimeline(TimelineCursor& c, const Session& s) {
   if (c.replay && s.rows() > 0) c.row = std::clamp<long>(c.row, 0, s.rows() - 1);  // no live run to go to
+  if (c.row >= 0 && c.row < s.first_row()) c.row = s.first_row();  // dropped by the record's cap
   if (c.row < 0 || c.row >= s.rows()) {
     c.row = -1;
     c.shown.reset();
@@ -134,22 +135,6 @@ void ScrubBy(TimelineCursor& c, const Session& s, double dt) {
   SyncTimeline(c, s);
 }
 
-std::string ResumeSession(Session& s, long k) {
-  k = std::clamp<long>(k, 0, s.sim().steps());
-  const long was = s.sim().steps();
-  const InputLog log = s.input_log();  // a copy: restart_fresh starts a new one
-  s.restart_fresh(log.scenario);
-  RequestQueue q;
-  q.items = log.prologue;
-  ApplyRequests(s, q);
-  std::size_t i = 0;
-  for (long step = 0; step < k; ++step) {
-    for (; i < log.inputs.size() && log.inputs[i].step <= step; ++i) q.post(log.inputs[i].request);
-    if (!q.empty()) ApplyRequests(s, q);
-    if (!s.step()) break;
-  }
-  return fmt::format("resumed from t = {:.3f} s ({} of {} control steps resimulated, {} inputs)",
-                     s.sim().time(), s.sim().steps(), was, i);
-}
+std::string ResumeSession(Session& s, long row) { return s.begin_resume(row, false); }
 
 }  // namespace snakesim

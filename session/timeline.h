@@ -1,11 +1,11 @@
 #pragma once
-// The timeline of a session: its record (the trace spool, one row per control step since the last reset,
+// The timeline of a session: its record (session/record.h: a row every record_period since the last reset,
 // full precision: Session::read_record) shown at any past instant, and "resume from here", which rebuilds
-// the run at that instant by resimulating its recorded inputs (session/input_log.h) from t = 0:
-//   row k of the record = the TraceRow of control step k, whose x is the state after k steps, at t_k;
-//   ResumeSession(s, k): s becomes what a fresh Session(scenario) given the log's prologue at step 0 and its
-//   inputs with k_i < k at their steps is after k steps — bit for bit, since it runs that very code. The
-//   inputs from step k on and the record after row k are dropped (the future is the user's again).
+// the run at that instant from the nearest keyframe and its recorded inputs (session/resume.h):
+//   row j of the record = the TraceRow of control step k_j, whose x is the state after k_j steps, at t_k;
+//   resuming at row j: s becomes what a fresh Session(scenario) given the log's prologue at step 0 and its
+//   inputs with k_i < k_j at their steps is after k_j steps — bit for bit, since it runs that very code. The
+//   inputs from step k_j on and the record from row j on are dropped (the future is the user's again).
 // Plain C++ (no ImGui): the toolbar's slider, ←/→ and G post requests and set the cursor; tests call these.
 #include <optional>
 
@@ -51,7 +51,8 @@ void LoadRecord(Session& s, const TraceData& trace);
 // The time of the record's last row (0 if empty).
 double RecordEndTime(const Session& s);
 
-// Rebuilds s at row k (clamped to [0, steps]) by resimulation; returns a message for the log.
-std::string ResumeSession(Session& s, long k);
+// Rebuilds s at row `row` of its record (clamped to the record) from the nearest keyframe, to completion
+// (session/resume.h; the window resumes in the background: ResumeFrom::background); a message for the log.
+std::string ResumeSession(Session& s, long row);
 
 }  // namespace snakesim

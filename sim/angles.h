@@ -11,4 +11,7 @@ inline double WrapAngle(double a) {
   return r;
 }
 
+// The whole turns between a and WrapAngle(a): a = WrapAngle(a) + 2π · Winding(a).
+inline int Winding(double a) { return static_cast<int>(std::lround((a - WrapAngle(a)) / (2. * M_PI))); }
+
 }  // namespace snakesim

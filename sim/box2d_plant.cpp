@@ -87,11 +87,17 @@ double Box2dPlant::perturbation_power() const {
 }
 
 void Box2dPlant::build(const State& s) {
+  // New float frame: origin at the head, zero angle at the multiple of 2π nearest θ_1.
+  build_frame(s.q.head<2>(), kTwoPi * std::round(s.q(2) / kTwoPi), &s);
+}
+
+void Box2dPlant::build_frame(const Eigen::Vector2d& origin, double angle0, const State* at) {
   const int n = robot_.n;
   const double l = robot_.l, d = robot_.com_offset;
-  // New float frame: origin at the head, zero angle at the multiple of 2π nearest θ_1.
-  origin_ = s.q.head<2>();
-  angle0_ = kTwoPi * std::round(s.q(2) / kTwoPi);
+  origin_ = origin;
+  angle0_ = angle0;
+  const State straight(n);
+  const State& s = at ? *at : straight;
 
   world_ = std::make_unique<b2World>(b2Vec2(0.f, 0.f));
   world_->SetAllowSleeping(false);
@@ -285,6 +291,64 @@ void Box2dPlant::step(const ActuatorCommand& cmd, double dt) {
     world_->ShiftOrigin(head);
     origin_ += ToEigen(head);
   }
+}
+
+struct Box2dPlantSnapshot : PlantSnapshot {
+  explicit Box2dPlantSnapshot(const Box2dPlant& p)
+      : robot(p.robot_),
+        friction(p.friction_),
+        options(p.options_),
+        applied(p.applied_),
+        contact(p.contact_),
+        solver(p.solver_),
+        solver_dt(p.solver_dt_),
+        origin(p.origin_),
+        angle0(p.angle0_),
+        perturbation(p.perturbation_),
+        perturbation_force(p.perturbation_force_),
+        perturbation_work(p.perturbation_work_),
+        world(CaptureWorld(*p.world_, p.bodies(), p.joints_)) {}
+
+  std::unique_ptr<Plant> restore() const override {
+    auto p = std::make_unique<Box2dPlant>(robot, friction, options);
+    // The same bodies, fixtures and joints in the same order: build() with the snapshot's float frame,
+    // link shapes where the captured world had them (an obstacle removed live leaves them), then every bit
+    // of the world's state over them.
+    p->build_frame(origin, angle0);
+    for (std::size_t i = 0; i < p->links_.size(); ++i)
+      if (world.bodies[i].has_fixture && !p->links_[i]->GetFixtureList())
+        p->add_link_shape(p->links_[i], static_cast<int>(i));
+    RestoreWorld(*p->world_, p->bodies(), p->joints_, world);
+    p->applied_ = applied;
+    p->contact_ = contact;
+    p->solver_ = solver;
+    p->solver_dt_ = solver_dt;
+    p->perturbation_ = perturbation;
+    p->perturbation_force_ = perturbation_force;
+    p->perturbation_work_ = perturbation_work;
+    return p;
+  }
+
+  RobotParams robot;
+  FrictionParams friction;
+  PlantOptions options;
+  Eigen::VectorXd applied, contact;
+  Box2dSolver solver;
+  double solver_dt;
+  Eigen::Vector2d origin;
+  double angle0;
+  std::optional<Perturbation> perturbation;
+  Eigen::Vector2d perturbation_force;
+  double perturbation_work;
+  Box2dWorldState world;
+};
+
+std::unique_ptr<PlantSnapshot> Box2dPlant::snapshot() const { return std::make_unique<Box2dPlantSnapshot>(*this); }
+
+std::vector<b2Body*> Box2dPlant::bodies() const {
+  std::vector<b2Body*> all = links_;
+  all.insert(all.end(), obstacles_.begin(), obstacles_.end());
+  return all;
 }
 
 void Box2dPlant::state_into(State& s) const {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/box2d_world_state.h"
 #include "sim/perturbation.h"
 #include "sim/plant.h"
 
@@ -53,6 +54,9 @@ class Box2dPlant : public Plant {
   const RobotParams& robot() const override { return robot_; }
   const FrictionParams& friction() const override { return friction_; }
   std::string name() const override { return "box2d"; }
+  // The world to the last bit (sim/box2d_world_state.h), with the plant's own state (float frame, drag,
+  // last step's torques and contact forces).
+  std::unique_ptr<PlantSnapshot> snapshot() const override;
   // The drag (sim/perturbation.h) from the next step on, until cleared (nullopt) or reset(). Returns "" or
   // what is wrong with it (then nothing changes).
   std::string set_perturbation(const std::optional<Perturbation>& p);
@@ -67,7 +71,11 @@ class Box2dPlant : public Plant {
   void set_joint_limits(bool on, double limit);
 
  private:
+  friend struct Box2dPlantSnapshot;
   void build(const State& s);
+  // The world in the float frame (origin, angle0), the links at state *at (straight at the origin if null).
+  void build_frame(const Eigen::Vector2d& origin, double angle0, const State* at = nullptr);
+  std::vector<b2Body*> bodies() const;  // links_, then obstacles_
   void apply_friction();
   // The drag's spring force at its point (plant.h), for the coming world step; returns F · ṗ now [W].
   double apply_perturbation();

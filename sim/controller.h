@@ -3,6 +3,7 @@
 // to a joint-torque command for the next control period.
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -31,6 +32,9 @@ class Controller {
   // Live tuning, the one way to change gains (the Session's set_gains calls it): they take effect at the
   // next compute(). Controllers without gains ignore it.
   virtual void set_gains(const ControllerGains&) {}
+  // A copy that computes the same bits from here on (keyframes, sim/simulation.h), or nullptr if this
+  // controller cannot be copied.
+  virtual std::unique_ptr<Controller> clone() const { return nullptr; }
 };
 
 }  // namespace snakesim

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The failure-aware cost-descent controller (this project's, not the paper's; argued in docs/model.md,
 // "The failure-aware cost-descent controller"). It is the paper's controller (sim/cost_descent_controller.h,
 // eqs. 7-15) with the cost V re-weighted for the joints that are still powered once some have failed:
@@ -38,6 +39,7 @@ class CostDescentAdaptiveController : public Controller {
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
                                const JointMask& failed) override;
   std::string name() const override { return "cost_descent_adaptive"; }
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<CostDescentAdaptiveController>(*this); }
   void set_gains(const ControllerGains& g) override;
   std::optional<ControllerGains> gains() const override { return base_; }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The cost-descent head-tracking controller (paper Sections III-IV).
 //
 //   V = ‖(ẇʳ − ẇ) + K_w1 (wʳ − w)‖²_{K_w2} + ‖φ̇ʳ − φ̇‖²_{K_φ}                      (paper eq. 9)
@@ -45,6 +46,7 @@ class CostDescentController : public Controller {
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
                                const JointMask& failed) override;
   std::string name() const override { return "cost_descent"; }
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<CostDescentController>(*this); }
   void set_gains(const ControllerGains& g) override;
   std::optional<ControllerGains> gains() const override { return gains_; }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The snake's extended Kalman filter (paper Sec. V): state η = [q; q̇] ∈ R^{2(n+2)}, model
 // η̇ = f(η) + B(η)τ (paper eq. 4) with the CONTROLLER's robot and friction parameters, measurement q only.
 //
@@ -109,6 +110,7 @@ class SnakeEkf : public Estimator {
   const State& update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y,
                       const State& truth) override;
   std::string name() const override { return "ekf"; }
+  std::unique_ptr<Estimator> clone() const override { return std::make_unique<SnakeEkf>(*this); }
   // Non-finite η̂ or P, a non-positive variance, or P not positive definite (Cholesky fails, tested every
   // pd_check_every updates): the filter has diverged.
   std::string failure() const override;

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The estimator interface: from the measurement (position-level q, paper Sec. V) and the torque commanded
 // over the last control period to an estimate of η = [q; q̇]. `TruthEstimator` passes the true state on.
 #include <Eigen/Core>
@@ -27,6 +28,8 @@ class Estimator {
   // "" while the estimate is usable, else why not (e.g. a covariance that lost positive definiteness); the
   // Simulation stops the run as diverged with this message.
   virtual std::string failure() const { return ""; }
+  // A copy that estimates the same bits from here on (keyframes), or nullptr if it cannot be copied.
+  virtual std::unique_ptr<Estimator> clone() const { return nullptr; }
 };
 
 class TruthEstimator : public Estimator {
@@ -36,6 +39,7 @@ class TruthEstimator : public Estimator {
     return truth;
   }
   std::string name() const override { return "truth"; }
+  std::unique_ptr<Estimator> clone() const override { return std::make_unique<TruthEstimator>(*this); }
 };
 
 }  // namespace snakesim

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // A plain serpenoid gait: PD control of each joint towards the serpenoid shape, no head tracking.
 //   τ_i = k_p (φ_i^r − φ_i) + k_d (φ̇_i^r − φ̇_i),  φ_i^r = α sin(v t − 2πT i/n),  φ̇_i^r its time derivative
 // (sim/serpenoid.h: SerpenoidRate::kAngleDerivative, not eq. 14's rate).
@@ -21,6 +22,7 @@ class GaitController : public Controller {
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
                                const JointMask& failed) override;
   std::string name() const override { return "gait"; }
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<GaitController>(*this); }
 
  private:
   int n_;

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // Line-of-sight (LOS) path following with a lateral-undulation gait and joint PD control: the standard
 // controller for planar snake robots with anisotropic ground friction, from
 //   [L13] P. Liljebäck, K. Y. Pettersen, Ø. Stavdahl, J. T. Gravdahl, "Snake Robots: Modelling,
@@ -65,6 +66,7 @@ class LosPathFollowingController : public Controller {
   const ControlOutput& compute(double t, const State& x, const RefSample& ref,
                                const JointMask& failed) override;
   std::string name() const override { return "los_path_following"; }
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<LosPathFollowingController>(*this); }
 
   // What the last compute() used, for tests and traces.
   double cross_track_error() const { return p_y_; }

@@ -25,6 +25,16 @@ void ModelPlant::step(const ActuatorCommand& cmd, double dt) {
   eta_ += (dt / 6.) * (k1_ + 2. * k2_ + 2. * k3_ + k4_);
 }
 
+namespace {
+struct ModelPlantSnapshot : PlantSnapshot {
+  explicit ModelPlantSnapshot(const ModelPlant& p) : plant(p) {}
+  std::unique_ptr<Plant> restore() const override { return std::make_unique<ModelPlant>(plant); }
+  ModelPlant plant;
+};
+}  // namespace
+
+std::unique_ptr<PlantSnapshot> ModelPlant::snapshot() const { return std::make_unique<ModelPlantSnapshot>(*this); }
+
 void ModelPlant::state_into(State& s) const {
   const Eigen::Index k = eta_.size() / 2;
   s.q = eta_.head(k);

@@ -19,6 +19,7 @@ class ModelPlant : public Plant {
   const RobotParams& robot() const override { return model_.robot(); }
   const FrictionParams& friction() const override { return model_.friction(); }
   std::string name() const override { return "model"; }
+  std::unique_ptr<PlantSnapshot> snapshot() const override;  // a copy: every member is plain data
 
  private:
   SnakeModel model_;

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The operator's reference: "a trajectory specified by velocity commands from the operator" (paper Sec. V).
 // A unicycle integrated from the commanded forward speed u and turn rate ω:
 //   ẋ^r = u cos θ^r,  ẏ^r = u sin θ^r,  θ̇^r = ω,   so ẇ^r = [u cos θ^r, u sin θ^r, ω]ᵀ,
@@ -28,6 +29,7 @@ class OperatorReference : public Reference {
       : w_(w0), t_(t0) {}
   RefSample sample(double t) override;
   std::string name() const override { return "operator"; }
+  std::unique_ptr<Reference> clone() const override { return std::make_unique<OperatorReference>(*this); }
 
   void set_command(const OperatorCommand& c) {
     cmd_ = c;

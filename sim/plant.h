@@ -38,6 +38,16 @@ struct PlantOptions {
   WorldSpec world;  // obstacles (box2d only: the model plant has no contacts) and contact friction
 };
 
+class Plant;
+
+// A plant's complete state between two steps, from which restore() builds a plant that steps to the same
+// bits as the one it was taken from would (keyframes: session/keyframes.h).
+class PlantSnapshot {
+ public:
+  virtual ~PlantSnapshot() = default;
+  virtual std::unique_ptr<Plant> restore() const = 0;
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -59,6 +69,9 @@ class Plant {
   virtual const RobotParams& robot() const = 0;
   virtual const FrictionParams& friction() const = 0;
   virtual std::string name() const = 0;
+  // The state to rebuild this plant exactly, or nullptr if this plant cannot give it (then a session
+  // resumes by resimulating from t = 0).
+  virtual std::unique_ptr<PlantSnapshot> snapshot() const { return nullptr; }
 };
 
 const char* ToString(PlantType t);

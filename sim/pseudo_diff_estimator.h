@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // Pseudo-differentiator (paper Sec. VI): q̂ = the measured q, and q̂̇ from each measured component through
 //   G(s) = s / (T s + 1),   T = 1 / (2π f_c),   f_c = 10 Hz (paper Sec. VI),
 // a derivative rolled off above f_c. The paper prints the transfer function as 2π f_c s / (2π f_c s + 1);
@@ -36,6 +37,7 @@ class PseudoDiffEstimator : public Estimator {
   const State& update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y,
                       const State& truth) override;
   std::string name() const override { return "pseudo_diff"; }
+  std::unique_ptr<Estimator> clone() const override { return std::make_unique<PseudoDiffEstimator>(*this); }
 
  private:
   PseudoDiffOptions options_;

@@ -19,6 +19,8 @@ class Reference {
   // operator's) integrates its commands here.
   virtual RefSample sample(double t) = 0;
   virtual std::string name() const = 0;
+  // A copy that samples the same from here on (keyframes), or nullptr if it cannot be copied.
+  virtual std::unique_ptr<Reference> clone() const { return nullptr; }
 };
 
 // A straight line from p0 along heading θ0 at speed v: w^r = [p0 + v t e(θ0), θ0].
@@ -27,6 +29,7 @@ class StraightReference : public Reference {
   StraightReference(Eigen::Vector2d p0, double theta0, double speed) : p0_(p0), theta0_(theta0), v_(speed) {}
   RefSample sample(double t) override;
   std::string name() const override { return "straight"; }
+  std::unique_ptr<Reference> clone() const override { return std::make_unique<StraightReference>(*this); }
 
  private:
   Eigen::Vector2d p0_;

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The paper's head references and two simple ones, each with its analytic ẇʳ (sim/reference.h has the
 // interface and the straight line; sim/operator_reference.h the operator's). Positions are offsets from
 // `origin` (the paper starts at the origin). Headings follow the project convention (model.md): the paper's
@@ -30,6 +31,7 @@ class RightTurnReference : public Reference {
       : origin_(origin), u_(speed), t_c_(turn_time) {}
   RefSample sample(double t) override;
   std::string name() const override { return "right_turn"; }
+  std::unique_ptr<Reference> clone() const override { return std::make_unique<RightTurnReference>(*this); }
 
  private:
   Eigen::Vector2d origin_;
@@ -42,6 +44,7 @@ class SineReference : public Reference {
       : origin_(origin), vx_(vx) {}
   RefSample sample(double t) override;
   std::string name() const override { return "sine"; }
+  std::unique_ptr<Reference> clone() const override { return std::make_unique<SineReference>(*this); }
 
  private:
   Eigen::Vector2d origin_;
@@ -54,6 +57,7 @@ class SineSec6Reference : public Reference {
       : origin_(origin), vx_(vx), L_(L), b_(b) {}
   RefSample sample(double t) override;
   std::string name() const override { return "sine_sec6"; }
+  std::unique_ptr<Reference> clone() const override { return std::make_unique<SineSec6Reference>(*this); }
 
  private:
   Eigen::Vector2d origin_;
@@ -67,6 +71,7 @@ class CircleReference : public Reference {
       : origin_(origin), theta0_(heading), R_(radius), u_(speed), d_(direction >= 0 ? 1 : -1) {}
   RefSample sample(double t) override;
   std::string name() const override { return "circle"; }
+  std::unique_ptr<Reference> clone() const override { return std::make_unique<CircleReference>(*this); }
 
  private:
   Eigen::Vector2d origin_;

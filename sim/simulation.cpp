@@ -14,8 +14,93 @@ namespace snakesim {
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) { reset(); }
 Simulation::~Simulation() = default;
 
+struct SimulationSnapshot {
+  Scenario scenario;
+  std::unique_ptr<PlantSnapshot> plant;
+  std::unique_ptr<Controller> controller;
+  std::unique_ptr<Reference> reference;
+  std::unique_ptr<Estimator> estimator;
+  int substeps;
+  double t;
+  long steps, plant_steps;
+  State x;
+  Eigen::VectorXd tau_prev;
+  JointMask failed;
+  std::vector<int> override_;
+  TraceRow last;
+  std::string divergence;
+  double kinetic, unexplained, reference_energy;
+  std::vector<char> obstacles_present;
+  bool timed_obstacles;
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal;
+};
+
+std::shared_ptr<const SimulationSnapshot> Simulation::snapshot() const {
+  auto s = std::make_shared<SimulationSnapshot>();
+  s->plant = plant_->snapshot();
+  s->controller = controller_->clone();
+  s->reference = reference_->clone();
+  s->estimator = estimator_->clone();
+  if (!s->plant || !s->controller || !s->reference || !s->estimator) return nullptr;
+  s->scenario = scenario_;
+  s->substeps = substeps_;
+  s->t = t_;
+  s->steps = steps_;
+  s->plant_steps = plant_steps_;
+  s->x = x_;
+  s->tau_prev = tau_prev_;
+  s->failed = failed_;
+  s->override_ = override_;
+  s->last = last_;
+  s->divergence = divergence_;
+  s->kinetic = kinetic_;
+  s->unexplained = unexplained_;
+  s->reference_energy = reference_energy_;
+  s->obstacles_present = obstacles_present_;
+  s->timed_obstacles = timed_obstacles_;
+  s->rng = rng_;
+  s->normal = normal_;
+  return s;
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+  scenario_ = s.scenario;
+  plant_ = s.plant->restore();
+  controller_ = s.controller->clone();
+  reference_ = s.reference->clone();
+  estimator_ = s.estimator->clone();
+  servo_model_ = std::make_unique<SnakeModel>(scenario_.robot, scenario_.controller_friction);
+  substeps_ = s.substeps;
+  t_ = s.t;
+  steps_ = s.steps;
+  plant_steps_ = s.plant_steps;
+  x_ = s.x;
+  tau_prev_ = s.tau_prev;
+  failed_ = s.failed;
+  override_ = s.override_;
+  last_ = s.last;
+  divergence_ = s.divergence;
+  kinetic_ = s.kinetic;
+  unexplained_ = s.unexplained;
+  reference_energy_ = s.reference_energy;
+  obstacles_present_ = s.obstacles_present;
+  timed_obstacles_ = s.timed_obstacles;
+  rng_ = s.rng;
+  normal_ = s.normal;
+}
+
 void Simulation::reset() {
-  plant_ = MakePlant(scenario_.plant, scenario_.robot, scenario_.plant_friction);
+  // A world whose obstacles come and go starts with those present at t = 0.
+  timed_obstacles_ = AnyTimedObstacle(scenario_.plant.world.obstacles);
+  PlantOptions plant_options = scenario_.plant;
+  obstacles_present_.assign(scenario_.plant.world.obstacles.size(), 1);
+  if (timed_obstacles_) {
+    plant_options.world.obstacles = ActiveObstacles(scenario_.plant.world.obstacles, 0.);
+    for (std::size_t k = 0; k < obstacles_present_.size(); ++k)
+      obstacles_present_[k] = ObstacleActive(scenario_.plant.world.obstacles[k], 0.);
+  }
+  plant_ = MakePlant(plant_options, scenario_.robot, scenario_.plant_friction);
   controller_ = MakeController(scenario_);
   reference_ = MakeReference(scenario_);
   estimator_ = MakeEstimator(scenario_);
@@ -43,6 +128,30 @@ void Simulation::reset() {
 
 void Simulation::set_control_period(double period) {
   substeps_ = ControlSubsteps(period, scenario_.plant.dt);
+}
+
+std::string Simulation::set_obstacles(const std::vector<Obstacle>& obstacles) {
+  Box2dPlant* box2d = dynamic_cast<Box2dPlant*>(plant_.get());
+  if (!box2d) return "obstacles need the Box2D plant (the model plant has no contacts)";
+  WorldSpec w = scenario_.plant.world;
+  w.obstacles = obstacles;
+  if (std::string err = ValidateWorld(w); !err.empty()) return err;
+  std::string err = box2d->set_obstacles(ActiveObstacles(obstacles, t_));
+  if (!err.empty()) return err;
+  scenario_.plant.world.obstacles = obstacles;
+  timed_obstacles_ = AnyTimedObstacle(obstacles);
+  obstacles_present_.resize(obstacles.size());
+  for (std::size_t k = 0; k < obstacles.size(); ++k) obstacles_present_[k] = ObstacleActive(obstacles[k], t_);
+  return "";
+}
+
+void Simulation::update_obstacles() {
+  const std::vector<Obstacle>& all = scenario_.plant.world.obstacles;
+  bool changed = false;
+  for (std::size_t k = 0; k < all.size(); ++k) changed |= (obstacles_present_[k] != 0) != ObstacleActive(all[k], t_);
+  if (!changed) return;
+  for (std::size_t k = 0; k < all.size(); ++k) obstacles_present_[k] = ObstacleActive(all[k], t_);
+  if (Box2dPlant* box2d = dynamic_cast<Box2dPlant*>(plant_.get())) box2d->set_obstacles(ActiveObstacles(all, t_));
 }
 
 void Simulation::set_joint_failed(int joint, bool failed) {
@@ -115,6 +224,7 @@ double Simulation::gaussian(double sigma) { return sigma > 0. ? sigma * normal_(
 bool Simulation::step() {
   if (diverged()) return false;
   update_failures();
+  if (timed_obstacles_) update_obstacles();
   // reference → estimate → control
   // (Every vector below is a member, sized by the first step: a step allocates nothing after it.)
   const RefSample ref = reference_->sample(t_);

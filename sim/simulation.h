@@ -22,6 +22,7 @@
 namespace snakesim {
 
 class SnakeModel;
+struct SimulationSnapshot;
 
 struct TraceRow {
   double t = 0.;
@@ -66,6 +67,11 @@ class Simulation {
   // Plant steps per control step (the torque is held over them).
   int substeps() const { return substeps_; }
 
+  // The world's obstacles from now on, each present over its [from, until) (sim/world.h): the plant gets
+  // those present now at once, and the others when the run reaches their times. "" or why not (the model
+  // plant has no contacts; a bad shape or time: ValidateWorld).
+  std::string set_obstacles(const std::vector<Obstacle>& obstacles);
+
   Plant& plant() { return *plant_; }
   Controller& controller() { return *controller_; }
   Reference& reference() { return *reference_; }
@@ -73,8 +79,18 @@ class Simulation {
   void set_reference(std::unique_ptr<Reference> r) { reference_ = std::move(r); }
   void set_controller(std::unique_ptr<Controller> c) { controller_ = std::move(c); }
 
+  // A keyframe: everything step() reads (the plant's full state, copies of the controller, estimator and
+  // reference, the noise generator, the time, the failure overrides, the energy check's sums), so that
+  // restore() continues to the same bits as this run would. nullptr when one of the parts cannot be
+  // copied (Plant::snapshot, Controller/Estimator/Reference::clone return nullptr).
+  std::shared_ptr<const SimulationSnapshot> snapshot() const;
+  // This Simulation becomes the one the snapshot was taken of (the snapshot stays usable).
+  void restore(const SimulationSnapshot& s);
+
  private:
   void update_failures();
+  // The plant's obstacles follow their times (only with timed ones: AnyTimedObstacle).
+  void update_obstacles();
   std::string check_finite(const State& x, const Eigen::VectorXd& tau) const;
   // "" or the divergence message when the last step gained more kinetic energy than its torques did work
   // (sim/energy.h).
@@ -107,6 +123,8 @@ class Simulation {
   double kinetic_ = 0.;           // T at t (sim/energy.h)
   double unexplained_ = 0.;       // leaky sum of the energy gained beyond the torques' work [J]
   double reference_energy_ = 0.;  // T_ref: leaky running max of T before each step [J]
+  std::vector<char> obstacles_present_;  // which of scenario_'s obstacles the plant has (timed worlds)
+  bool timed_obstacles_ = false;
   std::mt19937_64 rng_;           // both noise streams, from scenario_.seed
   std::normal_distribution<double> normal_;
 };

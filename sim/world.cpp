@@ -7,6 +7,13 @@ namespace snakesim {
 
 const char* ToString(Obstacle::Type t) { return t == Obstacle::Type::kBox ? "box" : "circle"; }
 
+std::vector<Obstacle> ActiveObstacles(const std::vector<Obstacle>& obstacles, double t) {
+  std::vector<Obstacle> out;
+  for (const Obstacle& o : obstacles)
+    if (ObstacleActive(o, t)) out.push_back(o);
+  return out;
+}
+
 std::string ValidateWorld(const WorldSpec& w) {
   std::ostringstream e;
   if (!std::isfinite(w.contact_friction) || w.contact_friction < 0.)
@@ -30,6 +37,10 @@ std::string ValidateWorld(const WorldSpec& w) {
       bad("h", o.h), e << ": must be in (0, 1e5] m";
     else if (!std::isfinite(o.angle))
       bad("angle", o.angle), e << ": must be finite";
+    else if (!(std::isfinite(o.from) && o.from >= 0.))
+      bad("from", o.from), e << ": must be a finite time >= 0 s";
+    else if (!(o.until > o.from))
+      bad("until", o.until), e << ": must be after from (" << o.from << " s)";
     if (!e.str().empty()) return e.str();
   }
   return "";

@@ -10,6 +10,7 @@
 // The analytic model (paper eqs. 1-5) has no contacts: a scenario with obstacles on the model plant is
 // refused.
 #include <string>
+#include <limits>
 #include <vector>
 
 namespace snakesim {
@@ -21,7 +22,21 @@ struct Obstacle {
   double r = 0.1;          // circle radius [m]
   double w = 1., h = 0.1;  // box width (along its x axis) and height [m]
   double angle = 0.;       // box rotation [rad]
+  // Present over [from, until) of simulated time [s] (an obstacle added or deleted during a session,
+  // world.obstacles[].from / .until): the Simulation adds and removes it at the first control step there.
+  double from = 0.;
+  double until = std::numeric_limits<double>::infinity();
 };
+
+inline bool ObstacleActive(const Obstacle& o, double t) { return t >= o.from && t < o.until; }
+// Whether any obstacle comes or goes during a run (then the Simulation follows the times step by step).
+inline bool AnyTimedObstacle(const std::vector<Obstacle>& obstacles) {
+  for (const Obstacle& o : obstacles)
+    if (o.from > 0. || o.until < std::numeric_limits<double>::infinity()) return true;
+  return false;
+}
+// Those present at t, in order.
+std::vector<Obstacle> ActiveObstacles(const std::vector<Obstacle>& obstacles, double t);
 
 struct WorldSpec {
   std::vector<Obstacle> obstacles;

@@ -45,6 +45,11 @@ set_tests_properties(e2e_window_ux PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME e2e_window_timeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_window_timeline.sh $<TARGET_FILE:snakesim>
                                           ${CMAKE_CURRENT_BINARY_DIR}/e2e_window_timeline)
 set_tests_properties(e2e_window_timeline PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+# Issue 25's live session: the record in the cache folder under its cap, a resume that never blocks a frame,
+# quick key presses, quitting and SIGTERM (tests/e2e_window_live.sh).
+add_test(NAME e2e_window_live COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_window_live.sh $<TARGET_FILE:snakesim>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/e2e_window_live)
+set_tests_properties(e2e_window_live PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # `snakesim reproduce --quick`: the report's sections, figures and CSVs (tests/e2e_reproduce.sh).
 add_test(NAME e2e_reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.sh $<TARGET_FILE:snakesim>
                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_reproduce)

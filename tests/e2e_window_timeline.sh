@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # End to end in a real window (a private Xvfb through xvfb-run -a, or $DISPLAY), the timeline of issue 13:
 #   1. a live run paused with Space, scrubbed back with Left (0.1 s a press), then G ("resume from here"):
-#      the run is at the row shown (steps = timeline_row), and its head is the one a headless
+#      the run is at the row shown (steps = 10 × timeline_row: the record keeps a row every 10 ms of the
+#      1 kHz run, docs/window.md), and its head is the one a headless
 #      `snakesim run` of the same scenario has at that step (trace.csv row k) to 1e-9 m: the resimulation of
 #      the recorded inputs is the headless run;
 #   2. `snakesim replay DIR` opens an exported trace: the record has its rows, Right moves the instant shown,
 #      and the head shown is the trace's at that row;
 #   3. V records the window: a second V writes a timestamped MP4 into $XDG_DATA_HOME/snakesim whose frame
-#      count (ffprobe) is the one the log gives.
+#      count (ffprobe) is the one the log gives, and whose duration is the simulated span it shows (1x).
 # Usage: e2e_window_timeline.sh SNAKESIM [WORKDIR]
 set -euo pipefail
 BIN=$(realpath "$1")
@@ -53,10 +54,11 @@ press() {
 for _ in 1 2 3 4 5 6 7 8; do press Left; done
 [ "$(get timeline_row)" != -1 ] || fail "Left did not scrub back"
 gt "$T_PAUSED" "$(awk -v t="$(get shown_t)" 'BEGIN { print t + 0.7 }')" || fail "8 x Left did not go back ~0.8 s"
-K=$(get timeline_row)
+J=$(get timeline_row)
+K=$((J * 10))
 SHOWN_T=$(get shown_t)
 xdotool key g
-wait_for 60 '[ "$(get steps)" = "$K" ] && [ "$(get timeline_row)" = -1 ]' "G to resume from row $K"
+wait_for 60 '[ "$(get steps)" = "$K" ] && [ "$(get timeline_row)" = -1 ]' "G to resume from row $J (step $K)"
 grep -q "resumed from" "$STATE" || fail "no 'resumed from' message"
 HEAD=$(get head_exact)
 xdotool key ctrl+q
@@ -100,14 +102,19 @@ xdotool key v
 wait_for 10 'grep -q "^message recording " "$STATE"' "V to start recording"
 sleep 1.5
 xdotool key v
-wait_for 20 'grep -q "^message video: " "$STATE"' "V to stop recording"
-LINE=$(grep "^message video: " "$STATE" | tail -1)
+wait_for 20 'grep -q "^message video: .* MB, " "$STATE"' "V to stop recording (and ffmpeg to finish)"
+LINE=$(grep "^message video: .* MB, " "$STATE" | tail -1)
 MP4=$(echo "$LINE" | awk '{ print $3 }')
-N=$(echo "$LINE" | sed -E 's/.*\(([0-9]+) frames\).*/\1/')
+N=$(echo "$LINE" | sed -E 's/.* ([0-9]+) frames = .*/\1/')
+SPAN=$(echo "$LINE" | sed -E 's/.*: ([0-9.]+) s of simulated time.*/\1/')
 case "$MP4" in "$XDG_DATA_HOME"/snakesim/snakesim-*.mp4) ;; *) fail "video at $MP4, not in $XDG_DATA_HOME/snakesim" ;; esac
 [ -f "$MP4" ] || fail "no $MP4"
 GOT=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$MP4")
 [ "$GOT" = "$N" ] && [ "$N" -gt 0 ] || fail "$MP4 has $GOT frames, the log says $N"
+# The video's duration is the simulated span it shows at 1x (frames at 30 fps from the simulation's time).
+DUR=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$MP4")
+awk -v d="$DUR" -v s="$SPAN" 'BEGIN { e = d - s; if (e < 0) e = -e; exit !(e <= 0.07 && s > 0.3) }' ||
+  fail "$MP4 lasts $DUR s for $SPAN s of simulated time at 1x"
 xdotool key ctrl+q
 wait_for 10 '! kill -0 $PID 2>/dev/null' "Ctrl+Q to quit"
-echo "$E2E_NAME: V, V wrote $MP4 ($N frames)"
+echo "$E2E_NAME: V, V wrote $MP4 ($N frames, $DUR s for $SPAN s simulated)"

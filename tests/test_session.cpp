@@ -36,7 +36,9 @@ TEST(Session, ScheduledFailureFiresAtItsTime) {
 }
 
 TEST(Session, ExportWritesTheRunFormats) {
-  Session s(Default());
+  SessionOptions every_step;
+  every_step.record_period = 0.;  // the record keeps every control step (by default one per 10 ms)
+  Session s(Default(), {}, every_step);
   for (int k = 0; k < 50; ++k) ASSERT_TRUE(s.step());
   const std::string dir = std::string(SNAKESIM_BINARY_DIR) + "/test_ui_export";
   std::filesystem::remove_all(dir);

@@ -162,7 +162,7 @@ TEST(SessionDrag, TheTimelineResimulatesDragsBitForBit) {
   Session a(sc, RegisteredReferences());
   DragDrive(a, ev, 2500);
   const long k0 = 1400;  // mid-way through the second drag
-  const std::vector<std::string> m = DragApply(a, ResumeFrom{k0});
+  const std::vector<std::string> m = DragApply(a, ResumeFrom{test::RowOfStep(a, k0)});
   ASSERT_EQ(a.sim().steps(), k0) << (m.empty() ? "" : m[0]);
   EXPECT_TRUE(a.drag()) << "the resimulated run is being dragged at that instant";
   Session b(sc, RegisteredReferences());

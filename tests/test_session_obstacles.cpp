@@ -60,8 +60,10 @@ TEST(SessionObstacles, AnObstacleAddedInTheWayIsTouchedAndADeletedOneIsGone) {
   const std::vector<std::string> d = ObstacleApply(s, RemoveObstacle{0});
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0], "obstacle 1 deleted");
-  EXPECT_TRUE(s.scenario().plant.world.obstacles.empty());
-  EXPECT_TRUE(DescribeScene(s, SceneOptions{}).obstacles.empty());
+  // The world keeps it with the time it went (a replay and a saved scenario show it until then).
+  ASSERT_EQ(s.scenario().plant.world.obstacles.size(), 1u);
+  EXPECT_EQ(s.scenario().plant.world.obstacles[0].until, s.sim().time());
+  EXPECT_EQ(DescribeScene(s, SceneOptions{}).obstacle_present, std::vector<char>{0});
   ObstacleStepsInContact(s, 1);  // the step of the deletion (contacts of the body destroyed are gone)
   EXPECT_EQ(ObstacleStepsInContact(s, 2000), 0);
   // Out-of-range indices are refused with a message.
@@ -173,7 +175,7 @@ TEST(SessionObstacles, TheTimelineResimulatesObstacleEditsBitForBit) {
   EXPECT_GT(a.metrics().get("contact_time"), 0.) << "the run touched the obstacles";
   const long k0 = 4000;
   RequestQueue q;
-  q.post(ResumeFrom{k0});
+  q.post(ResumeFrom{test::RowOfStep(a, k0)});
   ApplyRequests(a, q);
   ASSERT_EQ(a.sim().steps(), k0);
   EXPECT_EQ(a.scenario().plant.world.obstacles.size(), 2u) << "the world as it was at that instant";

@@ -71,16 +71,19 @@ void SaveExpectReplay(const Session& s, const std::string& dir) {
   Simulation sim(loaded);
   const int w = TraceWidth(s.scenario().robot.n);
   std::vector<double> a(w), b(w);
-  long differing = 0, first = -1;
-  for (long k = 0; k < s.rows(); ++k) {
-    ASSERT_TRUE(sim.step()) << sim.divergence_message();
+  long differing = 0, first = -1, compared = 0;
+  for (long j = s.first_row(); j < s.rows(); ++j) {  // row j of the record is of control step `step`
+    long step = -1;
+    ASSERT_TRUE(s.read_record(j, a.data(), &step));
+    while (sim.steps() <= step) ASSERT_TRUE(sim.step()) << sim.divergence_message();
     TraceValues(sim.last_row(), b.data());
-    ASSERT_TRUE(s.read_record(k, a.data()));
+    ++compared;
     if (std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) != 0) {
       ++differing;
-      if (first < 0) first = k;
+      if (first < 0) first = j;
     }
   }
+  EXPECT_GT(compared, 0);
   EXPECT_EQ(differing, 0) << "rows differ from row " << first << " of " << s.rows();
 }
 

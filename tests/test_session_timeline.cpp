@@ -80,14 +80,17 @@ void TimelineCheckResume(const Scenario& sc, const std::vector<TimelineEvent>& b
   Session a(sc, RegisteredReferences());
   std::size_t next = 0;
   TimelineDrive(a, before, &next, TimelineStepsTo(a, t_end));
-  // The instant t0 from the record: its row is the state after k0 steps.
-  const long k0 = RecordRowAtTime(a, t0);
-  const std::optional<TraceRow> shown = RecordedRow(a, k0);
+  // The instant t0 from the record: its row j0 is the state after k0 steps.
+  const long j0 = RecordRowAtTime(a, t0);
+  const std::optional<TraceRow> shown = RecordedRow(a, j0);
   ASSERT_TRUE(shown);
   EXPECT_LE(shown->t, t0 + 1e-12);
   EXPECT_GT(shown->t, t0 - 0.011);
+  std::vector<double> values(TraceWidth(sc.robot.n));
+  long k0 = -1;
+  ASSERT_TRUE(a.read_record(j0, values.data(), &k0));
   RequestQueue q;
-  q.post(ResumeFrom{k0});
+  q.post(ResumeFrom{j0});
   const std::vector<std::string> m = ApplyRequests(a, q);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_NE(m[0].find("resumed from"), std::string::npos) << m[0];
@@ -95,7 +98,7 @@ void TimelineCheckResume(const Scenario& sc, const std::vector<TimelineEvent>& b
   EXPECT_EQ(a.sim().time(), shown->t);
   EXPECT_TRUE(TimelineSameBits(a.sim().true_state().q, shown->x.q)) << "the resumed state is the record's";
   EXPECT_TRUE(TimelineSameBits(a.sim().true_state().qd, shown->x.qd));
-  EXPECT_EQ(a.rows(), k0);
+  EXPECT_EQ(a.rows(), j0) << "the record keeps the rows before the instant resumed";
 
   Session b(sc, RegisteredReferences());
   std::size_t next_b = 0;
@@ -159,7 +162,7 @@ TEST(SessionTimeline, ResumeAfterAResetReplaysWhatTheResetCarriedOver) {
   q.post(ToggleJoint{6});
   ApplyRequests(a, q);
   for (int k = 0; k < 600; ++k) a.step();
-  q.post(ResumeFrom{900});
+  q.post(ResumeFrom{RecordRowAtTime(a, 0.9)});  // the row of step 900 (t = 0.9 s)
   ApplyRequests(a, q);
   ASSERT_EQ(a.sim().steps(), 900);
 
@@ -185,16 +188,18 @@ TEST(SessionTimeline, ScrubbingMovesTheCursorOverTheRecordAndBackToLive) {
   ScrubBy(c, s, -0.5);
   ASSERT_FALSE(c.live());
   EXPECT_NEAR(c.shown->t, 1.5, 1e-9);
-  EXPECT_EQ(c.row, 1500);
+  EXPECT_EQ(c.row, 150);  // a row every 10 ms (SessionOptions::record_period)
   ScrubBy(c, s, -10.);
   EXPECT_EQ(c.row, 0);
   EXPECT_EQ(c.shown->t, 0.);
   ScrubBy(c, s, 0.25);
-  EXPECT_EQ(c.row, 250);
+  EXPECT_EQ(c.row, 25);
   // The row read back is the one the step wrote.
   std::vector<double> v(TraceWidth(s.scenario().robot.n));
-  ASSERT_TRUE(s.read_record(250, v.data()));
+  long step = -1;
+  ASSERT_TRUE(s.read_record(25, v.data(), &step));
   EXPECT_EQ(v[1], c.shown->x.q(0));
+  EXPECT_EQ(step, 250);
   ScrubBy(c, s, 100.);
   EXPECT_TRUE(c.live());
   // A reset under a scrubbed cursor goes back to live.

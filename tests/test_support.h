@@ -19,7 +19,9 @@
 #include <string>
 
 #include "io/scenario_file.h"
+#include "io/trace_csv.h"
 #include "session/gamepad.h"
+#include "session/session.h"
 #include "sim/controller.h"
 #include "sim/robot.h"
 #include "sim/scenario.h"
@@ -60,6 +62,23 @@ inline RobotParams Robot(int n) {
 
 // The shipped default scenario (assets/scenarios/default.json).
 inline Scenario Default() { return LoadScenario(ResolveScenarioPath("default")); }
+
+// The row of s's record that holds control step `step` (-1 if none: the record keeps a row every
+// SessionOptions::record_period).
+inline long RowOfStep(const Session& s, long step) {
+  std::vector<double> v(static_cast<std::size_t>(TraceWidth(s.scenario().robot.n)));
+  for (long lo = s.first_row(), hi = s.rows(); lo < hi;) {
+    const long mid = lo + (hi - lo) / 2;
+    long k = -1;
+    if (!s.read_record(mid, v.data(), &k)) return -1;
+    if (k == step) return mid;
+    if (k < step)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return -1;
+}
 
 // An r × c matrix of independent standard normal entries, filled column by column from rng.
 inline Eigen::MatrixXd GaussianMatrix(int r, int c, std::mt19937& rng) {

@@ -20,7 +20,9 @@ void DrawFrame(UiState& ui, const Session& s, RequestQueue& q, const FrameInput&
   DrawControls(ui, s, q);
   DrawPlots(ui, s);
   DrawHelp(ui);
+  DrawQuitDialog(ui, s);
   DrawStatus(ui, s);
+  DrawResumeProgress(ui, s, q);
   if (ui.layout.reset_requested) {
     ui.layout.reset_requested = false;
     ui.log("layout reset");

@@ -26,6 +26,8 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
 void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q);
 // Divergence, "cannot keep up" and the last message, over the viewport.
 void DrawStatus(UiState& ui, const Session& s);
+// While a resume runs (session/resume.h): its progress, the time left and Cancel, over the view.
+void DrawResumeProgress(UiState& ui, const Session& s, RequestQueue& q);
 // The control panel on the right.
 void DrawControls(UiState& ui, const Session& s, RequestQueue& q);
 void SteeringSection(UiState& ui, const Session& s, RequestQueue& q);
@@ -40,5 +42,7 @@ void ExportSection(UiState& ui, const Session& s, RequestQueue& q);
 void DrawPlots(UiState& ui, const Session& s);
 // F1: every key and mouse binding.
 void DrawHelp(UiState& ui);
+// The question before quitting a session not exported for over a minute (UiState::quit_dialog).
+void DrawQuitDialog(UiState& ui, const Session& s);
 
 }  // namespace snakesim::ui

@@ -1,9 +1,12 @@
 // The control panel: its window, the steering and the joints sections.
 #include <imgui.h>
+#include <imgui_internal.h>  // GImGui->CurrentItemFlags: RememberWidget
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 
+#include "sim/angles.h"
 #include "ui/panels.h"
 
 namespace snakesim::ui {
@@ -41,6 +44,11 @@ ScreenRect BeginPanel(const char* name, bool* open, Panel which, PanelPlacement*
 void RememberWidget(UiState& ui, const char* name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   ui.widgets[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
+  // Disabled (BeginDisabled): scripts and tests can tell (ImGui 1.86 has no public query).
+  if (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled)
+    ui.disabled_widgets.insert(name);
+  else
+    ui.disabled_widgets.erase(name);
 }
 
 void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
@@ -74,7 +82,7 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
   auto shown_values = [&]() {
     ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
     ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
-                std::remainder(ref.w(2) - q_shown(2), 2. * M_PI));
+                WrapAngle(ref.w(2) - q_shown(2)));
   };
   // A replay has nothing to steer: the controls stay in place (the panel keeps its layout), disabled.
   ImGui::BeginDisabled(ui.timeline.replay);
@@ -141,18 +149,29 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
       ImGui::Text("%d", j + 1);
       ImGui::TableNextColumn();
       bool f = failed;
+      ImGui::BeginDisabled(ui.timeline.replay);  // a replay has no run to fail a joint of
       if (ImGui::Checkbox("##failed", &f)) q.post(SetJointFailed{j, f});
+      ImGui::EndDisabled();
       ImGui::TableNextColumn();
-      if (failed)
-        ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%+7.1f", x.q(3 + j) * 180. / M_PI);
+      // φ wrapped to (−180°, 180°], with the whole turns it has wound through (sim/angles.h).
+      char phi[48];
+      const int turns = Winding(x.q(3 + j));
+      if (turns != 0)
+        std::snprintf(phi, sizeof phi, "%+7.1f %+d turn%s", WrapAngle(x.q(3 + j)) * 180. / M_PI, turns,
+                      std::abs(turns) == 1 ? "" : "s");
       else
-        ImGui::Text("%+7.1f", x.q(3 + j) * 180. / M_PI);
+        std::snprintf(phi, sizeof phi, "%+7.1f", WrapAngle(x.q(3 + j)) * 180. / M_PI);
+      if (failed)
+        ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%s", phi);
+      else
+        ImGui::TextUnformatted(phi);
       ImGui::TableNextColumn();
       ImGui::Text("%+8.4f", tau.size() > j ? tau(j) : 0.);
       ImGui::PopID();
     }
     ImGui::EndTable();
   }
+  ImGui::BeginDisabled(ui.timeline.replay);  // the failures of a replay are the recorded ones
   if (ImGui::SmallButton("repair all"))
     for (int j = 0; j < joints; ++j) q.post(SetJointFailed{j, false});
   RememberWidget(ui, "joints.repair_all");
@@ -180,6 +199,8 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
     if (ImGui::SmallButton("x")) q.post(CancelScheduled{i});
     ImGui::PopID();
   }
+  ImGui::EndDisabled();
+  if (ui.timeline.replay) ImGui::TextDisabled("replay: the failures as recorded");
   for (const FailureSpec& f : s.scenario().failures)
     ImGui::TextDisabled("scenario: joint %d failed from %.1f s", f.joint + 1, f.at);
 }

@@ -3,6 +3,8 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <vector>
 
 #include "session/keys.h"
 #include "ui/panels.h"
@@ -49,12 +51,54 @@ void ViewSection(UiState& ui, const Session& s) {
   RememberWidget(ui, "view.reset_layout");
 }
 
+namespace {
+
+// A line in the disabled colour that wraps at the panel's edge (TextDisabled does not).
+void HelpLine(const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+
+// The record on disk (session/record.h): where, how big, its cap, and where the timeline starts.
+void RecordLines(UiState& ui, const Session& s, RequestQueue& q) {
+  const Record* r = s.record();
+  if (!r) return;
+  char buf[512];
+  if (!r->ok()) {
+    std::snprintf(buf, sizeof buf, "record: %s", r->error().c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.4f, 0.4f, 1.f));
+    ImGui::TextWrapped("%s", buf);
+    ImGui::PopStyleColor();
+    return;
+  }
+  std::vector<double> v(static_cast<std::size_t>(r->width()));
+  double start = 0.;
+  if (s.rows() > 0 && s.read_record(s.first_row(), v.data())) start = v[0];
+  std::snprintf(buf, sizeof buf, "record: %.1f MB on disk in %s (a row every %d control steps); %s", 1e-6 * r->bytes(),
+                r->dir().c_str(), s.record_stride(),
+                s.first_row() > 0 ? "the cap dropped its oldest rows" : "from t = 0");
+  ImGui::TextWrapped("%s", buf);
+  if (s.first_row() > 0) {
+    std::snprintf(buf, sizeof buf, "the timeline and exports start at t = %.2f s", start);
+    ImGui::TextWrapped("%s", buf);
+  }
+  double cap = s.options().record_cap_mb;
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.f);
+  if (ImGui::InputDouble("cap [MB]", &cap, 0., 0., "%.0f", ImGuiInputTextFlags_EnterReturnsTrue))
+    q.post(SetRecordCap{std::max(1., cap)});
+  RememberWidget(ui, "export.record_cap");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("beyond it the oldest rows are dropped (Enter applies)");
+}
+
+}  // namespace
+
 void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::TextWrapped(
-      "The session so far (%ld control steps, %.2f s) as a trace (trace.csv or trace.h5) and metrics.json, "
-      "the formats of snakesim run, in a new timestamped folder; screenshots as timestamped PNGs. Both go "
-      "to:",
-      s.rows(), s.sim().time());
+      "The session so far (%ld rows of the record, %.2f s) as a trace (trace.csv or trace.h5) and "
+      "metrics.json, the formats of snakesim run, in a new timestamped folder; screenshots as timestamped "
+      "PNGs. Both go to:",
+      s.rows() - s.first_row(), s.sim().time());
   // The trace's format and every-k, as snakesim run's --trace-format and --trace-every.
   ImGui::TextUnformatted("trace");
   ImGui::SameLine();
@@ -87,9 +131,23 @@ void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::SetTooltip(
         "the session (robot, obstacles, failures and their times, gains, reference) as a "
         "scenario JSON for snakesim run, in the folder above (Ctrl+S)");
-  ImGui::TextDisabled("Ctrl+E exports, Ctrl+S saves the scenario, F12 saves a screenshot");
-  ImGui::TextDisabled("A reset or another scenario after %.0f s keeps the old session as before-reset-*.",
-                      ui.keep_after_s);
+  if (!ui.rendered) {
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.f);
+    const double lo = 0.1, hi = 20.;
+    ImGui::BeginDisabled(ui.recording);
+    ImGui::SliderScalar("video speed", ImGuiDataType_Double, &ui.video_speed, &lo, &hi, "%.2fx",
+                        ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    ImGui::EndDisabled();
+    RememberWidget(ui, "export.video_speed");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("V records a video of %g fps whose length is the simulated span / this speed", ui.video_fps);
+  }
+  RecordLines(ui, s, q);
+  HelpLine("Ctrl+E exports, Ctrl+S saves the scenario, F12 saves a screenshot, V records a video");
+  char keep[160];
+  std::snprintf(keep, sizeof keep, "A reset or another scenario after %.0f s keeps the old session as before-reset-*.",
+                ui.keep_after_s);
+  HelpLine(keep);
   if (ImGui::TreeNodeEx("log", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (auto it = ui.messages.rbegin(); it != ui.messages.rend(); ++it) {
       const std::string line = FrontEnd::Stamped(*it);
@@ -98,6 +156,34 @@ void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
       if (it->error) ImGui::PopStyleColor();
     }
     ImGui::TreePop();
+  }
+}
+
+void DrawQuitDialog(UiState& ui, const Session& s) {
+  if (!ui.quit_dialog) return;
+  if (!ImGui::IsPopupOpen("Quit snakesim?")) ImGui::OpenPopup("Quit snakesim?");
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0.5f * io.DisplaySize.x, 0.5f * io.DisplaySize.y), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Quit snakesim?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The session has run %.0f s of simulated time since it was last exported.", s.unsaved_seconds());
+    ImGui::Text("Export it (trace and metrics, into %s) before quitting?", ui.export_dir.c_str());
+    auto choose = [&](UiState::QuitChoice c) {
+      ui.quit_choice = c;
+      ui.quit_dialog = false;
+      ImGui::CloseCurrentPopup();
+    };
+    if (ImGui::Button("Export and quit (E)") || ImGui::IsKeyPressed(key::kE, false))
+      choose(UiState::QuitChoice::kExportAndQuit);
+    RememberWidget(ui, "quit.export");
+    ImGui::SameLine();
+    if (ImGui::Button("Quit (Q)") || ImGui::IsKeyPressed(key::kQ, false)) choose(UiState::QuitChoice::kQuit);
+    RememberWidget(ui, "quit.quit");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel (Esc)") || ImGui::IsKeyPressed(key::kEscape, false))
+      choose(UiState::QuitChoice::kCancel);
+    RememberWidget(ui, "quit.cancel");
+    ImGui::EndPopup();
   }
 }
 

@@ -110,14 +110,18 @@ void DrawPlots(UiState& ui, const Session& s) {
     };
     if (ImGui::BeginTabItem("tracking", nullptr, Selected(ui, "tracking"))) {
       window_slider();
+      ImGui::SameLine();
+      ImGui::Checkbox("θ unwrapped", &ui.plot_theta_unwrapped);
+      RememberWidget(ui, "plots.theta_unwrapped");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("θ_h as it winds (off: wrapped to (−π, π])");
       Row(ui, s, height(),
           {{TimeAxes(ui, s, "x_h", "[m]"),
             {Series(h, end, h.xr, "x_h^r", kRefColor, true), Series(h, end, h.x_h, "x_h", SeriesColor(0))}},
            {TimeAxes(ui, s, "y_h", "[m]"),
             {Series(h, end, h.yr, "y_h^r", kRefColor, true), Series(h, end, h.y_h, "y_h", SeriesColor(0))}},
-           {TimeAxes(ui, s, "θ_h", "[rad]"),
-            {Series(h, end, h.thetar, "θ_h^r", kRefColor, true),
-             Series(h, end, h.theta_h, "θ_h", SeriesColor(0))}}});
+           {TimeAxes(ui, s, "θ_h", ui.plot_theta_unwrapped ? "[rad]" : "[rad], wrapped"),
+            {Series(h, end, ui.plot_theta_unwrapped ? h.thetar : h.thetarw, "θ_h^r", kRefColor, true),
+             Series(h, end, ui.plot_theta_unwrapped ? h.theta_h : h.theta_hw, "θ_h", SeriesColor(0))}}});
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("errors", nullptr, Selected(ui, "errors"))) {

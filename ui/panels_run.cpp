@@ -8,6 +8,7 @@
 
 #include "session/commands.h"
 #include "session/keys.h"
+#include "session/resume.h"
 #include "session/status.h"
 #include "session/timeline.h"
 #include "ui/panels.h"
@@ -70,7 +71,7 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
     const double by = io.KeyShift ? 1. : 0.1;
     if (Repeated(key::kLeft)) ScrubBy(ui.timeline, s, -by);
     if (Repeated(key::kRight)) ScrubBy(ui.timeline, s, by);
-    if (Pressed(key::kG) && !ui.timeline.live() && !ui.timeline.replay) q.post(ResumeFrom{ui.timeline.row});
+    if (Pressed(key::kG) && !ui.timeline.live() && !ui.timeline.replay) q.post(ResumeFrom{ui.timeline.row, true});
   }
   if (Pressed(key::kR) || pad.reset) {
     if (ui.timeline.replay)
@@ -186,11 +187,14 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::SetTooltip("the timeline: drag to show a past instant (paused: <- / -> step 0.1 s, Shift 1 s)");
   if (!ui.timeline.live() && !ui.timeline.replay) {
     ImGui::SameLine();
-    if (ImGui::SmallButton("resume from here")) q.post(ResumeFrom{ui.timeline.row});
+    ImGui::BeginDisabled(s.resuming());
+    if (ImGui::SmallButton("resume from here")) q.post(ResumeFrom{ui.timeline.row, true});
+    ImGui::EndDisabled();
     RememberWidget(ui, "toolbar.resume");
-    if (ImGui::IsItemHovered())
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip(
-          "G: continue the run from this instant (resimulated from t = 0; the rest is dropped)");
+          "G: continue the run from this instant (resimulated from the keyframe before it; the rest is "
+          "dropped)");
     ImGui::SameLine();
     if (ImGui::SmallButton("live")) ui.timeline.row = -1;
     RememberWidget(ui, "toolbar.live");
@@ -233,6 +237,33 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - w);
     ImGui::TextDisabled("%s", help);
   }
+  ImGui::End();
+}
+
+void DrawResumeProgress(UiState& ui, const Session& s, RequestQueue& q) {
+  if (!s.resuming()) return;
+  const ResumeProgress p = s.resume_progress();
+  Eigen::Vector2d lo, hi;
+  ViewArea(ui, &lo, &hi);
+  const float fs = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(0.5 * (lo.x() + hi.x())), static_cast<float>(lo.y()) + 4.f * fs),
+                          ImGuiCond_Always, ImVec2(0.5f, 0.f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(26.f * fs, static_cast<float>(hi.x() - lo.x())), 0.f));
+  ImGui::Begin("Resuming##resume", nullptr,
+               ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  ImGui::TextWrapped("Resuming at t = %.3f s: resimulating from %s t = %.3f s", p.to_t,
+                     p.from_keyframe ? "the keyframe at" : "the start,", p.from_t);
+  const float frac = p.total > 0 ? static_cast<float>(p.done) / static_cast<float>(p.total) : 1.f;
+  char label[64];
+  std::snprintf(label, sizeof label, "%.0f %%", 100. * frac);
+  ImGui::ProgressBar(frac, ImVec2(-1.f, 0.f), label);
+  RememberWidget(ui, "resume.progress");
+  ImGui::Text("%ld of %ld control steps, %.1f s left", p.done, p.total, p.eta_s);
+  if (ImGui::Button("Cancel")) q.post(CancelResume{});
+  RememberWidget(ui, "resume.cancel");
+  ImGui::SameLine();
+  ImGui::TextDisabled("(the run stays as it was)");
   ImGui::End();
 }
 

@@ -44,6 +44,7 @@ void WorldSection(UiState& ui, const Session& s, RequestQueue& q) {
   if (obstacles.empty()) ImGui::TextDisabled("no obstacles");
   for (int k = 0; k < static_cast<int>(obstacles.size()); ++k) {
     const Obstacle& o = obstacles[k];
+    if (!ObstacleActive(o, s.sim().time())) continue;  // deleted earlier (or not there yet)
     char label[96];
     if (o.type == Obstacle::Type::kCircle)
       std::snprintf(label, sizeof label, "%d  circle (%.2f, %.2f) r %.2f m##obstacle%d", k + 1, o.x, o.y, o.r,

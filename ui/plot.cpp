@@ -131,34 +131,133 @@ ImU32 SeriesColor(int i, int alpha) {
   return IM_COL32(c[0], c[1], c[2], alpha);
 }
 
+namespace {
+
+// The data ranges: x as given or from all data; y from the data within the x range.
+void PlotRanges(const PlotOptions& o, const std::vector<PlotSeries>& series, double* x0, double* x1, double* y0,
+                double* y1) {
+  *x0 = o.x_min, *x1 = o.x_max;
+  if (std::isnan(*x0) || std::isnan(*x1)) {
+    double lo = 1e300, hi = -1e300;
+    DataRange(series, o.x_sorted, 0., 0., false, &lo, &hi, true);
+    if (std::isnan(*x0)) *x0 = lo <= hi ? lo : 0.;
+    if (std::isnan(*x1)) *x1 = lo <= hi ? hi : 1.;
+  }
+  if (!(*x1 > *x0)) *x1 = *x0 + 1.;
+  *y0 = o.y_min, *y1 = o.y_max;
+  if (std::isnan(*y0) || std::isnan(*y1)) {
+    double lo = 1e300, hi = -1e300;
+    DataRange(series, o.x_sorted, *x0, *x1, true, &lo, &hi, false);
+    if (lo > hi) lo = 0., hi = 1.;
+    const double span = std::max({hi - lo, o.y_min_span, 1e-6 * std::max(std::abs(lo), std::abs(hi))});
+    const double mid = 0.5 * (lo + hi);
+    if (std::isnan(*y0)) *y0 = mid - 0.55 * span;
+    if (std::isnan(*y1)) *y1 = mid + 0.55 * span;
+  }
+  if (!(*y1 > *y0)) *y1 = *y0 + 1.;
+}
+
+// The legend's entries laid out in lines of at most `width` px, above the data (never over a curve).
+struct LegendLayout {
+  std::vector<std::vector<const PlotSeries*>> lines;
+  float line_h = 0.f;
+};
+
+float LegendEntryWidth(ImFont* font, float fs, const PlotSeries& s) {
+  const float pad = 4.f;
+  return 1.6f * fs + pad + font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x + 3 * pad;
+}
+
+LegendLayout LayoutLegend(ImFont* font, float fs, const std::vector<PlotSeries>& series, float first_width,
+                          float width) {
+  LegendLayout l;
+  l.line_h = fs + 4.f;
+  float room = first_width, used = 0.f;
+  l.lines.emplace_back();
+  for (const PlotSeries& s : series) {
+    if (s.label.empty()) continue;
+    const float w = LegendEntryWidth(font, fs, s);
+    if (used + w > room && !(l.lines.back().empty() && l.lines.size() > 1)) {
+      l.lines.emplace_back();
+      room = width, used = 0.f;
+    }
+    l.lines.back().push_back(&s);
+    used += w;
+  }
+  return l;
+}
+
+void DrawLegendLine(ImDrawList* dl, ImFont* font, float fs, const PlotOptions& o,
+                    const std::vector<const PlotSeries*>& line, float right, float y) {
+  const float pad = 4.f;
+  float w = 0.f;
+  for (const PlotSeries* s : line) w += LegendEntryWidth(font, fs, *s);
+  float x = right - w + 3 * pad;
+  for (const PlotSeries* s : line) {
+    const float sample = 1.6f * fs;
+    const ImVec2 la(x, y + 0.5f * fs), lb(x + sample, y + 0.5f * fs);
+    if (s->dashed) {
+      const ImVec2 seg[2] = {la, lb};
+      AddDashedPolyline(dl, seg, 2, s->color, WholePixels(s->thickness), 5.f, 3.f);
+    } else {
+      dl->AddLine(la, lb, s->color, WholePixels(s->thickness));
+    }
+    dl->AddText(font, fs, ImVec2(lb.x + pad, y), o.text, s->label.c_str());
+    x += LegendEntryWidth(font, fs, *s);
+  }
+}
+
+// Tick lines and labels of both axes, and the x label.
+void DrawAxes(ImDrawList* dl, ImFont* font, float fs, const PlotOptions& o, const Mapper& m,
+              const std::vector<double>& yt) {
+  const float pad = 4.f;
+  const ImVec2 a = m.p0, b = m.p1;
+  const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.;
+  for (double v : yt) {
+    const float y = m(m.x0, v).y;
+    dl->AddRectFilled(ImVec2(a.x, std::floor(y)), ImVec2(b.x, std::floor(y) + 1.f), o.grid);  // no AA needed
+    const std::string s = TickLabel(v, ys);
+    const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
+    dl->AddText(font, fs, ImVec2(a.x - pad - w, y - 0.5f * fs), o.text, s.c_str());
+  }
+  const float xlabel_w = o.x_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.x_label.c_str()).x;
+  const std::vector<double> xt = NiceTicks(m.x0, m.x1, std::max(2, static_cast<int>((b.x - a.x) / (5.f * fs))));
+  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.;
+  for (double v : xt) {
+    const float x = m(v, m.y0).x;
+    dl->AddRectFilled(ImVec2(std::floor(x), a.y), ImVec2(std::floor(x) + 1.f, b.y), o.grid);
+    const std::string s = TickLabel(v, xs);
+    const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
+    if (x + 0.5f * w < b.x - xlabel_w - 2 * pad)
+      dl->AddText(font, fs, ImVec2(x - 0.5f * w, b.y + pad), o.text, s.c_str());
+  }
+  if (!o.x_label.empty()) dl->AddText(font, fs, ImVec2(b.x - xlabel_w, b.y + pad), o.text, o.x_label.c_str());
+  dl->AddRect(a, b, o.frame);
+}
+
+}  // namespace
+
 void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
               const std::vector<PlotSeries>& series) {
   ImFont* font = ImGui::GetFont();
   const float fs = ImGui::GetFontSize() * o.font_scale;
   dl->AddRectFilled(p0, p1, o.background, 3.f);
-  // Ranges: x as given or from all data; y from the data within the x range.
-  double x0 = o.x_min, x1 = o.x_max;
-  if (std::isnan(x0) || std::isnan(x1)) {
-    double lo = 1e300, hi = -1e300;
-    DataRange(series, o.x_sorted, 0., 0., false, &lo, &hi, true);
-    if (std::isnan(x0)) x0 = lo <= hi ? lo : 0.;
-    if (std::isnan(x1)) x1 = lo <= hi ? hi : 1.;
-  }
-  if (!(x1 > x0)) x1 = x0 + 1.;
-  double y0 = o.y_min, y1 = o.y_max;
-  if (std::isnan(y0) || std::isnan(y1)) {
-    double lo = 1e300, hi = -1e300;
-    DataRange(series, o.x_sorted, x0, x1, true, &lo, &hi, false);
-    if (lo > hi) lo = 0., hi = 1.;
-    const double span = std::max({hi - lo, o.y_min_span, 1e-6 * std::max(std::abs(lo), std::abs(hi))});
-    const double mid = 0.5 * (lo + hi);
-    if (std::isnan(y0)) y0 = mid - 0.55 * span;
-    if (std::isnan(y1)) y1 = mid + 0.55 * span;
-  }
-  if (!(y1 > y0)) y1 = y0 + 1.;
-  // Layout: header row (title, y label), y tick labels on the left, x tick labels below.
+  double x0, x1, y0, y1;
+  PlotRanges(o, series, &x0, &x1, &y0, &y1);
+  // Layout: the header (title, y label, the legend right-aligned, on more lines when it does not fit
+  // beside them), y tick labels on the left, x tick labels below. The legend is never over the data.
   const float pad = 4.f;
-  const float header = o.title.empty() && o.y_label.empty() ? 0.f : fs + pad;
+  float hx = p0.x + pad;  // where the header's text ends
+  if (!o.title.empty()) hx += font->CalcTextSizeA(fs, 1e9f, 0.f, o.title.c_str()).x + 2 * pad;
+  const float ylabel_w = o.y_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.y_label.c_str()).x + 2 * pad;
+  bool any_label = false;
+  for (const PlotSeries& s : series) any_label |= !s.label.empty();
+  LegendLayout legend;
+  if (o.legend && any_label)
+    legend = LayoutLegend(font, fs, series, p1.x - pad - hx - ylabel_w, p1.x - p0.x - 2 * pad);
+  const int header_lines =
+      std::max<int>(o.title.empty() && o.y_label.empty() ? 0 : 1, static_cast<int>(legend.lines.size()));
+  const float header = header_lines * (fs + pad);
   std::vector<double> yt =
       NiceTicks(y0, y1, std::max(2, static_cast<int>((p1.y - p0.y - header) / (2.6f * fs))));
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.;
@@ -179,92 +278,17 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
     yt = NiceTicks(y0, y1, std::max(2, static_cast<int>((b.y - a.y) / (2.6f * fs))));
   }
   const Mapper m{x0, x1, y0, y1, a, b};
-  const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.;
-  for (double v : yt) {
-    const float y = m(x0, v).y;
-    dl->AddRectFilled(ImVec2(a.x, std::floor(y)), ImVec2(b.x, std::floor(y) + 1.f), o.grid);  // no AA needed
-    const std::string s = TickLabel(v, ys);
-    const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
-    dl->AddText(font, fs, ImVec2(a.x - pad - w, y - 0.5f * fs), o.text, s.c_str());
-  }
-  const float xlabel_w = o.x_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.x_label.c_str()).x;
-  const std::vector<double> xt = NiceTicks(x0, x1, std::max(2, static_cast<int>((b.x - a.x) / (5.f * fs))));
-  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.;
-  for (double v : xt) {
-    const float x = m(v, y0).x;
-    dl->AddRectFilled(ImVec2(std::floor(x), a.y), ImVec2(std::floor(x) + 1.f, b.y), o.grid);
-    const std::string s = TickLabel(v, xs);
-    const float w = font->CalcTextSizeA(fs, 1e9f, 0.f, s.c_str()).x;
-    if (x + 0.5f * w < b.x - xlabel_w - 2 * pad)
-      dl->AddText(font, fs, ImVec2(x - 0.5f * w, b.y + pad), o.text, s.c_str());
-  }
-  if (!o.x_label.empty()) dl->AddText(font, fs, ImVec2(b.x - xlabel_w, b.y + pad), o.text, o.x_label.c_str());
-  dl->AddRect(a, b, o.frame);
-  float hx = p0.x + pad;
-  if (!o.title.empty()) {
-    dl->AddText(font, fs, ImVec2(hx, p0.y + pad), o.title_color, o.title.c_str());
-    hx += font->CalcTextSizeA(fs, 1e9f, 0.f, o.title.c_str()).x + 2 * pad;
-  }
+  DrawAxes(dl, font, fs, o, m, yt);
+  if (!o.title.empty()) dl->AddText(font, fs, ImVec2(p0.x + pad, p0.y + pad), o.title_color, o.title.c_str());
   if (!o.y_label.empty()) dl->AddText(font, fs, ImVec2(hx, p0.y + pad), o.text, o.y_label.c_str());
+  float ly = p0.y + pad;
+  for (const auto& line : legend.lines) {
+    if (!line.empty()) DrawLegendLine(dl, font, fs, o, line, p1.x - pad, ly);
+    ly += fs + pad;
+  }
   dl->PushClipRect(a, b, true);
   for (const PlotSeries& s : series)
     if (s.count > 0) DrawSeries(dl, s, m, o.x_sorted);
-  if (o.legend) {
-    float w = 0.f, row_w = 0.f;
-    int rows = 0;
-    const float sample = 1.6f * fs, rh = fs + 2.f;
-    for (const PlotSeries& s : series)
-      if (!s.label.empty()) {
-        const float tw = font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x;
-        w = std::max(w, tw), row_w += sample + pad + tw + 3 * pad, ++rows;
-      }
-    auto entry = [&](const PlotSeries& s, float x, float y) {  // the line sample and the label at (x, y)
-      const ImVec2 la(x, y + 0.5f * fs), lb(x + sample, y + 0.5f * fs);
-      if (s.dashed) {
-        const ImVec2 seg[2] = {la, lb};
-        AddDashedPolyline(dl, seg, 2, s.color, WholePixels(s.thickness), 5.f, 3.f);
-      } else {
-        dl->AddLine(la, lb, s.color, WholePixels(s.thickness));
-      }
-      dl->AddText(font, fs, ImVec2(lb.x + pad, y), o.text, s.label.c_str());
-      return lb.x + pad + font->CalcTextSizeA(fs, 1e9f, 0.f, s.label.c_str()).x + 3 * pad;
-    };
-    const float header_room =
-        p1.x - pad - hx -
-        (o.y_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.y_label.c_str()).x + 2 * pad);
-    if (rows > 0 && header > 0.f && row_w <= header_room) {
-      // In the header row, right-aligned: it never covers a curve.
-      dl->PopClipRect();
-      float x = p1.x - pad - row_w + 3 * pad;
-      for (const PlotSeries& s : series)
-        if (!s.label.empty()) x = entry(s, x, p0.y + pad);
-      return;
-    }
-    if (rows > 0) {
-      // Inside the frame (no room in the header): in the corner that the curves cross least.
-      const float lw = w + sample + 4 * pad, lh = pad + rows * rh;
-      const ImVec2 corners[4] = {ImVec2(b.x - pad - lw, a.y + pad), ImVec2(a.x + pad, a.y + pad),
-                                 ImVec2(b.x - pad - lw, b.y - pad - lh), ImVec2(a.x + pad, b.y - pad - lh)};
-      std::vector<figure::Box> boxes;  // figure/axes_layout.h chooses, as for the cairo files
-      for (const ImVec2& c : corners) boxes.push_back(figure::Box{c.x, c.y, c.x + lw, c.y + lh});
-      std::vector<figure::PointSet> points;
-      for (const PlotSeries& s : series) {  // the samples shown only: the cost is the window's, not the run's
-        int i0, i1;
-        VisibleRange(s, x0, x1, o.x_sorted, &i0, &i1);
-        points.push_back(figure::PointSet{s.x + i0, s.y + i0, i1 - i0});
-      }
-      const int best =
-          figure::LeastCoveredBox(boxes, points, figure::Mapper{{x0, x1, y0, y1}, {a.x, a.y, b.x, b.y}});
-      const ImVec2 l0 = corners[best], l1(l0.x + lw, l0.y + lh);
-      dl->AddRectFilled(l0, l1, o.legend_background, 3.f);
-      float y = l0.y + pad;
-      for (const PlotSeries& s : series) {
-        if (s.label.empty()) continue;
-        entry(s, l0.x + pad, y);
-        y += rh;
-      }
-    }
-  }
   dl->PopClipRect();
 }
 

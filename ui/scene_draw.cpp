@@ -112,8 +112,11 @@ void DrawObstacle(ImDrawList* dl, const ViewTransform& v, const Obstacle& o, ImU
   dl->AddPolyline(q, 4, edge, ImDrawFlags_Closed, width);
 }
 
-void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obstacle>& obstacles) {
-  for (const Obstacle& o : obstacles) DrawObstacle(dl, v, o, col::kObstacle, col::kObstacleEdge, 1.5f);
+void DrawObstacles(ImDrawList* dl, const ViewTransform& v, const std::vector<Obstacle>& obstacles,
+                   const std::vector<char>& present) {
+  for (std::size_t k = 0; k < obstacles.size(); ++k)
+    if (k >= present.size() || present[k])
+      DrawObstacle(dl, v, obstacles[k], col::kObstacle, col::kObstacleEdge, 1.5f);
 }
 
 void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g,
@@ -198,7 +201,7 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     AddDashedPolyline(dl, ahead.data(), static_cast<int>(ahead.size()), col::kRefAhead, WholePixels(2.f * sc),
                       8.f * sc, 5.f * sc);
   }
-  DrawObstacles(dl, v, scene.obstacles);
+  DrawObstacles(dl, v, scene.obstacles, scene.obstacle_present);
   // The obstacle tool: the selected obstacle, and the one being drawn.
   if (ui.obstacle_tool != ObstacleTool::kNone && ui.selected_obstacle >= 0 &&
       ui.selected_obstacle < static_cast<int>(scene.obstacles.size()))

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,8 @@ struct UiState : FrontEnd {
   bool show_plots = true;
   PanelLayout layout;  // where the control panel and the plots are, kept inside the window
   std::map<std::string, ScreenRect> widgets;  // last frame's named buttons (scripts click them)
+  std::set<std::string> disabled_widgets;     // those of them drawn disabled
+  bool plot_theta_unwrapped = false;          // θ_h plotted as it winds (default: wrapped to (−π, π])
   double plot_window = 30.;                   // [s] of the scrolling plots
   int plot_joint = -1;                        // per-joint torque plot: −1 all joints
   double step_seconds = 0.01;  // [s] N and the Step button step this much (whole control steps)
@@ -90,7 +93,14 @@ struct UiState : FrontEnd {
   bool screenshot_requested = false;
   bool record_toggle_requested = false;  // V or the toolbar's Rec: start / stop a video (the window does it)
   bool recording = false;                // a video is being written (set by the window)
+  double video_speed = 1.;  // playback speed of the window's video: simulated s per video s (Export panel)
+  double video_fps = 30.;   // its frame rate
+  // Ctrl+Q or closing the window with a session not exported for over a minute asks first
+  // (ui/panels_misc.cpp DrawQuitDialog); the window acts on the answer.
+  enum class QuitChoice { kNone, kExportAndQuit, kQuit, kCancel };
   bool quit_requested = false;
+  bool quit_dialog = false;
+  QuitChoice quit_choice = QuitChoice::kNone;
   bool rendered = false;  // a picture drawn by `snakesim render`: no frame rate to show
 };
 

@@ -38,7 +38,9 @@ void UpdateView(UiState& ui, const Session& s) {
         (!ui.show_controls || ui.controls_rect.w > 0) && (!ui.show_plots || ui.plots_rect.h > 0);
     ui.fit_requested = !panels_known;
   }
-  if (ui.view_options.follow_head && ui.drag != DragKind::kPan) {
+  // Not while a link is dragged: the cursor's world point (the spring's target) must stay where the user
+  // put it, not run ahead with a view that re-centres on the robot it pulls.
+  if (ui.view_options.follow_head && ui.drag != DragKind::kPan && ui.drag != DragKind::kLink) {
     // Keep the robot's centre of mass (the mean of the link centres) in the middle of the free area.
     Eigen::Vector2d com = Eigen::Vector2d::Zero();
     for (const LinkSegment& l : g.links) com += 0.5 * (l.tail + l.head);

@@ -57,14 +57,15 @@ void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
   if (hovered && ui.drag == DragKind::kNone) {
     if (ImGui::IsMouseClicked(0)) {
       ui.drag_distance = 0.;
-      // Ctrl + left-drag on a link pulls it with a spring (session/commands.h GrabLinkAt), live runs only.
-      if (io.KeyCtrl && ui.timeline.live() &&
-          GrabLinkAt(ui.view, s, m, JointPickRadius(ui.view, ui.content_scale), q)) {
-        ui.drag = DragKind::kLink;
+      // Ctrl + left-drag on a link pulls it with a spring (session/commands.h GrabLinkAt), live runs only;
+      // a Ctrl+click that misses a link does nothing (no pan, follow stays as it was).
+      if (io.KeyCtrl) {
+        if (ui.timeline.live() && GrabLinkAt(ui.view, s, m, JointPickRadius(ui.view, ui.content_scale), q))
+          ui.drag = DragKind::kLink;
         return;
       }
       if (tool) {  // press on an obstacle: select and move it; on the ground: draw a new one
-        const int k = ObstacleUnderPoint(obstacles, mw, slack);
+        const int k = ObstacleUnderPoint(obstacles, mw, slack, s.sim().time());
         ui.selected_obstacle = k;
         ui.drag = k >= 0 ? DragKind::kMoveObstacle : DragKind::kNewObstacle;
         ui.obstacle_anchor = k >= 0 ? Eigen::Vector2d(obstacles[k].x, obstacles[k].y) - mw : mw;
@@ -77,8 +78,8 @@ void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
       } else {
         ui.drag = NearTarget(ui, s, mouse) ? DragKind::kTarget : DragKind::kPan;
       }
-    } else if (ImGui::IsMouseClicked(1) && tool && ObstacleUnderPoint(obstacles, mw, slack) >= 0) {
-      q.post(RemoveObstacle{ObstacleUnderPoint(obstacles, mw, slack)});  // right-click deletes
+    } else if (ImGui::IsMouseClicked(1) && tool && ObstacleUnderPoint(obstacles, mw, slack, s.sim().time()) >= 0) {
+      q.post(RemoveObstacle{ObstacleUnderPoint(obstacles, mw, slack, s.sim().time())});  // right-click deletes
       ui.selected_obstacle = -1;
     } else if (ImGui::IsMouseClicked(1)) {
       ui.drag = DragKind::kTarget;
@@ -147,7 +148,7 @@ void DrawViewport(UiState& ui, const Session& s, RequestQueue& q) {
     JointTooltip(ui, s, ui.hovered_joint);
   else if (hovered && ui.drag == DragKind::kNone && ui.obstacle_tool != ObstacleTool::kNone &&
            ObstacleUnderPoint(s.scenario().plant.world.obstacles, ui.view.to_world(FromIm(io.MousePos)),
-                              4. * ui.content_scale / ui.view.pixels_per_meter) >= 0)
+                              4. * ui.content_scale / ui.view.pixels_per_meter, s.sim().time()) >= 0)
     ImGui::SetTooltip("obstacle: drag to move, right-click or Del to delete");
   else if (hovered && ui.drag == DragKind::kNone && NearTarget(ui, s, io.MousePos))
     ImGui::SetTooltip("target: drag to move");
