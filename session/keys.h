@@ -29,7 +29,8 @@ inline constexpr Binding kBindings[] = {
     {"<-  /  -> (paused)",
      "timeline: show the record 0.1 s back / forward (Shift: 1 s; also the toolbar's slider)"},
     {"G (timeline)",
-     "resume the run from the instant shown (resimulated from t = 0; what came after is dropped)"},
+     "resume the run from the instant shown (from the nearest keyframe, in the background with progress and "
+     "Cancel; what came after is dropped)"},
     {"[  /  ]", "speed ×½ / ×2 (0.05× … 20×)"},
     {"W A S D  or  arrows", "steer: hold W/S to speed up/slow down, A/D to turn (takes over as operator)"},
     {"X", "stop the operator reference (u = ω = 0)"},
@@ -56,7 +57,7 @@ inline constexpr Binding kBindings[] = {
     {"V", "record a video on / off (a new timestamped MP4 in the export folder; needs ffmpeg)"},
     {"F1", "show / hide this list"},
     {"Esc", "close this list"},
-    {"Ctrl+Q", "quit"},
+    {"Ctrl+Q", "quit (asks first when over 60 s of the session is not exported)"},
     {"gamepad", "left stick: speed and turn; right stick x: turn; B: stop; Start: play / pause; Back: reset"},
 };
 

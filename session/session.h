@@ -49,7 +49,7 @@ struct AdvanceResult {
   bool diverged = false;  // the run has diverged (it stays paused until reset)
 };
 
-// The record and the keyframes (docs/window.md "The record").
+// The record and the keyframes (docs/live_sessions.md "The record").
 struct SessionOptions {
   std::string record_root;        // "" = DefaultRecordRoot() ($XDG_CACHE_HOME/snakesim)
   double record_cap_mb = 1024.;   // the record's cap on disk [MB] (oldest rows dropped beyond); ≤ 0: none

@@ -38,7 +38,7 @@ std::string StateJson(const FrontEnd& ui, const Session& s) {
   j["joints_screen"] = screen;
   j["hovered_joint"] = ui.hovered_joint;
   j["rows"] = s.rows();
-  // The record, the keyframes and the last resume (docs/window.md).
+  // The record, the keyframes and the last resume (docs/live_sessions.md).
   j["record_first_row"] = s.first_row();
   j["record_mb"] = s.record() ? 1e-6 * s.record()->bytes() : 0.;
   j["record_dir"] = s.record() ? s.record()->dir() : std::string();

@@ -2,7 +2,7 @@
 # End to end in a real window (a private Xvfb through xvfb-run -a, or $DISPLAY), the timeline of issue 13:
 #   1. a live run paused with Space, scrubbed back with Left (0.1 s a press), then G ("resume from here"):
 #      the run is at the row shown (steps = 10 × timeline_row: the record keeps a row every 10 ms of the
-#      1 kHz run, docs/window.md), and its head is the one a headless
+#      1 kHz run, docs/live_sessions.md), and its head is the one a headless
 #      `snakesim run` of the same scenario has at that step (trace.csv row k) to 1e-9 m: the resimulation of
 #      the recorded inputs is the headless run;
 #   2. `snakesim replay DIR` opens an exported trace: the record has its rows, Right moves the instant shown,

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,7 +44,9 @@ class LiveUi {
     AdvanceFrame(ui, session, queue, dt, 1.);  // a generous budget: every frame advances dt
   }
   ImGuiIO& io() { return ImGui::GetIO(); }
-  void mouse(const Eigen::Vector2d& p) { io().MousePos = ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y())); }
+  void mouse(const Eigen::Vector2d& p) {
+    io().MousePos = ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  }
 
   Session session;
   UiState ui;
@@ -170,22 +173,40 @@ TEST(UiLive, AnglesAreShownWrappedWithTheirTurns) {
 }
 
 // The number of glyph vertices drawn to the left or right of their clip rectangle (text cut off at a
-// window's edge), and the windows that have them. A glyph samples the font atlas away from its white
-// pixel; shapes (lines, frames) sample the white pixel.
-int ClippedGlyphs(std::string* where) {
+// window's edge), and the windows that have them. A glyph samples the font atlas's glyphs; shapes sample
+// its white pixel, and anti-aliased lines its baked line textures (TexUvLines), both left out.
+// The foreground list (the status banners over the view) counts glyphs right of the view (over a panel).
+int ClippedGlyphs(std::string* where, float view_right) {
   const ImDrawData* d = ImGui::GetDrawData();
-  const ImVec2 white = ImGui::GetIO().Fonts->TexUvWhitePixel;
+  const ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  const ImVec2 white = atlas->TexUvWhitePixel;
+  ImVec4 lines(1e9f, 1e9f, -1e9f, -1e9f);  // the baked lines' uv rectangle
+  for (const ImVec4& u : atlas->TexUvLines) {
+    lines.x = std::min({lines.x, u.x, u.z}), lines.y = std::min({lines.y, u.y, u.w});
+    lines.z = std::max({lines.z, u.x, u.z}), lines.w = std::max({lines.w, u.y, u.w});
+  }
+  const auto in_lines = [&](const ImVec2& uv) {
+    return uv.x >= lines.x - 1e-6f && uv.x <= lines.z + 1e-6f && uv.y >= lines.y - 1e-6f &&
+           uv.y <= lines.w + 1e-6f;
+  };
   int clipped = 0;
   for (int l = 0; l < d->CmdListsCount; ++l) {
     const ImDrawList* dl = d->CmdLists[l];
     for (const ImDrawCmd& c : dl->CmdBuffer) {
       for (unsigned i = c.IdxOffset; i < c.IdxOffset + c.ElemCount; ++i) {
-        const ImDrawVert& v = dl->VtxBuffer[static_cast<int>(dl->IdxBuffer[static_cast<int>(i)] + c.VtxOffset)];
-        if (std::abs(v.uv.x - white.x) < 1e-6f && std::abs(v.uv.y - white.y) < 1e-6f) continue;
-        if (v.pos.x < c.ClipRect.x - 1.f || v.pos.x > c.ClipRect.z + 1.f) {
+        const ImDrawVert& v =
+            dl->VtxBuffer[static_cast<int>(dl->IdxBuffer[static_cast<int>(i)] + c.VtxOffset)];
+        if ((std::abs(v.uv.x - white.x) < 1e-6f && std::abs(v.uv.y - white.y) < 1e-6f) || in_lines(v.uv))
+          continue;
+        const std::string name = dl->_OwnerName ? dl->_OwnerName : "?";
+        const float right = name == "##Foreground" ? std::min(view_right, c.ClipRect.z) : c.ClipRect.z;
+        if (v.pos.x < c.ClipRect.x - 1.f || v.pos.x > right + 1.f) {
           ++clipped;
-          const std::string name = dl->_OwnerName ? dl->_OwnerName : "?";
-          if (where->find(name) == std::string::npos) *where += " " + name;
+          if (where->find(" " + name + " ") == std::string::npos)
+            *where += " " + name + " (a glyph at x = " + std::to_string(static_cast<int>(v.pos.x)) +
+                      ", y = " + std::to_string(static_cast<int>(v.pos.y)) + ", clip x " +
+                      std::to_string(static_cast<int>(c.ClipRect.x)) + " … " +
+                      std::to_string(static_cast<int>(c.ClipRect.z)) + ") ";
         }
       }
     }
@@ -193,14 +214,7 @@ int ClippedGlyphs(std::string* where) {
   return clipped;
 }
 
-class UiLiveClipping : public ::testing::TestWithParam<std::pair<int, int>> {};
-
-TEST_P(UiLiveClipping, NoTextIsCutOffAtAPanelsEdge) {
-  // Issue 25 #9: the Export panel's help lines ran past the panel's edge; the plots' legends were clipped
-  // at 800×500. Every section open, each plot tab in turn.
-  const auto [w, h] = GetParam();
-  Session s(LoadScenario(ResolveScenarioPath("peg_field")), RegisteredReferences());
-  while (s.sim().time() < 3.) ASSERT_TRUE(s.step());
+void NoTextCutOff(int w, int h, const Session& s, const std::string& name) {
   HeadlessRenderer r(w, h);
   ASSERT_TRUE(r.ok()) << r.error();
   UiState ui;
@@ -208,6 +222,12 @@ TEST_P(UiLiveClipping, NoTextIsCutOffAtAPanelsEdge) {
   ui.show_toolbar = ui.show_controls = ui.show_plots = true;
   ui.show_help = false;
   ui.export_dir = "/home/someone/.local/share/snakesim";
+  UiState::Message m;
+  m.text =
+      "video: /home/someone/.local/share/snakesim/snakesim-20261222-111942.mp4 (0.2 MB, 23 frames = "
+      "0.77 s at 30 fps: 0.77 s of simulated time at 1x)";
+  m.wall_time = 0.;
+  ui.messages.push_back(m);
   RequestQueue q;
   for (const char* tab : {"tracking", "errors", "cost"}) {
     std::string where;
@@ -221,9 +241,26 @@ TEST_P(UiLiveClipping, NoTextIsCutOffAtAPanelsEdge) {
         r.frame(ui, s, q, {}, false);
         q.items.clear();
       }
-      clipped += ClippedGlyphs(&where);
+      Eigen::Vector2d lo, hi;
+      ViewArea(ui, &lo, &hi);
+      clipped += ClippedGlyphs(&where, static_cast<float>(hi.x()));
     }
-    EXPECT_EQ(clipped, 0) << w << "x" << h << ", plots tab " << tab << ": text cut off in" << where;
+    EXPECT_EQ(clipped, 0) << name << ", " << w << "x" << h << ", plots tab " << tab << ": text cut off in"
+                          << where;
+  }
+}
+
+class UiLiveClipping : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(UiLiveClipping, NoTextIsCutOffAtAPanelsEdge) {
+  // Issue 25 #9: the Export panel's help lines ran past the panel's edge; the plots' legends were clipped
+  // at 800×500. Every section open, each plot tab in turn; peg_field (scripted, Box2D) and the default
+  // scenario (operator steering); a long message (a video's path) in the banner over the view.
+  const auto [w, h] = GetParam();
+  for (const char* name : {"peg_field", "default"}) {
+    Session s(LoadScenario(ResolveScenarioPath(name)), RegisteredReferences());
+    while (s.sim().time() < 3.) ASSERT_TRUE(s.step());
+    NoTextCutOff(w, h, s, name);
   }
 }
 

@@ -60,5 +60,43 @@ TEST(UiPlot, SimplifiedPolylinesStayWithinTheToleranceAndKeepSpikes) {
   EXPECT_EQ(WholePixels(0.3f), 1.f);
 }
 
+// Issue 25 #9: in a narrow plot (the θ_h plot at 800×500) the y label ran past the plot's right edge, over
+// the next plot. Every glyph of the title, the y label and the legend stays inside the plot's rectangle.
+TEST(UiPlot, ANarrowPlotKeepsItsTextInsideItsRectangle) {
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(800, 500);
+  io.DeltaTime = 1.f / 60.f;
+  unsigned char* px;
+  int tw, th;
+  io.Fonts->GetTexDataAsRGBA32(&px, &tw, &th);
+  const std::vector<double> x = {0., 1., 2., 3.}, y = {0., 0.5, 0.2, 0.4};
+  const ImVec2 white = io.Fonts->TexUvWhitePixel;
+  for (const float width : {120.f, 160.f, 400.f}) {
+    ImGui::NewFrame();
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const int first = dl->VtxBuffer.Size;
+    PlotOptions o;
+    o.title = "θ_h", o.y_label = "[rad], wrapped", o.x_label = "t [s]";
+    const ImVec2 p0(100.f, 100.f), p1(100.f + width, 260.f);
+    DrawPlot(dl, p0, p1, o,
+             {{"θ_h^r", x.data(), y.data(), 4, IM_COL32(255, 160, 0, 255), 1.5f, true},
+              {"θ_h", x.data(), y.data(), 4, IM_COL32(80, 180, 255, 255)}});
+    int outside = 0, glyphs = 0;
+    for (int i = first; i < dl->VtxBuffer.Size; ++i) {
+      const ImDrawVert& v = dl->VtxBuffer[i];
+      if (std::abs(v.uv.x - white.x) < 1e-6f && std::abs(v.uv.y - white.y) < 1e-6f) continue;
+      ++glyphs;
+      if (v.pos.x < p0.x - 0.5f || v.pos.x > p1.x + 0.5f || v.pos.y < p0.y - 0.5f || v.pos.y > p1.y + 0.5f)
+        ++outside;
+    }
+    EXPECT_GT(glyphs, 0) << width;
+    EXPECT_EQ(outside, 0) << "a plot " << width << " px wide draws text outside its rectangle";
+    ImGui::EndFrame();
+  }
+  ImGui::DestroyContext(ctx);
+}
+
 }  // namespace
 }  // namespace snakesim::ui

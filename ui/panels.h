@@ -13,6 +13,8 @@ namespace snakesim::ui {
 
 // Remembers the last item's rectangle as ui.widgets[name] (a script's `click_widget NAME`).
 void RememberWidget(UiState& ui, const char* name);
+// Text in the disabled colour, wrapped at the panel's edge.
+void DisabledTextWrapped(const std::string& text);
 
 // ImGui::Begin for the control panel or the plots, placed by session/panel_layout.h (kept inside the
 // window, docked panels follow a resize, reset on request); returns the panel's rectangle this frame.

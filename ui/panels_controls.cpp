@@ -3,8 +3,8 @@
 #include <imgui_internal.h>  // GImGui->CurrentItemFlags: RememberWidget
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/angles.h"
 #include "ui/panels.h"
@@ -41,6 +41,12 @@ ScreenRect BeginPanel(const char* name, bool* open, Panel which, PanelPlacement*
   return now;
 }
 
+void DisabledTextWrapped(const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
 void RememberWidget(UiState& ui, const char* name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   ui.widgets[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
@@ -60,8 +66,9 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::TextWrapped("%s", s.scenario().name.c_str());
   if (!s.scenario().description.empty() && ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", s.scenario().description.c_str());
-  ImGui::TextDisabled("%s plant, %s controller, %s estimator", ToString(s.scenario().plant.type),
-                      s.controller_name().c_str(), s.estimator_name().c_str());
+  // Wrapped: at 800×500 the line is wider than the panel.
+  DisabledTextWrapped(std::string(ToString(s.scenario().plant.type)) + " plant, " + s.controller_name() +
+                      " controller, " + s.estimator_name() + " estimator");
   ImGui::Spacing();
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.f);  // room for the labels on the right
   if (Section(ui, "Steering", "steering", true)) SteeringSection(ui, s, q);
@@ -80,7 +87,13 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
   const RefSample& ref = ShownRow(ui.timeline, s).ref;
   const Eigen::VectorXd& q_shown = ShownState(ui.timeline, s).q;
   auto shown_values = [&]() {
-    ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
+    // θ^r wrapped to (−π, π], with its whole turns (it winds without bound in a long run).
+    const int turns = static_cast<int>(std::lround((ref.w(2) - WrapAngle(ref.w(2))) / (2. * M_PI)));
+    if (turns == 0)
+      ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
+    else
+      ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad %+d turn%s)", ref.w(0), ref.w(1), WrapAngle(ref.w(2)), turns,
+                  std::abs(turns) == 1 ? "" : "s");
     ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
                 WrapAngle(ref.w(2) - q_shown(2)));
   };
@@ -113,11 +126,11 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
       ImGui::SameLine();
       if (ImGui::SmallButton("clear (T)")) q.post(ClearTarget{});
     } else {
-      ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+      DisabledTextWrapped(ui.timeline.replay ? "replay: the recorded reference"
                                              : "W/S speed, A/D turn, X stop; right-click: target");
     }
   } else {
-    ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+    DisabledTextWrapped(ui.timeline.replay ? "replay: the recorded reference"
                                            : "steering keys or a right-click take over");
   }
   ImGui::EndDisabled();

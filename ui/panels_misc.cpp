@@ -75,8 +75,8 @@ void RecordLines(UiState& ui, const Session& s, RequestQueue& q) {
   std::vector<double> v(static_cast<std::size_t>(r->width()));
   double start = 0.;
   if (s.rows() > 0 && s.read_record(s.first_row(), v.data())) start = v[0];
-  std::snprintf(buf, sizeof buf, "record: %.1f MB on disk in %s (a row every %d control steps); %s", 1e-6 * r->bytes(),
-                r->dir().c_str(), s.record_stride(),
+  std::snprintf(buf, sizeof buf, "record: %.1f MB on disk in %s (a row every %d control steps); %s",
+                1e-6 * r->bytes(), r->dir().c_str(), s.record_stride(),
                 s.first_row() > 0 ? "the cap dropped its oldest rows" : "from t = 0");
   ImGui::TextWrapped("%s", buf);
   if (s.first_row() > 0) {
@@ -109,7 +109,11 @@ void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
   if (ImGui::RadioButton("h5", ui.export_trace.format == TraceFormat::kH5))
     ui.export_trace.format = TraceFormat::kH5;
   RememberWidget(ui, "export.format_h5");
+  // On the same line where it fits (a narrow panel at 800×500 puts it on the next).
+  const float every_w = ImGui::GetFontSize() * 6.f + ImGui::GetStyle().ItemInnerSpacing.x +
+                        ImGui::CalcTextSize("every k-th step").x;
   ImGui::SameLine();
+  if (ImGui::GetContentRegionAvail().x < every_w) ImGui::NewLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.f);
   if (ImGui::InputInt("every k-th step", &ui.export_trace.trace_every))
     ui.export_trace.trace_every = std::clamp(ui.export_trace.trace_every, 1, 1000000);
@@ -140,12 +144,14 @@ void ExportSection(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::EndDisabled();
     RememberWidget(ui, "export.video_speed");
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("V records a video of %g fps whose length is the simulated span / this speed", ui.video_fps);
+      ImGui::SetTooltip("V records a video of %g fps whose length is the simulated span / this speed",
+                        ui.video_fps);
   }
   RecordLines(ui, s, q);
   HelpLine("Ctrl+E exports, Ctrl+S saves the scenario, F12 saves a screenshot, V records a video");
   char keep[160];
-  std::snprintf(keep, sizeof keep, "A reset or another scenario after %.0f s keeps the old session as before-reset-*.",
+  std::snprintf(keep, sizeof keep,
+                "A reset or another scenario after %.0f s keeps the old session as before-reset-*.",
                 ui.keep_after_s);
   HelpLine(keep);
   if (ImGui::TreeNodeEx("log", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -166,7 +172,8 @@ void DrawQuitDialog(UiState& ui, const Session& s) {
   ImGui::SetNextWindowPos(ImVec2(0.5f * io.DisplaySize.x, 0.5f * io.DisplaySize.y), ImGuiCond_Always,
                           ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Quit snakesim?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The session has run %.0f s of simulated time since it was last exported.", s.unsaved_seconds());
+    ImGui::Text("The session has run %.0f s of simulated time since it was last exported.",
+                s.unsaved_seconds());
     ImGui::Text("Export it (trace and metrics, into %s) before quitting?", ui.export_dir.c_str());
     auto choose = [&](UiState::QuitChoice c) {
       ui.quit_choice = c;

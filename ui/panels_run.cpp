@@ -71,7 +71,8 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
     const double by = io.KeyShift ? 1. : 0.1;
     if (Repeated(key::kLeft)) ScrubBy(ui.timeline, s, -by);
     if (Repeated(key::kRight)) ScrubBy(ui.timeline, s, by);
-    if (Pressed(key::kG) && !ui.timeline.live() && !ui.timeline.replay) q.post(ResumeFrom{ui.timeline.row, true});
+    if (Pressed(key::kG) && !ui.timeline.live() && !ui.timeline.replay)
+      q.post(ResumeFrom{ui.timeline.row, true});
   }
   if (Pressed(key::kR) || pad.reset) {
     if (ui.timeline.replay)
@@ -246,8 +247,9 @@ void DrawResumeProgress(UiState& ui, const Session& s, RequestQueue& q) {
   Eigen::Vector2d lo, hi;
   ViewArea(ui, &lo, &hi);
   const float fs = ImGui::GetFontSize();
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(0.5 * (lo.x() + hi.x())), static_cast<float>(lo.y()) + 4.f * fs),
-                          ImGuiCond_Always, ImVec2(0.5f, 0.f));
+  ImGui::SetNextWindowPos(
+      ImVec2(static_cast<float>(0.5 * (lo.x() + hi.x())), static_cast<float>(lo.y()) + 4.f * fs),
+      ImGuiCond_Always, ImVec2(0.5f, 0.f));
   ImGui::SetNextWindowSize(ImVec2(std::min(26.f * fs, static_cast<float>(hi.x() - lo.x())), 0.f));
   ImGui::Begin("Resuming##resume", nullptr,
                ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
@@ -274,13 +276,16 @@ void DrawStatus(UiState& ui, const Session& s) {
   const float fs = ImGui::GetFontSize();
   float y = static_cast<float>(lo.y()) + 0.6f * fs;
   const float cx = static_cast<float>(0.5 * (lo.x() + hi.x()));
+  // Wrapped to the view's width: a long message (a video's path) never runs over the panels.
+  const float wrap = std::max(4.f * fs, static_cast<float>(hi.x() - lo.x()) - 2.6f * fs);
   auto banner = [&](const std::string& text, ImU32 bg) {
-    const ImVec2 sz = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 sz = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);
     // Centred over the view, but never starting left of it (a long path in a narrow window).
     const float left = std::max(cx - 0.5f * sz.x - fs, static_cast<float>(lo.x()) + 0.3f * fs);
     const ImVec2 a(left, y), b(left + sz.x + 2.f * fs, y + sz.y + 0.8f * fs);
     dl->AddRectFilled(a, b, bg, 4.f);
-    dl->AddText(ImVec2(a.x + fs, a.y + 0.4f * fs), IM_COL32(255, 255, 255, 255), text.c_str());
+    dl->AddText(ImGui::GetFont(), fs, ImVec2(a.x + fs, a.y + 0.4f * fs), IM_COL32(255, 255, 255, 255),
+                text.c_str(), nullptr, wrap);
     y = b.y + 0.4f * fs;
   };
   for (const Banner& b : StatusBanners(ui, s)) {

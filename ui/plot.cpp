@@ -134,8 +134,8 @@ ImU32 SeriesColor(int i, int alpha) {
 namespace {
 
 // The data ranges: x as given or from all data; y from the data within the x range.
-void PlotRanges(const PlotOptions& o, const std::vector<PlotSeries>& series, double* x0, double* x1, double* y0,
-                double* y1) {
+void PlotRanges(const PlotOptions& o, const std::vector<PlotSeries>& series, double* x0, double* x1,
+                double* y0, double* y1) {
   *x0 = o.x_min, *x1 = o.x_max;
   if (std::isnan(*x0) || std::isnan(*x1)) {
     double lo = 1e300, hi = -1e300;
@@ -221,7 +221,8 @@ void DrawAxes(ImDrawList* dl, ImFont* font, float fs, const PlotOptions& o, cons
     dl->AddText(font, fs, ImVec2(a.x - pad - w, y - 0.5f * fs), o.text, s.c_str());
   }
   const float xlabel_w = o.x_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.x_label.c_str()).x;
-  const std::vector<double> xt = NiceTicks(m.x0, m.x1, std::max(2, static_cast<int>((b.x - a.x) / (5.f * fs))));
+  const std::vector<double> xt =
+      NiceTicks(m.x0, m.x1, std::max(2, static_cast<int>((b.x - a.x) / (5.f * fs))));
   const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.;
   for (double v : xt) {
     const float x = m(v, m.y0).x;
@@ -249,13 +250,19 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
   const float pad = 4.f;
   float hx = p0.x + pad;  // where the header's text ends
   if (!o.title.empty()) hx += font->CalcTextSizeA(fs, 1e9f, 0.f, o.title.c_str()).x + 2 * pad;
-  const float ylabel_w = o.y_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.y_label.c_str()).x + 2 * pad;
+  const float ylabel_w =
+      o.y_label.empty() ? 0.f : font->CalcTextSizeA(fs, 1e9f, 0.f, o.y_label.c_str()).x + 2 * pad;
   bool any_label = false;
   for (const PlotSeries& s : series) any_label |= !s.label.empty();
+  // A narrow plot: the y label on a line of its own below the title (never over the next plot).
+  const bool ylabel_below = !o.title.empty() && !o.y_label.empty() && hx + ylabel_w > p1.x - pad;
+  const float ylabel_x = ylabel_below ? p0.x + pad : hx;
   LegendLayout legend;
   if (o.legend && any_label)
-    legend = LayoutLegend(font, fs, series, p1.x - pad - hx - ylabel_w, p1.x - p0.x - 2 * pad);
+    legend = LayoutLegend(font, fs, series, p1.x - pad - (ylabel_below ? ylabel_x : hx) - ylabel_w,
+                          p1.x - p0.x - 2 * pad);
   const int header_lines =
+      (ylabel_below ? 1 : 0) +
       std::max<int>(o.title.empty() && o.y_label.empty() ? 0 : 1, static_cast<int>(legend.lines.size()));
   const float header = header_lines * (fs + pad);
   std::vector<double> yt =
@@ -280,8 +287,8 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
   const Mapper m{x0, x1, y0, y1, a, b};
   DrawAxes(dl, font, fs, o, m, yt);
   if (!o.title.empty()) dl->AddText(font, fs, ImVec2(p0.x + pad, p0.y + pad), o.title_color, o.title.c_str());
-  if (!o.y_label.empty()) dl->AddText(font, fs, ImVec2(hx, p0.y + pad), o.text, o.y_label.c_str());
-  float ly = p0.y + pad;
+  float ly = p0.y + pad + (ylabel_below ? fs + pad : 0.f);
+  if (!o.y_label.empty()) dl->AddText(font, fs, ImVec2(ylabel_x, ly), o.text, o.y_label.c_str());
   for (const auto& line : legend.lines) {
     if (!line.empty()) DrawLegendLine(dl, font, fs, o, line, p1.x - pad, ly);
     ly += fs + pad;
