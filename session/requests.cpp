@@ -24,20 +24,25 @@ bool SameGains(const ControllerGains& a, const ControllerGains& b) {
 }
 
 // One function per request (RequestQueue: ApplyRequests visits them in order).
-std::string Do(Session& s, const SetJointFailed& q) {
-  s.set_joint_failed(q.joint, q.failed);
-  return std::string();
+std::string Do(Session& s, const SetJointFailed& q) { return s.set_joint_failed(q.joint, q.failed, q.spec); }
+
+// " (locked)" after a failure in a mode other than free.
+std::string ModeNote(bool fail, const FailureSpec& spec) {
+  return fail && spec.mode != FailureMode::kFree ? std::string(" (") + LabelOf(spec.mode) + ")"
+                                                 : std::string();
 }
 
 std::string Do(Session& s, const ToggleJoint& q) {
-  s.toggle_joint(q.joint);
-  return fmt::format("joint {} {}", q.joint + 1, s.joint_failed(q.joint) ? "failed" : "repaired");
+  const std::string err = s.toggle_joint(q.joint, q.spec);
+  if (!err.empty()) return err;
+  return fmt::format("joint {} {}{}", q.joint + 1, s.joint_failed(q.joint) ? "failed" : "repaired",
+                     ModeNote(s.joint_failed(q.joint), q.spec));
 }
 
 std::string Do(Session& s, const ScheduleFailure& q) {
-  s.schedule().push_back({q.joint, q.at, q.fail, false});
-  return fmt::format("joint {} will be {} at t = {:.2f} s", q.joint + 1,
-                     q.fail ? "failed" : "repaired", q.at);
+  s.schedule().push_back({q.joint, q.at, q.fail, false, q.spec});
+  return fmt::format("joint {} will be {}{} at t = {:.2f} s", q.joint + 1, q.fail ? "failed" : "repaired",
+                     ModeNote(q.fail, q.spec), q.at);
 }
 
 std::string Do(Session& s, const CancelScheduled& q) {
@@ -129,10 +134,10 @@ std::string Do(Session& s, const AddObstacle& q) {
   const std::string err = s.set_obstacles(w);
   if (!err.empty()) return "not applied: " + err;
   return q.obstacle.type == Obstacle::Type::kCircle
-             ? fmt::format("obstacle {} added: circle at ({:.2f}, {:.2f}) m, r = {:.2f} m",
-                           w.size(), q.obstacle.x, q.obstacle.y, q.obstacle.r)
-             : fmt::format("obstacle {} added: box at ({:.2f}, {:.2f}) m, {:.2f} × {:.2f} m",
-                           w.size(), q.obstacle.x, q.obstacle.y, q.obstacle.w, q.obstacle.h);
+             ? fmt::format("obstacle {} added: circle at ({:.2f}, {:.2f}) m, r = {:.2f} m", w.size(),
+                           q.obstacle.x, q.obstacle.y, q.obstacle.r)
+             : fmt::format("obstacle {} added: box at ({:.2f}, {:.2f}) m, {:.2f} × {:.2f} m", w.size(),
+                           q.obstacle.x, q.obstacle.y, q.obstacle.w, q.obstacle.h);
 }
 
 std::string Do(Session& s, const MoveObstacle& q) {
@@ -147,8 +152,7 @@ std::string Do(Session& s, const MoveObstacle& q) {
 
 std::string Do(Session& s, const RemoveObstacle& q) {
   std::vector<Obstacle> w = s.scenario().plant.world.obstacles;
-  if (q.index < 0 || q.index >= static_cast<int>(w.size()) ||
-      !ObstacleActive(w[q.index], s.sim().time()))
+  if (q.index < 0 || q.index >= static_cast<int>(w.size()) || !ObstacleActive(w[q.index], s.sim().time()))
     return fmt::format("not applied: no obstacle {}", q.index + 1);
   // Gone from now on: kept in the world with its end time (the record, a replay and a saved
   // scenario show it until then), or dropped if it was never there during a step.
@@ -179,15 +183,13 @@ std::string Do(Session& s, const ReleaseDrag&) {
 std::string Do(Session& s, const ExportSession& q) {
   std::string tp, mp;
   if (q.timestamped && q.dir.empty()) return std::string("export failed: no output folder set");
-  const std::string dir =
-      q.timestamped ? UniqueOutputPath(q.dir, q.prefix, "", std::time(nullptr)) : q.dir;
+  const std::string dir = q.timestamped ? UniqueOutputPath(q.dir, q.prefix, "", std::time(nullptr)) : q.dir;
   const std::string err = s.export_to(dir, q.trace, &tp, &mp);
   if (!err.empty()) return "export failed: " + err;
   if (q.timestamped)
-    return fmt::format(
-        "exported {}/ ({}, metrics.json, {} rows, t = {:.2f} s)", dir,
-        tp.empty() ? std::string("no trace") : std::filesystem::path(tp).filename().string(),
-        s.rows(), s.sim().time());
+    return fmt::format("exported {}/ ({}, metrics.json, {} rows, t = {:.2f} s)", dir,
+                       tp.empty() ? std::string("no trace") : std::filesystem::path(tp).filename().string(),
+                       s.rows(), s.sim().time());
   if (tp.empty()) return fmt::format("exported {} (no trace)", mp);
   return fmt::format("exported {} and {} ({} rows)", tp, mp, s.rows());
 }
@@ -199,7 +201,8 @@ std::string Apply(Session& s, const Request& r) {
 }  // namespace
 
 bool IsErrorMessage(const std::string& m) {
-  for (const char* p : {"export failed", "not applied", "screenshot failed", "save failed", "resume failed", "error"})
+  for (const char* p :
+       {"export failed", "not applied", "screenshot failed", "save failed", "resume failed", "error"})
     if (m.rfind(p, 0) == 0) return true;
   return false;
 }

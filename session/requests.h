@@ -1,6 +1,7 @@
 #pragma once
-// Requests the UI posts while it draws; the loop applies them between control steps (style.md: the UI never
-// reaches into the simulation mid-step). Each is a plain struct; ApplyRequests runs them in order.
+// Requests the UI posts while it draws; the loop applies them between control steps (docs/architecture.md,
+// "Requests between steps": the UI never reaches into the simulation mid-step). Each is a plain struct;
+// ApplyRequests runs them in order.
 #include <Eigen/Core>
 #include <string>
 #include <variant>
@@ -16,17 +17,22 @@ namespace snakesim {
 
 class Session;
 
+// Failing a joint takes a failure mode and its parameters (sim/failures.h; spec.joint, spec.at are set
+// when it is applied: the joint, now); the default is the paper's free joint.
 struct SetJointFailed {
   int joint;  // 0-based
   bool failed;
+  FailureSpec spec = {};
 };
 struct ToggleJoint {
   int joint;
+  FailureSpec spec = {};  // the mode it fails with (the joints table's "fail as")
 };
 struct ScheduleFailure {
   int joint;
   double at;
   bool fail = true;
+  FailureSpec spec = {};
 };
 struct CancelScheduled {
   int index;

@@ -4,12 +4,17 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/angles.h"
 #include "sim/small_cholesky.h"
 
 namespace snakesim {
 
 SnakeEkf::SnakeEkf(const RobotParams& robot, const FrictionParams& friction, const EkfOptions& options)
-    : robot_(robot), friction_(friction), options_(options), filter_(options.covariance_update) {
+    : robot_(robot),
+      friction_(friction),
+      options_(options),
+      filter_(options.covariance_update),
+      lock_model_(robot, friction) {
   reset(State(robot.n));
 }
 
@@ -107,10 +112,9 @@ void SnakeEkf::predict_one_step(double T_c) {
     x_pred_.head(k) += (0.5 * h * h) * f_.tail(k);
     x_pred_.tail(k).noalias() += (0.5 * h * h) * (A_b_ * f_);
   } else {  // the RK4 step, as PropagateEtaInto computes it
-    Rk4StagesInto(robot_, friction_, x, u_, h, f_, propagation_);
-    const PropagationWorkspace& w = propagation_;
+    EtaDotRk4StagesInto(robot_, friction_, x, u_, h, f_, propagation_);
     x_pred_ = x;
-    x_pred_ += (h / 6.) * (f_ + 2. * w.k2 + 2. * w.k3 + w.k4);
+    Rk4Advance(x_pred_, h, f_, propagation_.rk4);
   }
   filter_.predict_second_order(x_pred_, A_b_, h, Q_);
 }
@@ -122,14 +126,13 @@ KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
   rows_.push_back(1);
   rows_.push_back(2);
   for (int i = 0; i < joints; ++i) {
-    const bool measured = i >= static_cast<int>(y.phi_measured.size()) || y.phi_measured[i];
-    if (measured) rows_.push_back(3 + i);
+    if (y.measured(i)) rows_.push_back(3 + i);
   }
   const int m = static_cast<int>(rows_.size());
   nu_.resize(m);
   for (int j = 0; j < m; ++j) {
     double v = y.q(rows_[j]) - filter_.x()(rows_[j]);
-    if (options_.wrap_angle_innovation && rows_[j] >= 2) v = std::remainder(v, 2. * M_PI);
+    if (options_.wrap_angle_innovation && rows_[j] >= 2) v = WrapAngle(v);
     nu_(j) = v;
   }
   if (R_.rows() != m) R_ = Eigen::MatrixXd::Identity(m, m) * (options_.sigma_meas * options_.sigma_meas);
@@ -138,7 +141,18 @@ KalmanUpdateInfo SnakeEkf::correct(const Measurement& y) {
 }
 
 const State& SnakeEkf::update(double t, const Eigen::VectorXd& tau_prev, const Measurement& y, const State&) {
-  if (have_time_) predict(tau_prev, t - t_prev_);
+  if (have_time_) {
+    if (y.known.any_locked()) {
+      // The filter's model has no constraint: it is told the locks' reaction as their joints' torque at
+      // the mean (SnakeModel::LockReactionInto, docs/model.md eq. L2), so that its q̈_L = 0 there.
+      const Eigen::Index k = filter_.x().size() / 2;
+      tau_locked_ = tau_prev;
+      lock_model_.LockReactionInto(filter_.x().head(k), filter_.x().tail(k), y.known.locked, tau_locked_);
+      predict(tau_locked_, t - t_prev_);
+    } else {
+      predict(tau_prev, t - t_prev_);
+    }
+  }
   have_time_ = true;
   t_prev_ = t;
   correct(y);

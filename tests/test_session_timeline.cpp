@@ -134,6 +134,31 @@ TEST(SessionTimeline, ResumeAfterGainsFailuresAndSteeringEqualsAFreshRunBitForBi
   TimelineCheckResume(sc, before, 5.0, 4.6, after, 5.5);
 }
 
+// Issue 22's failure modes through a resume (issue 25's keyframes): a scenario's frozen sensor (the entry a
+// keyframe points at), a weak joint toggled live, a lock that releases, an intermittent joint; on both plants
+// (a Box2D world with a weld resumes from the keyframe before the lock).
+TEST(SessionTimeline, ResumeWithFailureModesEqualsAFreshRunBitForBit) {
+  for (const PlantType plant : {PlantType::kBox2d, PlantType::kModel}) {
+    Scenario sc = test::Default();
+    sc.plant.type = plant;
+    FailureSpec frozen;
+    frozen.joint = 2, frozen.at = 0.8, frozen.mode = FailureMode::kSensorFrozen;
+    sc.failures.push_back(frozen);
+    FailureSpec weak, lock, flicker;
+    weak.mode = FailureMode::kWeak, weak.torque_scale = 0.4;
+    lock.mode = FailureMode::kLocked, lock.release = true, lock.release_after = 0.7;
+    flicker.mode = FailureMode::kIntermittent, flicker.on = 0.3, flicker.off = 0.4;
+    const std::vector<TimelineEvent> before = {
+        {0.5, ToggleJoint{4, weak}},
+        {1.2, ScheduleFailure{6, 1.6, true, lock}},
+        {2.1, SetJointFailed{1, true, flicker}},
+    };
+    const std::vector<TimelineEvent> after = {{0., ToggleJoint{4, weak}}};
+    TimelineCheckResume(sc, before, 3.0, 1.9, after, 2.6);  // the lock on: no keyframe since 1.6 s on Box2D
+    TimelineCheckResume(sc, before, 3.0, 2.7, after, 3.2);  // after its release
+  }
+}
+
 TEST(SessionTimeline, ResumeWithTheEkfAndItsNoiseEqualsAFreshRun) {
   // The EKF and the seeded measurement noise: the resimulation draws the same numbers.
   Scenario sc = LoadScenario(ResolveScenarioPath("case1_right_turn"));
