@@ -22,6 +22,7 @@ struct SessionKeyframe {
   OperatorCommand op_cmd;
   std::function<std::unique_ptr<Reference>()> make_scripted;
   std::vector<int> pending;
+  std::vector<FailureMode> pending_mode;
   std::vector<ScheduledFailure> schedule;
   std::optional<ControllerGains> live_gains;
   std::optional<double> live_period;
@@ -51,6 +52,7 @@ void Session::take_keyframe() {
   k->op_cmd = op_cmd_;
   k->make_scripted = make_scripted_;
   k->pending = pending_;
+  k->pending_mode = pending_mode_;
   k->schedule = schedule_;
   k->live_gains = live_gains_;
   k->live_period = live_period_;
@@ -99,6 +101,7 @@ void Session::restore_keyframe(const SessionKeyframe& k) {
   op_ = mode_ == ReferenceMode::kOperator ? static_cast<OperatorReference*>(&sim_->reference()) : nullptr;
   make_scripted_ = k.make_scripted;
   pending_ = k.pending;
+  pending_mode_ = k.pending_mode;
   schedule_ = k.schedule;
   live_gains_ = k.live_gains;
   live_period_ = k.live_period;
@@ -124,6 +127,7 @@ void Session::adopt(Session& r) {
   r.op_ = nullptr;
   make_scripted_ = r.make_scripted_;
   pending_ = r.pending_;
+  pending_mode_ = r.pending_mode_;
   schedule_ = r.schedule_;
   live_gains_ = r.live_gains_;
   live_period_ = r.live_period_;
@@ -180,8 +184,8 @@ std::string Session::begin_resume(long row, bool background) {
     return poll_resume();
   }
   const ResumeProgress p = resume_->progress();
-  return fmt::format("resuming from t = {:.3f} s: {} control steps to resimulate from {} (t = {:.3f} s)", p.to_t,
-                     p.total, p.from_keyframe ? "a keyframe" : "the start", p.from_t);
+  return fmt::format("resuming from t = {:.3f} s: {} control steps to resimulate from {} (t = {:.3f} s)",
+                     p.to_t, p.total, p.from_keyframe ? "a keyframe" : "the start", p.from_t);
 }
 
 ResumeProgress Session::resume_progress() const { return resume_ ? resume_->progress() : ResumeProgress{}; }
@@ -198,8 +202,9 @@ std::string Session::poll_resume() {
     return fmt::format("resume cancelled: the run is as it was (t = {:.3f} s)", sim_->time());
   if (!job->failure().empty()) return "resume failed: " + job->failure();
   adopt(job->resumed());
-  return fmt::format("resumed from t = {:.3f} s ({} control steps resimulated from {} at t = {:.3f} s in {:.2f} s)",
-                     sim_->time(), p.done, p.from_keyframe ? "a keyframe" : "the start", p.from_t, p.elapsed_s);
+  return fmt::format(
+      "resumed from t = {:.3f} s ({} control steps resimulated from {} at t = {:.3f} s in {:.2f} s)",
+      sim_->time(), p.done, p.from_keyframe ? "a keyframe" : "the start", p.from_t, p.elapsed_s);
 }
 
 }  // namespace snakesim

@@ -60,9 +60,12 @@ std::shared_ptr<const SimulationSnapshot> Simulation::snapshot() const {
   s->failed = failed_;
   s->override_ = override_;
   s->override_spec = override_spec_;
-  for (const auto& [from, to] :
-       {std::pair{&active_, &s->active}, {&locked_by_, &s->locked_by}, {&frozen_by_, &s->frozen_by}})
-    for (const FailureSpec* f : *from) to->push_back(fault_index(f));
+  auto indices = [this](const std::vector<const FailureSpec*>& from, std::vector<int>& to) {
+    for (const FailureSpec* f : from) to.push_back(fault_index(f));
+  };
+  indices(active_, s->active);
+  indices(locked_by_, s->locked_by);
+  indices(frozen_by_, s->frozen_by);
   s->now = now_;
   s->conditions = conditions_;
   s->next_conditions = next_conditions_;
@@ -96,11 +99,13 @@ void Simulation::restore(const SimulationSnapshot& s) {
   failed_ = s.failed;
   override_ = s.override_;
   override_spec_ = s.override_spec;
-  for (const auto& [from, to] :
-       {std::pair{&s.active, &active_}, {&s.locked_by, &locked_by_}, {&s.frozen_by, &frozen_by_}}) {
-    to->clear();
-    for (int k : *from) to->push_back(fault_at(k));
-  }
+  auto entries = [this](const std::vector<int>& from, std::vector<const FailureSpec*>& to) {
+    to.clear();
+    for (int k : from) to.push_back(fault_at(k));
+  };
+  entries(s.active, active_);
+  entries(s.locked_by, locked_by_);
+  entries(s.frozen_by, frozen_by_);
   now_ = s.now;
   conditions_ = s.conditions;
   next_conditions_ = s.next_conditions;
