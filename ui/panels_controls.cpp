@@ -92,8 +92,8 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
     if (turns == 0)
       ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
     else
-      ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad %+d turn%s)", ref.w(0), ref.w(1), WrapAngle(ref.w(2)), turns,
-                  std::abs(turns) == 1 ? "" : "s");
+      ImGui::TextWrapped("w^r = (%.3f, %.3f, %+.2f rad %+d turn%s)", ref.w(0), ref.w(1), WrapAngle(ref.w(2)),
+                         turns, std::abs(turns) == 1 ? "" : "s");
     ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
                 WrapAngle(ref.w(2) - q_shown(2)));
   };
