@@ -27,6 +27,7 @@ class ModelPlant : public Plant {
   const RobotParams& robot() const override { return model_.robot(); }
   const FrictionParams& friction() const override { return model_.friction(); }
   std::string name() const override { return "model"; }
+  std::unique_ptr<PlantSnapshot> snapshot() const override;  // a copy: every member is plain data
   PlantFeatures features() const override { return PlantFeatures{}; }  // locks only
   void set_joint_conditions(const JointConditions& c) override;
 

@@ -80,14 +80,17 @@ void TimelineCheckResume(const Scenario& sc, const std::vector<TimelineEvent>& b
   Session a(sc, RegisteredReferences());
   std::size_t next = 0;
   TimelineDrive(a, before, &next, TimelineStepsTo(a, t_end));
-  // The instant t0 from the record: its row is the state after k0 steps.
-  const long k0 = RecordRowAtTime(a, t0);
-  const std::optional<TraceRow> shown = RecordedRow(a, k0);
+  // The instant t0 from the record: its row j0 is the state after k0 steps.
+  const long j0 = RecordRowAtTime(a, t0);
+  const std::optional<TraceRow> shown = RecordedRow(a, j0);
   ASSERT_TRUE(shown);
   EXPECT_LE(shown->t, t0 + 1e-12);
   EXPECT_GT(shown->t, t0 - 0.011);
+  std::vector<double> values(TraceWidth(sc.robot.n));
+  long k0 = -1;
+  ASSERT_TRUE(a.read_record(j0, values.data(), &k0));
   RequestQueue q;
-  q.post(ResumeFrom{k0});
+  q.post(ResumeFrom{j0});
   const std::vector<std::string> m = ApplyRequests(a, q);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_NE(m[0].find("resumed from"), std::string::npos) << m[0];
@@ -95,7 +98,7 @@ void TimelineCheckResume(const Scenario& sc, const std::vector<TimelineEvent>& b
   EXPECT_EQ(a.sim().time(), shown->t);
   EXPECT_TRUE(TimelineSameBits(a.sim().true_state().q, shown->x.q)) << "the resumed state is the record's";
   EXPECT_TRUE(TimelineSameBits(a.sim().true_state().qd, shown->x.qd));
-  EXPECT_EQ(a.rows(), k0);
+  EXPECT_EQ(a.rows(), j0) << "the record keeps the rows before the instant resumed";
 
   Session b(sc, RegisteredReferences());
   std::size_t next_b = 0;
@@ -131,6 +134,31 @@ TEST(SessionTimeline, ResumeAfterGainsFailuresAndSteeringEqualsAFreshRunBitForBi
   TimelineCheckResume(sc, before, 5.0, 4.6, after, 5.5);
 }
 
+// Issue 22's failure modes through a resume (issue 25's keyframes): a scenario's frozen sensor (the entry a
+// keyframe points at), a weak joint toggled live, a lock that releases, an intermittent joint; on both plants
+// (a Box2D world with a weld resumes from the keyframe before the lock).
+TEST(SessionTimeline, ResumeWithFailureModesEqualsAFreshRunBitForBit) {
+  for (const PlantType plant : {PlantType::kBox2d, PlantType::kModel}) {
+    Scenario sc = test::Default();
+    sc.plant.type = plant;
+    FailureSpec frozen;
+    frozen.joint = 2, frozen.at = 0.8, frozen.mode = FailureMode::kSensorFrozen;
+    sc.failures.push_back(frozen);
+    FailureSpec weak, lock, flicker;
+    weak.mode = FailureMode::kWeak, weak.torque_scale = 0.4;
+    lock.mode = FailureMode::kLocked, lock.release = true, lock.release_after = 0.7;
+    flicker.mode = FailureMode::kIntermittent, flicker.on = 0.3, flicker.off = 0.4;
+    const std::vector<TimelineEvent> before = {
+        {0.5, ToggleJoint{4, weak}},
+        {1.2, ScheduleFailure{6, 1.6, true, lock}},
+        {2.1, SetJointFailed{1, true, flicker}},
+    };
+    const std::vector<TimelineEvent> after = {{0., ToggleJoint{4, weak}}};
+    TimelineCheckResume(sc, before, 3.0, 1.9, after, 2.6);  // the lock on: no keyframe since 1.6 s on Box2D
+    TimelineCheckResume(sc, before, 3.0, 2.7, after, 3.2);  // after its release
+  }
+}
+
 TEST(SessionTimeline, ResumeWithTheEkfAndItsNoiseEqualsAFreshRun) {
   // The EKF and the seeded measurement noise: the resimulation draws the same numbers.
   Scenario sc = LoadScenario(ResolveScenarioPath("case1_right_turn"));
@@ -159,7 +187,7 @@ TEST(SessionTimeline, ResumeAfterAResetReplaysWhatTheResetCarriedOver) {
   q.post(ToggleJoint{6});
   ApplyRequests(a, q);
   for (int k = 0; k < 600; ++k) a.step();
-  q.post(ResumeFrom{900});
+  q.post(ResumeFrom{RecordRowAtTime(a, 0.9)});  // the row of step 900 (t = 0.9 s)
   ApplyRequests(a, q);
   ASSERT_EQ(a.sim().steps(), 900);
 
@@ -185,16 +213,18 @@ TEST(SessionTimeline, ScrubbingMovesTheCursorOverTheRecordAndBackToLive) {
   ScrubBy(c, s, -0.5);
   ASSERT_FALSE(c.live());
   EXPECT_NEAR(c.shown->t, 1.5, 1e-9);
-  EXPECT_EQ(c.row, 1500);
+  EXPECT_EQ(c.row, 150);  // a row every 10 ms (SessionOptions::record_period)
   ScrubBy(c, s, -10.);
   EXPECT_EQ(c.row, 0);
   EXPECT_EQ(c.shown->t, 0.);
   ScrubBy(c, s, 0.25);
-  EXPECT_EQ(c.row, 250);
+  EXPECT_EQ(c.row, 25);
   // The row read back is the one the step wrote.
   std::vector<double> v(TraceWidth(s.scenario().robot.n));
-  ASSERT_TRUE(s.read_record(250, v.data()));
+  long step = -1;
+  ASSERT_TRUE(s.read_record(25, v.data(), &step));
   EXPECT_EQ(v[1], c.shown->x.q(0));
+  EXPECT_EQ(step, 250);
   ScrubBy(c, s, 100.);
   EXPECT_TRUE(c.live());
   // A reset under a scrubbed cursor goes back to live.

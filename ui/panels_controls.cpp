@@ -1,8 +1,10 @@
 // The control panel: its window, the steering and the joints sections.
 #include <imgui.h>
+#include <imgui_internal.h>  // GImGui->CurrentItemFlags: RememberWidget
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "sim/angles.h"
@@ -40,9 +42,20 @@ ScreenRect BeginPanel(const char* name, bool* open, Panel which, PanelPlacement*
   return now;
 }
 
+void DisabledTextWrapped(const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
 void RememberWidget(UiState& ui, const char* name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   ui.widgets[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
+  // Disabled (BeginDisabled): scripts and tests can tell (ImGui 1.86 has no public query).
+  if (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled)
+    ui.disabled_widgets.insert(name);
+  else
+    ui.disabled_widgets.erase(name);
 }
 
 void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
@@ -54,8 +67,9 @@ void DrawControls(UiState& ui, const Session& s, RequestQueue& q) {
   ImGui::TextWrapped("%s", s.scenario().name.c_str());
   if (!s.scenario().description.empty() && ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", s.scenario().description.c_str());
-  ImGui::TextDisabled("%s plant, %s controller, %s estimator", ToString(s.scenario().plant.type),
-                      s.controller_name().c_str(), s.estimator_name().c_str());
+  // Wrapped: at 800×500 the line is wider than the panel.
+  DisabledTextWrapped(std::string(ToString(s.scenario().plant.type)) + " plant, " + s.controller_name() +
+                      " controller, " + s.estimator_name() + " estimator");
   ImGui::Spacing();
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.f);  // room for the labels on the right
   if (Section(ui, "Steering", "steering", true)) SteeringSection(ui, s, q);
@@ -76,7 +90,13 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
   const RefSample& ref = ShownRow(ui.timeline, s).ref;
   const Eigen::VectorXd& q_shown = ShownState(ui.timeline, s).q;
   auto shown_values = [&]() {
-    ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
+    // θ^r wrapped to (−π, π], with its whole turns (it winds without bound in a long run).
+    const int turns = static_cast<int>(std::lround((ref.w(2) - WrapAngle(ref.w(2))) / (2. * M_PI)));
+    if (turns == 0)
+      ImGui::Text("w^r = (%.3f, %.3f, %+.2f rad)", ref.w(0), ref.w(1), ref.w(2));
+    else
+      ImGui::TextWrapped("w^r = (%.3f, %.3f, %+.2f rad %+d turn%s)", ref.w(0), ref.w(1), WrapAngle(ref.w(2)),
+                         turns, std::abs(turns) == 1 ? "" : "s");
     ImGui::Text("error %.3f m, %+.3f rad", std::hypot(ref.w(0) - q_shown(0), ref.w(1) - q_shown(1)),
                 WrapAngle(ref.w(2) - q_shown(2)));
   };
@@ -109,11 +129,11 @@ void SteeringSection(UiState& ui, const Session& s, RequestQueue& q) {
       ImGui::SameLine();
       if (ImGui::SmallButton("clear (T)")) q.post(ClearTarget{});
     } else {
-      ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+      DisabledTextWrapped(ui.timeline.replay ? "replay: the recorded reference"
                                              : "W/S speed, A/D turn, X stop; right-click: target");
     }
   } else {
-    ImGui::TextDisabled(ui.timeline.replay ? "replay: the recorded reference"
+    DisabledTextWrapped(ui.timeline.replay ? "replay: the recorded reference"
                                            : "steering keys or a right-click take over");
   }
   ImGui::EndDisabled();
@@ -204,23 +224,34 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
       ImGui::Text("%d", j + 1);
       ImGui::TableNextColumn();
       bool f = failed;
+      ImGui::BeginDisabled(ui.timeline.replay);  // a replay has no run to fail a joint of
       if (ImGui::Checkbox("##failed", &f)) q.post(SetJointFailed{j, f, ui.fail_as});
+      ImGui::EndDisabled();
       if (const std::optional<FailureMode> m = ShownJointFault(ui.timeline, s, j);
           m && *m != FailureMode::kFree) {
         ImGui::SameLine();
         ImGui::TextDisabled("%s", LabelOf(*m));
       }
       ImGui::TableNextColumn();
-      if (failed)
-        ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%+7.1f", x.q(3 + j) * 180. / M_PI);
+      // φ wrapped to (−180°, 180°], with the whole turns it has wound through (sim/angles.h).
+      char phi[48];
+      const int turns = Winding(x.q(3 + j));
+      if (turns != 0)
+        std::snprintf(phi, sizeof phi, "%+7.1f %+d turn%s", WrapAngle(x.q(3 + j)) * 180. / M_PI, turns,
+                      std::abs(turns) == 1 ? "" : "s");
       else
-        ImGui::Text("%+7.1f", x.q(3 + j) * 180. / M_PI);
+        std::snprintf(phi, sizeof phi, "%+7.1f", WrapAngle(x.q(3 + j)) * 180. / M_PI);
+      if (failed)
+        ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%s", phi);
+      else
+        ImGui::TextUnformatted(phi);
       ImGui::TableNextColumn();
       ImGui::Text("%+8.4f", tau.size() > j ? tau(j) : 0.);
       ImGui::PopID();
     }
     ImGui::EndTable();
   }
+  ImGui::BeginDisabled(ui.timeline.replay);  // the failures of a replay are the recorded ones
   if (ImGui::SmallButton("repair all"))
     for (int j = 0; j < joints; ++j) q.post(SetJointFailed{j, false});
   RememberWidget(ui, "joints.repair_all");
@@ -252,6 +283,8 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
     if (ImGui::SmallButton("x")) q.post(CancelScheduled{i});
     ImGui::PopID();
   }
+  ImGui::EndDisabled();
+  if (ui.timeline.replay) ImGui::TextDisabled("replay: the failures as recorded");
   for (const FailureSpec& f : s.scenario().failures)
     ImGui::TextDisabled("scenario: joint %d %s from %.1f s", f.joint + 1,
                         f.mode == FailureMode::kFree ? "failed" : LabelOf(f.mode), f.at);
