@@ -36,6 +36,7 @@ nav:
       - replay: cli/replay.md
       - reproduce: cli/reproduce.md
       - atlas: cli/atlas.md
+      - tune: cli/tune.md
       - merge: cli/merge.md
       # end generated: cli
   - Python:

@@ -52,7 +52,7 @@ class Simulation:
     def repair_joint(self, joint: int) -> None:
         """Repair joint `joint` (1 ... n-1) from the next control step on."""
     def set_gains(self, *, K_w1: Optional[List[float]] = ..., K_w2: Optional[List[float]] = ..., K_phi: Optional[List[float]] = ..., alpha: Optional[float] = ..., v: Optional[float] = ..., T: Optional[float] = ..., torque_limit: Optional[float] = ...) -> None:
-        """New gains of the cost_descent controller from the next control step on (sim/controller_gains.h): K_w1, K_w2 (3 numbers), K_phi (n-1), the serpenoid alpha, v, T, torque_limit (N m; math.inf: none). Checked by the file reader as controller.gains.* / controller.serpenoid.*; unset ones are kept."""
+        """New gains of the cost-descent controllers (cost_descent, cost_descent_adaptive) from the next control step on (sim/controller_gains.h): K_w1, K_w2 (3 numbers), K_phi (n-1), the serpenoid alpha, v, T, torque_limit (N m; math.inf: none). Checked by CheckGains, the one validator of the window, scripts and the scenario file reader (the same messages); unset ones are kept."""
     def gains(self) -> dict:
         """The controller's gains now (a dict with set_gains' keys)."""
     def set_operator_command(self, speed: float, turn_rate: float = ..., restart: bool = ...) -> None:
@@ -66,13 +66,17 @@ class Simulation:
     def export(self, dir: Any) -> tuple:
         """Write dir/trace.csv and dir/metrics.json of the run so far (the formats of `snakesim run`)."""
 
-def _atlas(scenario: Any, joints: List[int], times: List[float], pairs: bool, seeds: List[int], controllers: List[str], tracked_below: float, duration: Optional[float], out: Optional[str], jobs: int, source: Optional[str]) -> dict: ...
+def _atlas(scenario: Any, joints: List[int], times: List[float], pairs: bool, seeds: List[int], controllers: List[str], modes: List[str], tracked_below: float, recovered_within: float, duration: Optional[float], out: Optional[str], jobs: int, source: Optional[str]) -> dict: ...
+
+def _objective(scenario: Any, params: dict, failures: Any, seeds: Optional[List[int]], objective: str, maxima: dict, recovered_within: float, divergence_penalty: float, jobs: int, source: Optional[str], details: bool) -> Any: ...
 
 def _read_trace_csv(path: str) -> dict: ...
 
-def _run(scenario: Any, out: Optional[str], duration: Optional[float], plant: Optional[str], source: Optional[str], trace: Optional[str] = ..., trace_format: str = ..., trace_every: int = ...) -> tuple: ...
+def _run(scenario: Any, out: Optional[str], duration: Optional[float], plant: Optional[str], source: Optional[str], trace: Optional[str] = ..., trace_format: Optional[str] = ..., trace_every: Optional[int] = ...) -> tuple: ...
 
 def _sweep(scenario: Any, param: str, values: List[float], out: Optional[str], jobs: int, duration: Optional[float], plant: Optional[str], traces: bool, source: Optional[str]) -> dict: ...
+
+def _tune(scenario: Any, params: List[Tuple[str, float, float, bool, bool]], failures: Any, tune_seeds: List[int], eval_seeds: List[int], objective: str, maxima: dict, optimizer: str, budget: int, initial_step: float, per_joint: bool, recovered_within: float, divergence_penalty: float, out: str, resume: bool, jobs: int, source: Optional[str]) -> Any: ...
 
 def assets_dir() -> str:
     """The directory holding scenarios/ (io/assets.h)."""
