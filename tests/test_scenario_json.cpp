@@ -65,7 +65,7 @@ TEST(ScenarioJson, ControllerTypesRoundTrip) {
 TEST(ScenarioJson, SessionExportPutsTheScenarioIntoTraceH5) {
   Scenario sc = test::Default();
   sc.robot.J = 3e-4;  // an edit in the app's robot panel: the document says what ran, not the file
-  Session s(sc);
+  Session s(sc, {}, SessionOptions::EveryStep());
   for (int k = 0; k < 20; ++k) ASSERT_TRUE(s.step());
   const std::string dir = test::TempDir("export_scenario_h5");
   RequestQueue q;

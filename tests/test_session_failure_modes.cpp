@@ -86,13 +86,18 @@ void SfCheckResume(const Scenario& sc) {
   EXPECT_EQ(a.joint_fault(5), FailureMode::kWeak);
   EXPECT_EQ(a.joint_fault(1), FailureMode::kIntermittent);
   EXPECT_FALSE(a.joint_fault(3));
-  const long k0 = RecordRowAtTime(a, 1.25);
-  const std::optional<TraceRow> shown = RecordedRow(a, k0);
+  // The record's row j0 nearest 1.25 s is the state after k0 control steps (the record keeps a row every
+  // record_period, not every step).
+  const long j0 = RecordRowAtTime(a, 1.25);
+  const std::optional<TraceRow> shown = RecordedRow(a, j0);
   ASSERT_TRUE(shown);
   EXPECT_EQ(shown->fault[3], FaultCode(FailureMode::kLocked)) << "the record keeps the mode";
   EXPECT_EQ(shown->fault[5], FaultCode(FailureMode::kWeak));
+  std::vector<double> values(TraceWidth(sc.robot.n));
+  long k0 = -1;
+  ASSERT_TRUE(a.read_record(j0, values.data(), &k0));
   RequestQueue q;
-  q.post(ResumeFrom{k0});
+  q.post(ResumeFrom{j0});
   ApplyRequests(a, q);
   ASSERT_EQ(a.sim().steps(), k0);
   Session b(sc, RegisteredReferences());

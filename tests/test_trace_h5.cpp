@@ -125,7 +125,7 @@ TEST(TraceH5, WriterRoundTripsNanAndIsAbsentUntilCommitted) {
 }
 
 TEST(TraceH5, SessionExportsH5EveryKthStepOrNoTrace) {
-  Session s(test::Default());
+  Session s(test::Default(), {}, SessionOptions::EveryStep());  // a row per control step, as scripts record
   for (int k = 0; k < 50; ++k) ASSERT_TRUE(s.step());
   const std::string csv = TempDir("export_csv"), h5 = TempDir("export_h5"), none = TempDir("export_none");
   std::string tp, mp;

@@ -1,7 +1,8 @@
 // The Export panel's trace options (ui/panels_misc.cpp): a script opens it, chooses h5 and clicks export;
-// the new timestamped folder holds trace.h5 with every k-th control step (the panel's every-k field).
+// the new timestamped folder holds trace.h5 with every k-th recorded row (the panel's every-k field).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "io/scenario_file.h"
@@ -30,9 +31,12 @@ TEST(UiExportPanel, ExportsTheChosenTraceFormatEveryKthStep) {
     ASSERT_TRUE(std::filesystem::exists(e.path() / "trace.h5")) << e.path();
     EXPECT_TRUE(std::filesystem::exists(e.path() / "metrics.json"));
     const TraceData t = LoadTrace((e.path() / "trace.h5").string());
-    ASSERT_GT(t.rows, 10u);
+    // The window's record keeps a row every record_period (docs/live_sessions.md): every 3rd of those, over
+    // the 0.2 s before the click.
+    const double row_dt = std::max(s.options().record_period, s.control_dt());
+    ASSERT_GE(t.rows, 6u);
     const std::vector<double>& time = *t.column("t");
-    EXPECT_NEAR(time[1] - time[0], 3. * s.control_dt(), 1e-12);
+    EXPECT_NEAR(time[1] - time[0], 3. * row_dt, 1e-9);
     EXPECT_FALSE(ReadTraceH5Info((e.path() / "trace.h5").string()).scenario_json.empty());  // as run
   }
   EXPECT_EQ(exports, 1);
