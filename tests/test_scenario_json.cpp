@@ -77,7 +77,11 @@ TEST(ScenarioJson, SessionExportPutsTheScenarioIntoTraceH5) {
   ASSERT_FALSE(t.scenario_json.empty());
   const Scenario back = ParseScenario(nlohmann::json::parse(t.scenario_json), "trace.h5");
   EXPECT_EQ(back.robot.J, 3e-4);
-  EXPECT_EQ(back.name, sc.name);
+  // The session as run is a scenario of its own (session/scenario_snapshot.h SessionScenario): its name says
+  // so, and its description is generated.
+  EXPECT_EQ(back.name, sc.name + "-session");
+  EXPECT_NE(back.description, sc.description);
+  // The attribute names the scenario the session started from (with scenario_source, its file).
   EXPECT_EQ(t.scenario_name, sc.name);
 }
 

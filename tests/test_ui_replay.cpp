@@ -1,8 +1,11 @@
 // Replay (session/timeline.h LoadRecord, `snakesim replay`, `render --trace`): a run exported as trace.csv
 // and drawn from the trace's rows at time T looks like the live run drawn at T.
 //   Viewport alone: at most 0.5 % of the pixels differ by more than 24/255 (the screenshot tests'
-//   tolerance); with every panel: 3 % (the toolbar says "of 20.000 s (replay)", the slider sits elsewhere,
-//   the steering readout is the replay Session's own t = 0). The measured fractions are printed.
+//   tolerance); with every panel: 10 % (the toolbar says "of 19.990 s (replay)", the slider sits elsewhere,
+//   the Steering section says "replay: the recorded reference" on one line where the live run has two lines
+//   of key hints, which moves the Joints table below it by a line: 7.9 % measured). The measured fractions
+//   are printed. The session records a row every 10 ms (SessionOptions::record_period), so the export of
+//   20 s holds 2000 rows.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -31,7 +34,7 @@ double ReplayDiff(const std::string& panels, double max_fraction) {
 
   Session replay(sc);
   LoadRecord(replay, LoadTrace(dir + "/trace.csv"));
-  EXPECT_EQ(replay.rows(), 20000);
+  EXPECT_EQ(replay.rows(), 2000);  // 20 s at record_period 10 ms
   UiState rui;
   rui.timeline.replay = true;
   rui.timeline.row = RecordRowAtTime(replay, 8.);
@@ -61,7 +64,7 @@ double ReplayDiff(const std::string& panels, double max_fraction) {
 
 TEST(UiReplay, TheViewportOfATraceAtTLooksLikeTheLiveRunAtT) { ReplayDiff("none", 0.005); }
 
-TEST(UiReplay, WithEveryPanelTheReplayStaysClose) { ReplayDiff("all", 0.03); }
+TEST(UiReplay, WithEveryPanelTheReplayStaysClose) { ReplayDiff("all", 0.10); }
 
 }  // namespace
 }  // namespace snakesim::ui
