@@ -2,11 +2,12 @@
 
 #include <GLFW/glfw3.h>
 
-#include <algorithm>
-
 #include "imgui_impl_glfw.h"
 
 namespace snakesim::app {
+
+static_assert(GLFW_RELEASE == 0 && GLFW_PRESS == 1 && GLFW_REPEAT == 2, "session/key_queue.h's actions");
+static_assert(GLFW_KEY_LEFT_SHIFT == 340 && GLFW_KEY_RIGHT_SUPER == 347, "session/key_queue.h's modifiers");
 
 void KeyRelay::install(GLFWwindow* window) {
   glfwSetWindowUserPointer(window, this);
@@ -23,13 +24,8 @@ void KeyRelay::OnKey(GLFWwindow* window, int key, int scancode, int action, int 
 }
 
 void KeyRelay::deliver(GLFWwindow* window) {
-  changed_.clear();
-  while (!queue_.empty()) {
-    const Event e = queue_.front();
-    // A repeat changes nothing a frame can see twice (ImGui makes its own repeats from the held state).
-    const bool change = e.action != GLFW_REPEAT;
-    if (change && std::find(changed_.begin(), changed_.end(), e.key) != changed_.end()) break;
-    if (change) changed_.push_back(e.key);
+  for (std::size_t k = KeyEventsForFrame(queue_); k > 0; --k) {
+    const KeyEvent e = queue_.front();
     queue_.pop_front();
     ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, e.action, e.mods);
   }

@@ -3,12 +3,12 @@
 // and clears it on release, and a frame sees only the state, so a key pressed and released between two
 // frames (a quick tap, xdotool, a slow llvmpipe frame) is never seen, and two presses of one key between two
 // frames count once. KeyRelay queues every key event (in order) and hands ImGui, before each frame, the
-// events up to the first that would make a key change twice in that frame: every press reaches a frame of
-// its own (n quick presses of one key take 2n frames), and the order of all events, modifiers included, is
-// kept, so that Ctrl still holds when a quick Ctrl+E's E is seen. (Mouse clicks need no help: the backend
-// already latches presses.)
+// events session/key_queue.h's KeyEventsForFrame allows: every press reaches a frame of its own, and a
+// modifier released after a letter's press waits a frame, so that Ctrl still holds when a quick Ctrl+E's E
+// is seen. (Mouse clicks need no help: the backend already latches presses.)
 #include <deque>
-#include <vector>
+
+#include "session/key_queue.h"
 
 struct GLFWwindow;
 
@@ -24,12 +24,8 @@ class KeyRelay {
   std::size_t queued() const { return queue_.size(); }
 
  private:
-  struct Event {
-    int key, scancode, action, mods;
-  };
   static void OnKey(GLFWwindow* window, int key, int scancode, int action, int mods);
-  std::deque<Event> queue_;
-  std::vector<int> changed_;  // keys changed in the frame being delivered to
+  std::deque<KeyEvent> queue_;
 };
 
 }  // namespace snakesim::app
