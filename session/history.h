@@ -14,8 +14,10 @@ struct History {
   std::size_t capacity = 200000;  // samples kept; the oldest half is dropped beyond it
 
   std::vector<double> t, x_h, y_h, theta_h, xr, yr, thetar, e_pos, e_theta, V, tau_norm;
-  // θ_h and θ_h^r wrapped to (−π, π] (sim/angles.h), NaN at the sample where a wrap jumps by more than π,
-  // so that a plot breaks its line there instead of drawing the jump (the plots' default).
+  // θ_h^r wrapped to (−π, π] (sim/angles.h), and θ_h on its branch, θ_h^r wrapped − e_θ (so the gap drawn
+  // between them is the heading error, never 2π, and θ_h may lie just outside (−π, π]); NaN at the sample
+  // where one jumps by more than π, so that a plot breaks its line there instead of drawing the jump (the
+  // plots' default).
   std::vector<double> theta_hw, thetarw;
   std::vector<std::vector<double>> tau;  // [joint][sample], applied torque
 

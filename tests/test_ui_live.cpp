@@ -163,13 +163,25 @@ TEST(UiLive, AnglesAreShownWrappedWithTheirTurns) {
       ++breaks;
       continue;
     }
-    EXPECT_GT(hist.theta_hw[i], -M_PI);
-    EXPECT_LE(hist.theta_hw[i], M_PI);
-    EXPECT_NEAR(hist.theta_hw[i], WrapAngle(hist.theta_h[i]), 1e-12);
+    // θ_h^r wrapped; θ_h on its branch: the gap drawn is the heading error e_θ, and θ_h is θ_h mod 2π.
+    if (std::isnan(hist.thetarw[i])) continue;  // θ_h^r's own break
+    EXPECT_GT(hist.thetarw[i], -M_PI);
+    EXPECT_LE(hist.thetarw[i], M_PI);
+    EXPECT_NEAR(hist.thetarw[i] - hist.theta_hw[i], hist.e_theta[i], 1e-12);
+    EXPECT_NEAR(WrapAngle(hist.theta_hw[i]), WrapAngle(hist.theta_h[i]), 1e-9);
   }
   EXPECT_NEAR(hist.theta_h.back(), 0.108 * 1999, 1e-9) << "the unwrapped series is kept for the toggle";
-  EXPECT_GE(breaks, 30) << "a line break at each of the ~34 wraps";
-  EXPECT_LE(breaks, 36);
+  // θ_h's line breaks where θ_h^r wraps (0.05 × 1999 / 2π ≈ 16 times) and where e_θ does (0.158 × 1999 / 2π
+  // ≈ 50 times), at most once per sample.
+  EXPECT_GE(breaks, 15);
+  EXPECT_LE(breaks, 68);
+  // The case that the screenshot case2_joint5_failed_20s showed: θ_h^r just below π, θ_h just past it.
+  // Wrapped each on its own they sat 2π apart; θ_h is drawn beside its reference.
+  hist.clear(1);
+  row.ref.w = Eigen::Vector3d(0., 0., M_PI - 0.01);
+  row.x.q(2) = M_PI + 0.05;
+  hist.add(row);
+  EXPECT_NEAR(hist.theta_hw.back() - hist.thetarw.back(), 0.06, 1e-12);
 }
 
 // The number of glyph vertices drawn to the left or right of their clip rectangle (text cut off at a
