@@ -25,7 +25,11 @@ struct RunState {
   double present_ms = 0.;  // wall time in the buffer swap (llvmpipe rasterises there; set by the app)
   double cpu_ms = 0.;      // process CPU time per frame, all threads (llvmpipe's too; set by the app)
   double resume_frame_ms_max = 0.;  // the longest frame while the last resume ran (session/resume.h)
-  long resume_frames = 0;           // frames drawn while it ran
+  // The longest time a frame spent on the resume itself (starting it, polling it, taking its result): what
+  // the resume blocks of a frame; the rest of a frame is drawing, which competes for the cores with the
+  // resume's thread (llvmpipe rasterises on the CPU).
+  double resume_block_ms_max = 0.;
+  long resume_frames = 0;  // frames drawn while it ran
   bool diverged_noted = false;
 };
 

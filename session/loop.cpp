@@ -57,6 +57,7 @@ double UpdateFrameStats(FrontEnd& ui, double real_dt) {
 // While a resume runs (session/resume.h) the requests wait, but Cancel; when it is done, its result.
 bool WhileResuming(FrontEnd& ui, Session& session, RequestQueue& queue, double real_dt) {
   if (!session.resuming()) return false;
+  const auto t0 = std::chrono::steady_clock::now();
   ui.run.resume_frame_ms_max = std::max(ui.run.resume_frame_ms_max, 1e3 * real_dt);
   ++ui.run.resume_frames;
   const auto cancel = [](const Request& r) { return std::holds_alternative<CancelResume>(r); };
@@ -69,6 +70,8 @@ bool WhileResuming(FrontEnd& ui, Session& session, RequestQueue& queue, double r
     ui.log(m, IsErrorMessage(m));
     ui.sim_time = session.sim().time();
   }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ui.run.resume_block_ms_max = std::max(ui.run.resume_block_ms_max, ms);
   return session.resuming();
 }
 
@@ -91,12 +94,15 @@ void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double re
   const bool was_diverged = session.sim().diverged();
   ui.sim_time = session.sim().time();
   KeepOldSession(ui, session, queue);
+  const auto applied0 = std::chrono::steady_clock::now();
   for (const std::string& m : ApplyRequests(session, queue)) {
     ui.log(m, IsErrorMessage(m));
     ui.sim_time = session.sim().time();
   }
   if (session.resuming()) {  // a resume began: its frames are timed from here, the run waits for it
     ui.run.resume_frame_ms_max = 0.;
+    ui.run.resume_block_ms_max =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - applied0).count();
     ui.run.resume_frames = 0;
     UpdateFrameStats(ui, std::clamp(real_dt, 0., 0.1));
     return;

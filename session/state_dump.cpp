@@ -51,6 +51,7 @@ std::string StateJson(const FrontEnd& ui, const Session& s) {
   j["keyframes"] = s.keyframe_count();
   j["resuming"] = s.resuming();
   j["resume_frame_ms_max"] = ui.run.resume_frame_ms_max;
+  j["resume_block_ms_max"] = ui.run.resume_block_ms_max;
   j["resume_frames"] = ui.run.resume_frames;
   j["unsaved_s"] = s.unsaved_seconds();
   j["fps"] = ui.run.fps;
@@ -87,8 +88,8 @@ std::string StateText(const FrontEnd& ui, const Session& s) {
   const Eigen::Vector3d w = s.head_pose();
   const Eigen::Vector3d& r = sim.last_row().ref.w;
   const OperatorCommand& c = s.operator_command();
-  std::string out = fmt::format("t {:.6f}\nsteps {}\nplaying {}\ndiverged {}\n", sim.time(), sim.steps(),
-                                ui.run.playing ? 1 : 0, sim.diverged() ? 1 : 0);
+  std::string out = fmt::format("t {:.6f}\nsteps {}\nplaying {}\nspeed {:g}\ndiverged {}\n", sim.time(),
+                                sim.steps(), ui.run.playing ? 1 : 0, ui.run.speed, sim.diverged() ? 1 : 0);
   out += fmt::format("head {:.6f} {:.6f} {:.6f}\nreference {:.6f} {:.6f} {:.6f}\n", w(0), w(1), w(2), r(0),
                      r(1), r(2));
   out += fmt::format("reference_mode {}\noperator_speed {:.6f}\noperator_turn_rate {:.6f}\n",
@@ -111,6 +112,13 @@ std::string StateText(const FrontEnd& ui, const Session& s) {
       "{:.3f}\nrtf "
       "{:.4f}\n",
       s.rows(), rs.fps, rs.frame_ms, rs.ui_ms, rs.present_ms, rs.sim_ms, rs.cpu_ms, rs.rtf);
+  // The record, the keyframes and the last resume (docs/live_sessions.md), as in StateJson.
+  out += fmt::format(
+      "record_first_row {}\nrecord_mb {:.6f}\nrecord_dir {}\nkeyframes {}\nresuming {}\nresume_frame_ms_max "
+      "{:.3f}\nresume_block_ms_max {:.3f}\nresume_frames {}\nunsaved_s {:.3f}\n",
+      s.first_row(), s.record() ? 1e-6 * static_cast<double>(s.record()->bytes()) : 0.,
+      s.record() ? s.record()->dir() : std::string(), s.keyframe_count(), s.resuming() ? 1 : 0,
+      rs.resume_frame_ms_max, rs.resume_block_ms_max, rs.resume_frames, s.unsaved_seconds());
   const ScreenRect& cr = ui.controls_rect;
   out +=
       fmt::format("content_scale {:.3f}\ndisplay {:.0f} {:.0f}\ncontrols_rect {:.0f} {:.0f} {:.0f} {:.0f}\n",
