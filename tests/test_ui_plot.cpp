@@ -98,5 +98,53 @@ TEST(UiPlot, ANarrowPlotKeepsItsTextInsideItsRectangle) {
   ImGui::DestroyContext(ctx);
 }
 
+// The θ_h plot at 800×500 (case2_right_turn): too short for its title, y label and two legend lines, it
+// drew nothing at all. A plot too short for its legend drops the legend and draws the data; one too small
+// for any data shows its title.
+TEST(UiPlot, AShortPlotDropsItsLegendAndKeepsItsData) {
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(800, 500);
+  io.DeltaTime = 1.f / 60.f;
+  unsigned char* px;
+  int tw, th;
+  io.Fonts->GetTexDataAsRGBA32(&px, &tw, &th);
+  const std::vector<double> x = {0., 1., 2., 3.}, y = {0., 0.5, 0.2, 0.4};
+  const ImU32 blue = IM_COL32(80, 180, 255, 255);
+  const ImVec2 white = io.Fonts->TexUvWhitePixel;
+  // The vertices in the series' colour (its line; the legend's sample too, when there is a legend), and the
+  // glyphs, in a plot of the given height.
+  auto draw = [&](float height, int* line, int* glyphs) {
+    ImGui::NewFrame();
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const int first = dl->VtxBuffer.Size;
+    PlotOptions o;
+    o.title = "θ_h", o.y_label = "[rad], wrapped", o.x_label = "t [s]";
+    DrawPlot(dl, ImVec2(100.f, 100.f), ImVec2(210.f, 100.f + height), o,
+             {{"θ_h^r", x.data(), y.data(), 4, IM_COL32(255, 160, 0, 255), 1.5f, true},
+              {"θ_h", x.data(), y.data(), 4, blue}});
+    *line = *glyphs = 0;
+    for (int i = first; i < dl->VtxBuffer.Size; ++i) {
+      const ImDrawVert& v = dl->VtxBuffer[i];
+      const bool shape = std::abs(v.uv.x - white.x) < 1e-6f && std::abs(v.uv.y - white.y) < 1e-6f;
+      *line += v.col == blue;
+      *glyphs += !shape;
+    }
+    ImGui::EndFrame();
+  };
+  int line = 0, glyphs = 0;
+  draw(75.f, &line, &glyphs);
+  EXPECT_GT(line, 0) << "a 75-px plot draws its data";
+  int tall_line = 0, tall_glyphs = 0;
+  draw(160.f, &tall_line, &tall_glyphs);
+  EXPECT_GT(tall_glyphs, glyphs) << "a tall plot keeps its legend (more text than the short one)";
+  int tiny_line = 0, tiny_glyphs = 0;
+  draw(30.f, &tiny_line, &tiny_glyphs);
+  EXPECT_EQ(tiny_line, 0);
+  EXPECT_GT(tiny_glyphs, 0) << "a plot too small for data still shows its title";
+  ImGui::DestroyContext(ctx);
+}
+
 }  // namespace
 }  // namespace snakesim::ui

@@ -236,18 +236,22 @@ void DrawAxes(ImDrawList* dl, ImFont* font, float fs, const PlotOptions& o, cons
   dl->AddRect(a, b, o.frame);
 }
 
-}  // namespace
+// The header's layout (title, y label, legend) and the data rectangle [a, b] it leaves.
+struct PlotLayout {
+  bool ylabel_below = false;
+  float ylabel_x = 0.f;
+  LegendLayout legend;
+  std::vector<double> yt;
+  ImVec2 a, b;
+  bool fits() const { return b.x - a.x >= 20.f && b.y - a.y >= 10.f; }
+};
 
-void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
-              const std::vector<PlotSeries>& series) {
-  ImFont* font = ImGui::GetFont();
-  const float fs = ImGui::GetFontSize() * o.font_scale;
-  dl->AddRectFilled(p0, p1, o.background, 3.f);
-  double x0, x1, y0, y1;
-  PlotRanges(o, series, &x0, &x1, &y0, &y1);
+PlotLayout LayoutPlot(ImFont* font, float fs, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
+                      const std::vector<PlotSeries>& series, double y0, double y1, bool with_legend) {
   // Layout: the header (title, y label, the legend right-aligned, on more lines when it does not fit
   // beside them), y tick labels on the left, x tick labels below. The legend is never over the data.
   const float pad = 4.f;
+  PlotLayout l;
   float hx = p0.x + pad;  // where the header's text ends
   if (!o.title.empty()) hx += font->CalcTextSizeA(fs, 1e9f, 0.f, o.title.c_str()).x + 2 * pad;
   const float ylabel_w =
@@ -255,24 +259,51 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
   bool any_label = false;
   for (const PlotSeries& s : series) any_label |= !s.label.empty();
   // A narrow plot: the y label on a line of its own below the title (never over the next plot).
-  const bool ylabel_below = !o.title.empty() && !o.y_label.empty() && hx + ylabel_w > p1.x - pad;
-  const float ylabel_x = ylabel_below ? p0.x + pad : hx;
-  LegendLayout legend;
-  if (o.legend && any_label)
-    legend = LayoutLegend(font, fs, series, p1.x - pad - (ylabel_below ? ylabel_x : hx) - ylabel_w,
-                          p1.x - p0.x - 2 * pad);
+  l.ylabel_below = !o.title.empty() && !o.y_label.empty() && hx + ylabel_w > p1.x - pad;
+  l.ylabel_x = l.ylabel_below ? p0.x + pad : hx;
+  if (with_legend && o.legend && any_label)
+    l.legend = LayoutLegend(font, fs, series, p1.x - pad - (l.ylabel_below ? l.ylabel_x : hx) - ylabel_w,
+                            p1.x - p0.x - 2 * pad);
   const int header_lines =
-      (ylabel_below ? 1 : 0) +
-      std::max<int>(o.title.empty() && o.y_label.empty() ? 0 : 1, static_cast<int>(legend.lines.size()));
+      (l.ylabel_below ? 1 : 0) +
+      std::max<int>(o.title.empty() && o.y_label.empty() ? 0 : 1, static_cast<int>(l.legend.lines.size()));
   const float header = header_lines * (fs + pad);
-  std::vector<double> yt =
-      NiceTicks(y0, y1, std::max(2, static_cast<int>((p1.y - p0.y - header) / (2.6f * fs))));
-  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.;
+  l.yt = NiceTicks(y0, y1, std::max(2, static_cast<int>((p1.y - p0.y - header) / (2.6f * fs))));
+  const double ystep = l.yt.size() > 1 ? l.yt[1] - l.yt[0] : 1.;
   float label_w = 0.f;
-  for (double v : yt)
+  for (double v : l.yt)
     label_w = std::max(label_w, font->CalcTextSizeA(fs, 1e9f, 0.f, TickLabel(v, ystep).c_str()).x);
-  ImVec2 a(p0.x + label_w + 2 * pad, p0.y + header + pad), b(p1.x - pad, p1.y - fs - 2 * pad);
-  if (b.x - a.x < 20.f || b.y - a.y < 10.f) return;
+  l.a = ImVec2(p0.x + label_w + 2 * pad, p0.y + header + pad);
+  l.b = ImVec2(p1.x - pad, p1.y - fs - 2 * pad);
+  return l;
+}
+
+}  // namespace
+
+void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
+              const std::vector<PlotSeries>& series) {
+  ImFont* font = ImGui::GetFont();
+  const float fs = ImGui::GetFontSize() * o.font_scale;
+  const float pad = 4.f;
+  dl->AddRectFilled(p0, p1, o.background, 3.f);
+  double x0, x1, y0, y1;
+  PlotRanges(o, series, &x0, &x1, &y0, &y1);
+  // A plot too short for its legend's lines keeps its data and drops the legend (the series' colours are
+  // the same in every plot of the row); one too small for any data shows its title alone.
+  PlotLayout l = LayoutPlot(font, fs, p0, p1, o, series, y0, y1, true);
+  if (!l.fits() && !l.legend.lines.empty()) l = LayoutPlot(font, fs, p0, p1, o, series, y0, y1, false);
+  if (!l.fits()) {
+    dl->PushClipRect(p0, p1, true);
+    if (!o.title.empty())
+      dl->AddText(font, fs, ImVec2(p0.x + pad, p0.y + pad), o.title_color, o.title.c_str());
+    dl->PopClipRect();
+    return;
+  }
+  const bool ylabel_below = l.ylabel_below;
+  const float ylabel_x = l.ylabel_x;
+  const LegendLayout& legend = l.legend;
+  std::vector<double>& yt = l.yt;
+  const ImVec2 a = l.a, b = l.b;
   if (o.equal_aspect) {  // widen the tighter axis so that one metre is as long on both
     const double sx = (x1 - x0) / (b.x - a.x), sy = (y1 - y0) / (b.y - a.y);
     if (sx > sy) {
