@@ -66,7 +66,8 @@ struct FrontEnd {
   // session into keep_dir (timestamped, session/output_dir.h). "" (scripts, tests): no export.
   std::string keep_dir;
   double keep_after_s = 60.;
-  bool duration_noted = false;  // the one-time notice that the run went past the scenario's duration
+  std::size_t diagnosis_logged = 0;  // the session's diagnosis events already in the log
+  bool duration_noted = false;       // the one-time notice that the run went past the scenario's duration
   // > 0: each playing frame advances the run by exactly this much simulated time [s], however long the
   // frame took (a video being recorded: app/window_video.h); 0: wall time × speed within a budget.
   double fixed_sim_step = 0.;

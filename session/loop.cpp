@@ -11,6 +11,8 @@
 #include <thread>
 #include <variant>
 
+#include "sim/failures.h"
+
 namespace snakesim {
 
 void FrontEnd::log(const std::string& text, bool error) {
@@ -75,9 +77,28 @@ bool WhileResuming(FrontEnd& ui, Session& session, RequestQueue& queue, double r
   return session.resuming();
 }
 
+// The detector's declarations since the last frame, into the log (session/diagnosis_events.h); a reset or a
+// resume that dropped some starts again from what is left.
+void LogDiagnosisEvents(FrontEnd& ui, const Session& s) {
+  const std::vector<DiagnosisEvent>& ev = s.diagnosis_events();
+  ui.diagnosis_logged = std::min(ui.diagnosis_logged, ev.size());
+  for (; ui.diagnosis_logged < ev.size(); ++ui.diagnosis_logged) {
+    const DiagnosisEvent& e = ev[ui.diagnosis_logged];
+    const char* mode = e.mode > 0 ? ToString(static_cast<FailureMode>(e.mode - 1)) : "failed";
+    if (e.false_alarm)
+      ui.log(fmt::format("detector: joint {} declared {} at t = {:.3f} s: a false alarm (it has not failed)",
+                         e.joint + 1, mode, e.t),
+             true);
+    else
+      ui.log(fmt::format("detector: joint {} declared {} at t = {:.3f} s, {:.3f} s after it failed",
+                         e.joint + 1, mode, e.t, e.delay));
+  }
+}
+
 }  // namespace
 
 void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double real_dt, double budget_s) {
+  LogDiagnosisEvents(ui, session);
   if (WhileResuming(ui, session, queue, real_dt)) {
     if (std::isinf(budget_s)) {
       // A script or the soak: deterministic, so the frame waits for the resume.

@@ -99,6 +99,7 @@ void Session::rebuild(const Scenario& s) {
   carry_ = 0.;
   serpenoid_fade_ = applied_fade_ = 1.;  // the new controller has the full α
   history_.clear(joints);
+  diagnosis_events_.clear(joints);
   metrics_ = MetricsAccumulator{};
   if (record_) record_->clear(TraceWidth(scenario_.robot.n));
   next_record_t_ = -1e300;
@@ -221,6 +222,7 @@ bool Session::step() {
   const TraceRow& row = sim_->last_row();
   metrics_.add(row);
   history_.add(row);
+  if (scenario_.diagnosis.detector == DetectorKind::kResidual) diagnosis_events_.add(row);
   record_row(row);
   if (sim_->time() >= next_keyframe_t_ - 1e-12) take_keyframe();
   return true;

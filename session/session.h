@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/trace_writer.h"
+#include "session/diagnosis_events.h"
 #include "session/history.h"
 #include "session/input_log.h"
 #include "session/record.h"
@@ -35,10 +36,10 @@ struct ScriptedSource {
 };
 
 struct ScheduledFailure {
-  int joint = 0;      // 0-based
-  double at = 0.;     // sim time [s]
-  bool fail = true;   // fail, or repair
-  bool done = false;  // fired (re-armed by reset)
+  int joint = 0;        // 0-based
+  double at = 0.;       // sim time [s]
+  bool fail = true;     // fail, or repair
+  bool done = false;    // fired (re-armed by reset)
   FailureSpec spec;     // the mode it fails with (sim/failures.h)
   double fired_t = 0.;  // when it fired [s] (the start of the first step at or after `at`)
 };
@@ -213,6 +214,9 @@ class Session {
 
   Eigen::Vector3d head_pose() const;  // [x_h, y_h, θ_1]
   const History& history() const { return history_; }
+  // The fault detector's declarations so far (session/diagnosis_events.h; empty unless diagnosis.detector is
+  // residual).
+  const std::vector<DiagnosisEvent>& diagnosis_events() const { return diagnosis_events_.events(); }
   // Samples the live history keeps (History::capacity; tests make it small to reach its end quickly).
   void set_history_capacity(std::size_t samples) { history_.capacity = samples; }
   long rows() const { return record_ ? record_->rows() : 0; }
@@ -255,11 +259,12 @@ class Session {
   bool fade_on_stop_ = true;
   double serpenoid_fade_ = 1., applied_fade_ = 1.;
   History history_;
+  DiagnosisEvents diagnosis_events_;
   MetricsAccumulator metrics_;
   SessionOptions options_;
-  std::unique_ptr<Record> record_;  // null with options_.record false
-  double next_record_t_ = -1e300;   // a row is kept when t reaches it
-  std::vector<double> row_values_;  // one row's numbers (TraceValues)
+  std::unique_ptr<Record> record_;                                 // null with options_.record false
+  double next_record_t_ = -1e300;                                  // a row is kept when t reaches it
+  std::vector<double> row_values_;                                 // one row's numbers (TraceValues)
   std::vector<std::shared_ptr<const SessionKeyframe>> keyframes_;  // by step
   double next_keyframe_t_ = 0.;
   bool keyframes_supported_ = false;

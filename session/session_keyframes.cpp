@@ -155,6 +155,7 @@ void Session::adopt(Session& r) {
     record_->truncate(lo);
   }
   history_.truncate_from(sim_->time());
+  diagnosis_events_.truncate_to(sim_->last_row());
   while (!keyframes_.empty() && keyframes_.back()->step > k) keyframes_.pop_back();
   // The keyframes' grid goes on from the last one kept.
   next_keyframe_t_ = sim_->time();

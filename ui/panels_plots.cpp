@@ -36,6 +36,11 @@ PlotOptions TimeAxes(const UiState& ui, const Session& s, const char* title, con
   const double t = ShownTime(ui.timeline, s);  // a past instant while the timeline is scrubbed
   o.x_max = std::max(t, ui.plot_window);
   o.x_min = o.x_max - ui.plot_window;
+  // The fault detector's declarations (session/diagnosis_events.h): red, a false alarm amber.
+  for (const DiagnosisEvent& e : s.diagnosis_events()) {
+    o.x_markers.push_back(e.t);
+    o.marker_colors.push_back(e.false_alarm ? IM_COL32(255, 170, 20, 200) : IM_COL32(235, 50, 50, 200));
+  }
   return o;
 }
 

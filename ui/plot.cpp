@@ -325,6 +325,13 @@ void DrawPlot(ImDrawList* dl, ImVec2 p0, ImVec2 p1, const PlotOptions& o,
     ly += fs + pad;
   }
   dl->PushClipRect(a, b, true);
+  for (std::size_t k = 0; k < o.x_markers.size() && !o.marker_colors.empty(); ++k) {
+    const double x = o.x_markers[k];
+    if (x < m.x0 || x > m.x1) continue;
+    const float px = std::floor(m(x, m.y0).x);
+    dl->AddRectFilled(ImVec2(px, a.y), ImVec2(px + 2.f, b.y),
+                      o.marker_colors[std::min(k, o.marker_colors.size() - 1)]);
+  }
   for (const PlotSeries& s : series)
     if (s.count > 0) DrawSeries(dl, s, m, o.x_sorted);
   dl->PopClipRect();

@@ -38,6 +38,10 @@ struct PlotOptions {
   ImU32 text = IM_COL32(200, 205, 215, 255);
   ImU32 title_color = IM_COL32(235, 238, 245, 255);
   ImU32 legend_background = IM_COL32(16, 18, 22, 200);
+  // Instants marked by a vertical line across the data (the fault detector's declarations on the live
+  // plots), with one colour each (marker_colors[k], or the last colour given).
+  std::vector<double> x_markers;
+  std::vector<ImU32> marker_colors;
 
   // Dark text on white, for report figures.
   void light() {
