@@ -27,6 +27,7 @@
 namespace snakesim {
 
 class SnakeModel;
+struct SimulationSnapshot;
 
 struct TraceRow {
   double t = 0.;
@@ -99,6 +100,11 @@ class Simulation {
   // Plant steps per control step (the torque is held over them).
   int substeps() const { return substeps_; }
 
+  // The world's obstacles from now on, each present over its [from, until) (sim/world.h): the plant gets
+  // those present now at once, and the others when the run reaches their times. "" or why not (the model
+  // plant has no contacts; a bad shape or time: ValidateWorld).
+  std::string set_obstacles(const std::vector<Obstacle>& obstacles);
+
   Plant& plant() { return *plant_; }
   Controller& controller() { return *controller_; }
   Reference& reference() { return *reference_; }
@@ -106,15 +112,28 @@ class Simulation {
   void set_reference(std::unique_ptr<Reference> r) { reference_ = std::move(r); }
   void set_controller(std::unique_ptr<Controller> c) { controller_ = std::move(c); }
 
+  // A keyframe: everything step() reads (the plant's full state, copies of the controller, estimator and
+  // reference, the noise generator, the time, the failure overrides, the energy check's sums), so that
+  // restore() continues to the same bits as this run would. nullptr when one of the parts cannot be
+  // copied (Plant::snapshot, Controller/Estimator/Reference::clone return nullptr).
+  std::shared_ptr<const SimulationSnapshot> snapshot() const;
+  // This Simulation becomes the one the snapshot was taken of (the snapshot stays usable).
+  void restore(const SimulationSnapshot& s);
+
  private:
   // The faults at t_: the active entry of each joint, the plant's joint conditions (with the lock angles and
   // frozen readings captured when a fault starts), and what the controller is told (known_faults_at).
   void update_failures();
+  // The plant's obstacles follow their times (only with timed ones: AnyTimedObstacle).
+  void update_obstacles();
   // What the controller and the estimator are told at t_, from the faults now (the one seam a fault detector
   // replaces): today an oracle, told at `at` with the true mode. free → free; locked → locked at its angle;
   // weak → nothing (the controller does not know the scale); intermittent → free in its free phase; sensor
   // faults → nothing (the estimator uses the reading as given).
   void known_faults_at(KnownFaults& known) const;
+  // A failure entry as an index a snapshot can hold, and back (simulation.cpp).
+  int fault_index(const FailureSpec* f) const;
+  const FailureSpec* fault_at(int k) const;
   // The measurement y of q at t_ (noise and the sensor faults), into y_.
   void measure();
   // The parts of step(), in its order: diagnose after the estimate; the actuator command from the control;
@@ -170,10 +189,12 @@ class Simulation {
   ActuatorCommand cmd_;
   Eigen::VectorXd applied_;
   std::string divergence_;
-  double kinetic_ = 0.;           // T at t (sim/energy.h)
-  double unexplained_ = 0.;       // leaky sum of the energy gained beyond the torques' work [J]
-  double reference_energy_ = 0.;  // T_ref: leaky running max of T before each step [J]
-  std::mt19937_64 rng_;           // both noise streams, from scenario_.seed
+  double kinetic_ = 0.;                  // T at t (sim/energy.h)
+  double unexplained_ = 0.;              // leaky sum of the energy gained beyond the torques' work [J]
+  double reference_energy_ = 0.;         // T_ref: leaky running max of T before each step [J]
+  std::vector<char> obstacles_present_;  // which of scenario_'s obstacles the plant has (timed worlds)
+  bool timed_obstacles_ = false;
+  std::mt19937_64 rng_;  // both noise streams, from scenario_.seed
   std::normal_distribution<double> normal_;
 };
 
