@@ -119,8 +119,8 @@ Box2dWorldState CaptureWorld(const b2World& world_c, const std::vector<b2Body*>&
   s.nodes.assign(nodes, nodes + Get<TreeNodeCapacity>(tree));
   for (b2TreeNode& n : s.nodes) {
     const bool leaf = n.height == 0;
-    n.userData = leaf ? reinterpret_cast<void*>(static_cast<std::uintptr_t>(1 + proxy_owner.at(n.userData)))
-                      : nullptr;
+    n.userData =
+        leaf ? reinterpret_cast<void*>(static_cast<std::uintptr_t>(1 + proxy_owner.at(n.userData))) : nullptr;
   }
   s.root = Get<TreeRoot>(tree);
   s.node_count = Get<TreeNodeCount>(tree);
@@ -135,13 +135,11 @@ Box2dWorldState CaptureWorld(const b2World& world_c, const std::vector<b2Body*>&
   return s;
 }
 
-void RestoreWorld(b2World& world, const std::vector<b2Body*>& bodies, const std::vector<b2RevoluteJoint*>& joints,
-                  const Box2dWorldState& s) {
-  if (bodies.size() != s.bodies.size() || joints.size() != s.joints.size())
-    throw std::logic_error("RestoreWorld: another world (bodies or joints differ)");
-  b2ContactManager& cm = ContactManager(world);
-  // The contacts the new world made so far (none before its first step, normally) go first.
-  while (b2Contact* c = world.GetContactList()) cm.Destroy(c);
+namespace {
+
+// Each body's pose, velocities and forces; returns each body's fixture proxy (null without a fixture), its
+// proxy id set to the captured one.
+std::vector<b2FixtureProxy*> RestoreBodies(const std::vector<b2Body*>& bodies, const Box2dWorldState& s) {
   std::vector<b2FixtureProxy*> proxies(bodies.size(), nullptr);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     b2Body& b = *bodies[i];
@@ -159,6 +157,11 @@ void RestoreWorld(b2World& world, const std::vector<b2Body*>& bodies, const std:
       proxies[i]->proxyId = s.proxy_ids[i];
     }
   }
+  return proxies;
+}
+
+// Each joint's motor and its warm-start impulses.
+void RestoreJoints(const std::vector<b2RevoluteJoint*>& joints, const Box2dWorldState& s) {
   for (std::size_t i = 0; i < joints.size(); ++i) {
     b2RevoluteJoint& j = *joints[i];
     const Box2dJointState& js = s.joints[i];
@@ -169,8 +172,12 @@ void RestoreWorld(b2World& world, const std::vector<b2Body*>& bodies, const std:
     Get<JointLowerImpulse>(j) = js.lower_impulse;
     Get<JointUpperImpulse>(j) = js.upper_impulse;
   }
-  // The tree, node for node, with the leaves pointing at this world's proxies.
-  b2BroadPhase& bp = cm.m_broadPhase;
+}
+
+// The broad phase: the tree, node for node, with the leaves pointing at this world's proxies, and the move
+// buffer.
+void RestoreBroadPhase(b2BroadPhase& bp, const std::vector<b2FixtureProxy*>& proxies,
+                       const Box2dWorldState& s) {
   b2DynamicTree& tree = Get<BroadTree>(bp);
   b2TreeNode*& nodes = Get<TreeNodes>(tree);
   b2Free(nodes);
@@ -197,7 +204,12 @@ void RestoreWorld(b2World& world, const std::vector<b2Body*>& bodies, const std:
   std::copy(s.move_buffer.begin(), s.move_buffer.end(), moves);
   Get<BroadMoveCount>(bp) = static_cast<int32>(s.move_buffer.size());
   Get<BroadProxyCount>(bp) = s.proxy_count;
-  // The contacts again, oldest first (AddPair puts each at the head of the lists, as when it was made).
+}
+
+// The contacts again, oldest first (AddPair puts each at the head of the lists, as when it was made), each
+// with its manifold and flags.
+void RestoreContacts(b2ContactManager& cm, const std::vector<b2FixtureProxy*>& proxies,
+                     const Box2dWorldState& s) {
   for (const Box2dContactState& cs : s.contacts) {
     b2FixtureProxy* a = proxies.at(static_cast<std::size_t>(cs.body_a));
     b2FixtureProxy* b = proxies.at(static_cast<std::size_t>(cs.body_b));
@@ -209,6 +221,21 @@ void RestoreWorld(b2World& world, const std::vector<b2Body*>& bodies, const std:
     *c->GetManifold() = cs.manifold;
     Get<ContactFlags>(*c) = cs.flags;
   }
+}
+
+}  // namespace
+
+void RestoreWorld(b2World& world, const std::vector<b2Body*>& bodies,
+                  const std::vector<b2RevoluteJoint*>& joints, const Box2dWorldState& s) {
+  if (bodies.size() != s.bodies.size() || joints.size() != s.joints.size())
+    throw std::logic_error("RestoreWorld: another world (bodies or joints differ)");
+  b2ContactManager& cm = ContactManager(world);
+  // The contacts the new world made so far (none before its first step, normally) go first.
+  while (b2Contact* c = world.GetContactList()) cm.Destroy(c);
+  const std::vector<b2FixtureProxy*> proxies = RestoreBodies(bodies, s);
+  RestoreJoints(joints, s);
+  RestoreBroadPhase(cm.m_broadPhase, proxies, s);
+  RestoreContacts(cm, proxies, s);
   // Last: waking a body (a velocity, a new contact) clears its sleep time.
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     Get<BodySleep>(*bodies[i]) = s.bodies[i].sleep_time;
