@@ -26,13 +26,9 @@ struct SnapshotOverride {
   FailureSpec spec;  // the mode and parameters it fails with
 };
 
-}  // namespace
-
-std::vector<FailureSpec> SessionFailures(const Session& s) {
-  const int joints = s.scenario().robot.n - 1;
-  const double inf = std::numeric_limits<double>::infinity();
-  // The overrides in the order they acted: the log's inputs (applied before the step they are stamped
-  // with), then at each step the schedule firing inside Session::step.
+// The live failure overrides in the order they acted: the log's inputs (applied before the step they are
+// stamped with), then at each step the schedule firing inside Session::step.
+std::vector<SnapshotOverride> OverridesInOrder(const Session& s) {
   std::vector<SnapshotOverride> ov;
   std::vector<std::pair<double, SnapshotOverride>> fired;
   const InputLog& log = s.input_log();
@@ -64,54 +60,67 @@ std::vector<FailureSpec> SessionFailures(const Session& s) {
     all.push_back(o);
   }
   for (; fi < fired.size(); ++fi) all.push_back(fired[fi].second);
+  return all;
+}
 
-  std::vector<FailureSpec> out;
-  for (int j = 0; j < joints; ++j) {
-    double first = inf;
-    for (const SnapshotOverride& o : all)
-      if (o.joint == j) {
-        first = o.t;
-        break;
-      }
-    // The scenario's own intervals, up to the first override.
-    auto own_failed = [&](double t) {
-      for (const FailureSpec& f : s.scenario().failures)
-        if (f.joint == j && t >= f.at && t < f.until) return true;
-      return false;
-    };
-    for (const FailureSpec& f : s.scenario().failures)
-      if (f.joint == j && f.at < first) {
-        FailureSpec g = f;
-        g.until = std::min(f.until, first);
-        out.push_back(g);
-      }
-    // Then the overrides: a constant state from each to the next (a live failure starts when it acts, so
-    // a lock jams where the joint was then: its angle stays NaN).
-    const auto entry = [j](const FailureSpec& spec, double from, double to) {
-      FailureSpec g = spec;
-      g.joint = j, g.at = from, g.until = to;
-      g.angle = std::numeric_limits<double>::quiet_NaN();
-      return g;
-    };
-    bool failed = false;
-    double since = 0.;
-    bool started = false;
-    FailureSpec current;
-    for (const SnapshotOverride& o : all) {
-      if (o.joint != j) continue;
-      const bool before = started ? failed : own_failed(o.t);
-      const bool now = o.value < 0 ? !before : o.value == 1;
-      // Failing a failed joint again starts a new failure (Simulation::set_joint_failure), which only
-      // differs from the one before when a mode other than free is involved.
-      const bool again = started && failed && o.value == 1 &&
-                         !(o.spec.mode == FailureMode::kFree && current.mode == FailureMode::kFree);
-      if (started && failed && (!now || again) && o.t > since) out.push_back(entry(current, since, o.t));
-      if (now && (!started || !failed || again)) since = o.t, current = o.spec;
-      failed = now;
-      started = true;
+// Appends joint j's failure intervals to out: the scenario's own up to the first override, then a constant
+// state from each override to the next.
+void JointFailures(const Session& s, int j, const std::vector<SnapshotOverride>& all,
+                   std::vector<FailureSpec>& out) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double first = inf;
+  for (const SnapshotOverride& o : all)
+    if (o.joint == j) {
+      first = o.t;
+      break;
     }
-    if (started && failed) out.push_back(entry(current, since, inf));
+  // The scenario's own intervals, up to the first override.
+  auto own_failed = [&](double t) {
+    for (const FailureSpec& f : s.scenario().failures)
+      if (f.joint == j && t >= f.at && t < f.until) return true;
+    return false;
+  };
+  for (const FailureSpec& f : s.scenario().failures)
+    if (f.joint == j && f.at < first) {
+      FailureSpec g = f;
+      g.until = std::min(f.until, first);
+      out.push_back(g);
+    }
+  // Then the overrides: a constant state from each to the next (a live failure starts when it acts, so
+  // a lock jams where the joint was then: its angle stays NaN).
+  const auto entry = [j](const FailureSpec& spec, double from, double to) {
+    FailureSpec g = spec;
+    g.joint = j, g.at = from, g.until = to;
+    g.angle = std::numeric_limits<double>::quiet_NaN();
+    return g;
+  };
+  bool failed = false;
+  double since = 0.;
+  bool started = false;
+  FailureSpec current;
+  for (const SnapshotOverride& o : all) {
+    if (o.joint != j) continue;
+    const bool before = started ? failed : own_failed(o.t);
+    const bool now = o.value < 0 ? !before : o.value == 1;
+    // Failing a failed joint again starts a new failure (Simulation::set_joint_failure), which only
+    // differs from the one before when a mode other than free is involved.
+    const bool again = started && failed && o.value == 1 &&
+                       !(o.spec.mode == FailureMode::kFree && current.mode == FailureMode::kFree);
+    if (started && failed && (!now || again) && o.t > since) out.push_back(entry(current, since, o.t));
+    if (now && (!started || !failed || again)) since = o.t, current = o.spec;
+    failed = now;
+    started = true;
   }
+  if (started && failed) out.push_back(entry(current, since, inf));
+}
+
+}  // namespace
+
+std::vector<FailureSpec> SessionFailures(const Session& s) {
+  const int joints = s.scenario().robot.n - 1;
+  const std::vector<SnapshotOverride> all = OverridesInOrder(s);
+  std::vector<FailureSpec> out;
+  for (int j = 0; j < joints; ++j) JointFailures(s, j, all, out);
   // Drop empty intervals and sort by joint, then time (the file's order).
   out.erase(std::remove_if(out.begin(), out.end(), [](const FailureSpec& f) { return !(f.until > f.at); }),
             out.end());
@@ -135,8 +144,8 @@ std::string SessionDescription(const Session& s, const Scenario& sc, const std::
   std::string d = fmt::format("Saved from a snakesim session of '{}' at t = {:.2f} s. World: {} obstacle{}",
                               s.scenario().name, s.sim().time(), w.size(), w.size() == 1 ? "" : "s");
   if (added || removed)
-    d += fmt::format(" ({} added and {} deleted during the session, each with its time; {} there at the end)", added,
-                     removed, present);
+    d += fmt::format(" ({} added and {} deleted during the session, each with its time; {} there at the end)",
+                     added, removed, present);
   d += fmt::format(". {} failure interval{}", sc.failures.size(), sc.failures.size() == 1 ? "" : "s");
   d += fmt::format("; control period {:g} s", sc.control_dt());
   if (!notes.empty()) {
