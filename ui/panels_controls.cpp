@@ -199,8 +199,47 @@ void FailAsChooser(UiState& ui) {
   ImGui::PopStyleVar();
 }
 
-void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
-  const int joints = s.scenario().robot.n - 1;
+namespace {
+
+// One row of the joints table: the joint's number, its failed box and mode, φ and τ at the instant shown.
+void JointRow(UiState& ui, const Session& s, RequestQueue& q, int j, const State& x,
+              const Eigen::VectorXd& tau) {
+  ImGui::TableNextRow();
+  ImGui::PushID(j);
+  const bool failed = ShownJointFailed(ui.timeline, s, j);
+  if (j == ui.hovered_joint) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(90, 90, 40, 160));
+  ImGui::TableNextColumn();
+  ImGui::Text("%d", j + 1);
+  ImGui::TableNextColumn();
+  bool f = failed;
+  ImGui::BeginDisabled(ui.timeline.replay);  // a replay has no run to fail a joint of
+  if (ImGui::Checkbox("##failed", &f)) q.post(SetJointFailed{j, f, ui.fail_as});
+  ImGui::EndDisabled();
+  if (const std::optional<FailureMode> m = ShownJointFault(ui.timeline, s, j);
+      m && *m != FailureMode::kFree) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", LabelOf(*m));
+  }
+  ImGui::TableNextColumn();
+  // φ wrapped to (−180°, 180°], with the whole turns it has wound through (sim/angles.h).
+  char phi[48];
+  const int turns = Winding(x.q(3 + j));
+  if (turns != 0)
+    std::snprintf(phi, sizeof phi, "%+7.1f %+d turn%s", WrapAngle(x.q(3 + j)) * 180. / M_PI, turns,
+                  std::abs(turns) == 1 ? "" : "s");
+  else
+    std::snprintf(phi, sizeof phi, "%+7.1f", WrapAngle(x.q(3 + j)) * 180. / M_PI);
+  if (failed)
+    ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%s", phi);
+  else
+    ImGui::TextUnformatted(phi);
+  ImGui::TableNextColumn();
+  ImGui::Text("%+8.4f", tau.size() > j ? tau(j) : 0.);
+  ImGui::PopID();
+}
+
+// The joints table (up to 12 rows tall, scrolling beyond), of the instant shown.
+void JointsTable(UiState& ui, const Session& s, RequestQueue& q, int joints) {
   const State& x = ShownState(ui.timeline, s);  // a past instant while the timeline is scrubbed
   const Eigen::VectorXd& tau = ShownRow(ui.timeline, s).tau;
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
@@ -215,48 +254,14 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::TableSetupColumn("φ [°]");
     ImGui::TableSetupColumn("τ [N m]");
     ImGui::TableHeadersRow();
-    for (int j = 0; j < joints; ++j) {
-      ImGui::TableNextRow();
-      ImGui::PushID(j);
-      const bool failed = ShownJointFailed(ui.timeline, s, j);
-      if (j == ui.hovered_joint) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(90, 90, 40, 160));
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", j + 1);
-      ImGui::TableNextColumn();
-      bool f = failed;
-      ImGui::BeginDisabled(ui.timeline.replay);  // a replay has no run to fail a joint of
-      if (ImGui::Checkbox("##failed", &f)) q.post(SetJointFailed{j, f, ui.fail_as});
-      ImGui::EndDisabled();
-      if (const std::optional<FailureMode> m = ShownJointFault(ui.timeline, s, j);
-          m && *m != FailureMode::kFree) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("%s", LabelOf(*m));
-      }
-      ImGui::TableNextColumn();
-      // φ wrapped to (−180°, 180°], with the whole turns it has wound through (sim/angles.h).
-      char phi[48];
-      const int turns = Winding(x.q(3 + j));
-      if (turns != 0)
-        std::snprintf(phi, sizeof phi, "%+7.1f %+d turn%s", WrapAngle(x.q(3 + j)) * 180. / M_PI, turns,
-                      std::abs(turns) == 1 ? "" : "s");
-      else
-        std::snprintf(phi, sizeof phi, "%+7.1f", WrapAngle(x.q(3 + j)) * 180. / M_PI);
-      if (failed)
-        ImGui::TextColored(ImVec4(1.f, 0.35f, 0.35f, 1.f), "%s", phi);
-      else
-        ImGui::TextUnformatted(phi);
-      ImGui::TableNextColumn();
-      ImGui::Text("%+8.4f", tau.size() > j ? tau(j) : 0.);
-      ImGui::PopID();
-    }
+    for (int j = 0; j < joints; ++j) JointRow(ui, s, q, j, x, tau);
     ImGui::EndTable();
   }
-  ImGui::BeginDisabled(ui.timeline.replay);  // the failures of a replay are the recorded ones
-  if (ImGui::SmallButton("repair all"))
-    for (int j = 0; j < joints; ++j) q.post(SetJointFailed{j, false});
-  RememberWidget(ui, "joints.repair_all");
-  FailAsChooser(ui);
-  ImGui::Separator();
+}
+
+// The failure schedule: a joint, a time, fail or repair and "add", then the scheduled entries, each with
+// its cancel button.
+void ScheduleControls(UiState& ui, const Session& s, RequestQueue& q, int joints) {
   ImGui::TextDisabled("schedule");
   ui.schedule_joint = std::clamp(ui.schedule_joint, 0, std::max(0, joints - 1));
   int shown = ui.schedule_joint + 1;
@@ -283,6 +288,20 @@ void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
     if (ImGui::SmallButton("x")) q.post(CancelScheduled{i});
     ImGui::PopID();
   }
+}
+
+}  // namespace
+
+void JointsSection(UiState& ui, const Session& s, RequestQueue& q) {
+  const int joints = s.scenario().robot.n - 1;
+  JointsTable(ui, s, q, joints);
+  ImGui::BeginDisabled(ui.timeline.replay);  // the failures of a replay are the recorded ones
+  if (ImGui::SmallButton("repair all"))
+    for (int j = 0; j < joints; ++j) q.post(SetJointFailed{j, false});
+  RememberWidget(ui, "joints.repair_all");
+  FailAsChooser(ui);
+  ImGui::Separator();
+  ScheduleControls(ui, s, q, joints);
   ImGui::EndDisabled();
   if (ui.timeline.replay) ImGui::TextDisabled("replay: the failures as recorded");
   for (const FailureSpec& f : s.scenario().failures)
