@@ -88,6 +88,76 @@ ImGuiTabItemFlags Selected(const UiState& ui, const char* key) {
   return ui.select_plot_tab == key ? ImGuiTabItemFlags_SetSelected : 0;
 }
 
+// The height left for a tab's row of plots (at least 60 px).
+float TabPlotHeight() { return std::max(60.f, ImGui::GetContentRegionAvail().y - 2.f); }
+
+// The slider of the time window the plots show, the first item of each tab.
+void WindowSlider(UiState& ui) {
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.f);
+  const double lo = 2., hi = 600.;
+  ImGui::SliderScalar("window", ImGuiDataType_Double, &ui.plot_window, &lo, &hi, "%.0f s",
+                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+}
+
+// The "tracking" tab: x_h, y_h and θ_h (wrapped or as it winds) against their references.
+void TrackingTab(UiState& ui, const Session& s, const History& h, std::size_t end) {
+  WindowSlider(ui);
+  ImGui::SameLine();
+  ImGui::Checkbox("θ unwrapped", &ui.plot_theta_unwrapped);
+  RememberWidget(ui, "plots.theta_unwrapped");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("θ_h as it winds (off: wrapped to (−π, π])");
+  Row(ui, s, TabPlotHeight(),
+      {{TimeAxes(ui, s, "x_h", "[m]"),
+        {Series(h, end, h.xr, "x_h^r", kRefColor, true), Series(h, end, h.x_h, "x_h", SeriesColor(0))}},
+       {TimeAxes(ui, s, "y_h", "[m]"),
+        {Series(h, end, h.yr, "y_h^r", kRefColor, true), Series(h, end, h.y_h, "y_h", SeriesColor(0))}},
+       {TimeAxes(ui, s, "θ_h", ui.plot_theta_unwrapped ? "[rad]" : "[rad], wrapped"),
+        {Series(h, end, ui.plot_theta_unwrapped ? h.thetar : h.thetarw, "θ_h^r", kRefColor, true),
+         Series(h, end, ui.plot_theta_unwrapped ? h.theta_h : h.theta_hw, "θ_h", SeriesColor(0))}}});
+}
+
+// The "errors" tab: the position and the heading error.
+void ErrorsTab(UiState& ui, const Session& s, const History& h, std::size_t end) {
+  WindowSlider(ui);
+  Row(ui, s, TabPlotHeight(),
+      {{TimeAxes(ui, s, "position error", "‖p^r − p_h‖ [m]"), {Series(h, end, h.e_pos, "", SeriesColor(2))}},
+       {TimeAxes(ui, s, "heading error", "θ^r − θ_h [rad]"),
+        {Series(h, end, h.e_theta, "", SeriesColor(4))}}});
+}
+
+// The "cost, torque" tab: V, ‖τ‖ and the joint torques (all joints or the one chosen; a failed joint's
+// dashed).
+void CostTorqueTab(UiState& ui, const Session& s, const History& h, std::size_t end) {
+  WindowSlider(ui);
+  const int joints = static_cast<int>(h.tau.size());
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.f);
+  const std::string cur = ui.plot_joint < 0 ? "all joints" : "joint " + std::to_string(ui.plot_joint + 1);
+  if (ImGui::BeginCombo("##joint", cur.c_str())) {
+    if (ImGui::Selectable("all joints", ui.plot_joint < 0)) ui.plot_joint = -1;
+    for (int j = 0; j < joints; ++j)
+      if (ImGui::Selectable(("joint " + std::to_string(j + 1)).c_str(), ui.plot_joint == j))
+        ui.plot_joint = j;
+    ImGui::EndCombo();
+  }
+  std::vector<std::string> labels(joints);
+  std::vector<PlotSeries> tau;
+  for (int j = 0; j < joints; ++j) {
+    if (ui.plot_joint >= 0 && j != ui.plot_joint) continue;
+    labels[j] = "τ_" + std::to_string(j + 1);
+    tau.push_back(Series(h, end, h.tau[j], labels[j].c_str(), SeriesColor(j), false));
+    tau.back().thickness = 1.2f;
+    if (s.joint_failed(j)) tau.back().dashed = true;
+  }
+  PlotOptions to = TimeAxes(ui, s, "joint torques", "[N m]");
+  to.legend = tau.size() <= 5;
+  PlotOptions vo = TimeAxes(ui, s, "cost V (eq. 9)", "");
+  Row(ui, s, TabPlotHeight(),
+      {{vo, {Series(h, end, h.V, "", SeriesColor(3))}},
+       {TimeAxes(ui, s, "‖τ‖", "[N m]"), {Series(h, end, h.tau_norm, "", SeriesColor(5))}},
+       {to, tau}});
+}
+
 }  // namespace
 
 void DrawPlots(UiState& ui, const Session& s) {
@@ -100,68 +170,16 @@ void DrawPlots(UiState& ui, const Session& s) {
   const History& h = ui.shown_history.get(s);  // from the record beyond the live history
   const std::size_t end = ui.timeline.live() ? h.size() : h.first_at_or_after(ui.timeline.shown->t + 1e-9);
   if (ImGui::BeginTabBar("plots")) {
-    const float fs = ImGui::GetFontSize();
-    auto height = [&]() { return std::max(60.f, ImGui::GetContentRegionAvail().y - 2.f); };
-    auto window_slider = [&]() {
-      ImGui::SetNextItemWidth(fs * 10.f);
-      const double lo = 2., hi = 600.;
-      ImGui::SliderScalar("window", ImGuiDataType_Double, &ui.plot_window, &lo, &hi, "%.0f s",
-                          ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-    };
     if (ImGui::BeginTabItem("tracking", nullptr, Selected(ui, "tracking"))) {
-      window_slider();
-      ImGui::SameLine();
-      ImGui::Checkbox("θ unwrapped", &ui.plot_theta_unwrapped);
-      RememberWidget(ui, "plots.theta_unwrapped");
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("θ_h as it winds (off: wrapped to (−π, π])");
-      Row(ui, s, height(),
-          {{TimeAxes(ui, s, "x_h", "[m]"),
-            {Series(h, end, h.xr, "x_h^r", kRefColor, true), Series(h, end, h.x_h, "x_h", SeriesColor(0))}},
-           {TimeAxes(ui, s, "y_h", "[m]"),
-            {Series(h, end, h.yr, "y_h^r", kRefColor, true), Series(h, end, h.y_h, "y_h", SeriesColor(0))}},
-           {TimeAxes(ui, s, "θ_h", ui.plot_theta_unwrapped ? "[rad]" : "[rad], wrapped"),
-            {Series(h, end, ui.plot_theta_unwrapped ? h.thetar : h.thetarw, "θ_h^r", kRefColor, true),
-             Series(h, end, ui.plot_theta_unwrapped ? h.theta_h : h.theta_hw, "θ_h", SeriesColor(0))}}});
+      TrackingTab(ui, s, h, end);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("errors", nullptr, Selected(ui, "errors"))) {
-      window_slider();
-      Row(ui, s, height(),
-          {{TimeAxes(ui, s, "position error", "‖p^r − p_h‖ [m]"),
-            {Series(h, end, h.e_pos, "", SeriesColor(2))}},
-           {TimeAxes(ui, s, "heading error", "θ^r − θ_h [rad]"),
-            {Series(h, end, h.e_theta, "", SeriesColor(4))}}});
+      ErrorsTab(ui, s, h, end);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("cost, torque", nullptr, Selected(ui, "cost"))) {
-      window_slider();
-      const int joints = static_cast<int>(h.tau.size());
-      ImGui::SameLine();
-      ImGui::SetNextItemWidth(fs * 7.f);
-      const std::string cur = ui.plot_joint < 0 ? "all joints" : "joint " + std::to_string(ui.plot_joint + 1);
-      if (ImGui::BeginCombo("##joint", cur.c_str())) {
-        if (ImGui::Selectable("all joints", ui.plot_joint < 0)) ui.plot_joint = -1;
-        for (int j = 0; j < joints; ++j)
-          if (ImGui::Selectable(("joint " + std::to_string(j + 1)).c_str(), ui.plot_joint == j))
-            ui.plot_joint = j;
-        ImGui::EndCombo();
-      }
-      std::vector<std::string> labels(joints);
-      std::vector<PlotSeries> tau;
-      for (int j = 0; j < joints; ++j) {
-        if (ui.plot_joint >= 0 && j != ui.plot_joint) continue;
-        labels[j] = "τ_" + std::to_string(j + 1);
-        tau.push_back(Series(h, end, h.tau[j], labels[j].c_str(), SeriesColor(j), false));
-        tau.back().thickness = 1.2f;
-        if (s.joint_failed(j)) tau.back().dashed = true;
-      }
-      PlotOptions to = TimeAxes(ui, s, "joint torques", "[N m]");
-      to.legend = tau.size() <= 5;
-      PlotOptions vo = TimeAxes(ui, s, "cost V (eq. 9)", "");
-      Row(ui, s, height(),
-          {{vo, {Series(h, end, h.V, "", SeriesColor(3))}},
-           {TimeAxes(ui, s, "‖τ‖", "[N m]"), {Series(h, end, h.tau_norm, "", SeriesColor(5))}},
-           {to, tau}});
+      CostTorqueTab(ui, s, h, end);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
