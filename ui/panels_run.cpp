@@ -27,31 +27,32 @@ void Remember(ScreenRect* r) {
 }
 }  // namespace
 
-void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt) {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) {
-    // A field is being edited: its keys are text. Enter and Esc leave it (ImGui), and so does Tab (the
-    // app unmaps Tab from ImGui's tabbing, so it never moves the keyboard into the next field).
-    if (Pressed(key::kTab)) ImGui::ClearActiveID();
-    SteerFrame({}, pad, dt, ui.steering, ui.steering_state, s, q);
-    return;
-  }
+namespace {
+
+// F1 and Esc (help), F12 (screenshot), and Del or Backspace (delete the obstacle selected with the obstacle
+// tool, ui/panels_world.cpp).
+void WindowKeys(UiState& ui, const Session& s, RequestQueue& q) {
   if (Pressed(key::kF1)) ui.show_help = !ui.show_help;
   if (Pressed(key::kEscape)) ui.show_help = false;
   if (Pressed(key::kF12)) ui.screenshot_requested = true;
-  // Del (or Backspace) deletes the obstacle selected with the obstacle tool (ui/panels_world.cpp).
   if ((Pressed(key::kDelete) || Pressed(key::kBackspace)) && ui.obstacle_tool != ObstacleTool::kNone &&
       ui.selected_obstacle >= 0 &&
       ui.selected_obstacle < static_cast<int>(s.scenario().plant.world.obstacles.size())) {
     q.post(RemoveObstacle{ui.selected_obstacle});
     ui.selected_obstacle = -1;
   }
-  if (io.KeyCtrl) {
-    if (Pressed(key::kQ)) ui.quit_requested = true;
-    if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir, true, "session", ui.export_trace});
-    if (Pressed(key::kS)) q.post(SaveScenario{ui.export_dir});  // File -> Save scenario
-    return;                                                     // Ctrl+letter is never a plain shortcut
-  }
+}
+
+// Ctrl+Q quit, Ctrl+E export the session, Ctrl+S save the scenario.
+void CtrlKeys(UiState& ui, RequestQueue& q) {
+  if (Pressed(key::kQ)) ui.quit_requested = true;
+  if (Pressed(key::kE)) q.post(ExportSession{ui.export_dir, true, "session", ui.export_trace});
+  if (Pressed(key::kS)) q.post(SaveScenario{ui.export_dir});  // File -> Save scenario
+}
+
+// Space play/pause, N step, the paused timeline's ← / → and G, R reset, [ and ] the speed.
+void RunKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad) {
+  const ImGuiIO& io = ImGui::GetIO();
   const bool scrubbed = !ui.timeline.live();
   if (Pressed(key::kSpace) && !s.sim().diverged()) {
     ui.run.playing = !ui.run.playing;
@@ -82,6 +83,10 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   }
   if (Pressed(key::kLeftBracket)) ui.run.speed = std::max(0.05, ui.run.speed * 0.5);
   if (Pressed(key::kRightBracket)) ui.run.speed = std::min(20., ui.run.speed * 2.);
+}
+
+// The view and panel toggles (F, C, Tab, P, L, V), T clear target, O operator/scripted, 1-9 toggle a joint.
+void ViewAndJointKeys(UiState& ui, const Session& s, RequestQueue& q) {
   if (Pressed(key::kF)) ui.view_options.follow_head = !ui.view_options.follow_head;
   if (Pressed(key::kC) || Pressed(key::kHome)) ui.fit_requested = true;
   if (Pressed(key::kTab)) ui.show_controls = !ui.show_controls;
@@ -98,7 +103,10 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   const int joints = s.scenario().robot.n - 1;
   for (int k = key::k1; k <= key::k9; ++k)
     if (Pressed(k) && k - key::k1 < joints) q.post(ToggleJoint{k - key::k1, ui.fail_as});
-  if (pad.start && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
+}
+
+// The steering keys held this frame (W/S/A/D, the arrows while playing, X), with the gamepad's.
+void SteerWithKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt) {
   SteerKeys keys;
   keys.forward = Down(key::kW) || Down(key::kUp);
   keys.back = Down(key::kS) || Down(key::kDown);
@@ -106,24 +114,37 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
   keys.right = Down(key::kD) || (ui.run.playing && Down(key::kRight));
   keys.stop = Pressed(key::kX) || pad.stop;
   SteerFrame(keys, pad, dt, ui.steering, ui.steering_state, s, q);
+}
+
+}  // namespace
+
+void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInput& pad, double dt) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) {
+    // A field is being edited: its keys are text. Enter and Esc leave it (ImGui), and so does Tab (the
+    // app unmaps Tab from ImGui's tabbing, so it never moves the keyboard into the next field).
+    if (Pressed(key::kTab)) ImGui::ClearActiveID();
+    SteerFrame({}, pad, dt, ui.steering, ui.steering_state, s, q);
+    return;
+  }
+  WindowKeys(ui, s, q);
+  if (io.KeyCtrl) {
+    CtrlKeys(ui, q);
+    return;  // Ctrl+letter is never a plain shortcut
+  }
+  RunKeys(ui, s, q, pad);
+  ViewAndJointKeys(ui, s, q);
+  if (pad.start && !s.sim().diverged()) ui.run.playing = !ui.run.playing;
+  SteerWithKeys(ui, s, q, pad, dt);
   if (ui.run.playing && !ui.timeline.replay) ui.timeline.row = -1;
   SyncTimeline(ui.timeline, s);
 }
 
-void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
-  if (!ui.show_toolbar) {
-    ui.toolbar_rect = {};
-    return;
-  }
-  const ImGuiIO& io = ImGui::GetIO();
-  const float right = ui.show_controls && ui.controls_rect.w > 0 ? ui.controls_rect.x : io.DisplaySize.x;
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(std::max(200.f, right), 0));
-  ImGui::SetNextWindowBgAlpha(0.85f);
-  ImGui::Begin("##toolbar", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoFocusOnAppearing);
-  Remember(&ui.toolbar_rect);
+namespace {
+
+// Play/Pause, Step, Reset, the speed slider with its 1x, and the record button (not in a rendered
+// picture).
+void RunButtons(UiState& ui, const Session& s, RequestQueue& q) {
   const bool diverged = s.sim().diverged();
   ImGui::BeginDisabled(diverged);
   if (ImGui::Button(ui.run.playing ? "Pause" : " Play ", ImVec2(ImGui::GetFontSize() * 4.f, 0)))
@@ -160,21 +181,23 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("V: record the window as a video (MP4 in the export folder)");
   }
-  // The rest wraps onto a second line rather than run past the window's edge (an 800 px window).
-  const float gap = ImGui::GetFontSize() * 1.2f;
-  const float right_edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
-  auto next = [&](const char* text) {
-    if (ImGui::GetItemRectMax().x + gap + ImGui::CalcTextSize(text).x <= right_edge) ImGui::SameLine(0, gap);
-  };
-  // The timeline: the instant shown, from 0 to now; dragging it pauses and shows the record at that time.
-  // (Next to the speed, or on the next line in a narrow window.)
+}
+
+// The end of the timeline: the record's end in a replay, else the run's time.
+double TimelineEnd(const UiState& ui, const Session& s) {
+  return ui.timeline.replay ? RecordEndTime(s) : s.sim().time();
+}
+
+// The timeline (end: TimelineEnd): the instant shown, from 0 to now; dragging it pauses and shows the record
+// at that time. (Next to the speed, or on the next line in a narrow window.) On a past instant: "resume from
+// here" and "live".
+void TimelineControls(UiState& ui, const Session& s, RequestQueue& q, double end) {
   const float slider_w = ImGui::GetFontSize() * 10.f;
   if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + slider_w <=
       ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
     ImGui::SameLine();
   ImGui::SetNextItemWidth(slider_w);
   double shown = ShownTime(ui.timeline, s);
-  const double end = ui.timeline.replay ? RecordEndTime(s) : s.sim().time();
   const double t0 = 0., t1 = std::max(end, 1e-9);
   if (ImGui::SliderScalar("##timeline", ImGuiDataType_Double, &shown, &t0, &t1, "t %.2f s",
                           ImGuiSliderFlags_AlwaysClamp) &&
@@ -200,6 +223,17 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
     if (ImGui::SmallButton("live")) ui.timeline.row = -1;
     RememberWidget(ui, "toolbar.live");
   }
+}
+
+// The status texts (end: TimelineEnd): the time shown, the real-time factor (or the replay's speed), the
+// frame rate and "F1 help", each wrapping onto a second line rather than run past the window's edge (an 800
+// px window).
+void StatusTexts(const UiState& ui, const Session& s, double end) {
+  const float gap = ImGui::GetFontSize() * 1.2f;
+  const float right_edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  auto next = [&](const char* text) {
+    if (ImGui::GetItemRectMax().x + gap + ImGui::CalcTextSize(text).x <= right_edge) ImGui::SameLine(0, gap);
+  };
   char buf[96];
   if (ui.timeline.live())
     std::snprintf(buf, sizeof buf, "t = %8.3f s", s.sim().time());
@@ -238,6 +272,28 @@ void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
     ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - w);
     ImGui::TextDisabled("%s", help);
   }
+}
+
+}  // namespace
+
+void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q) {
+  if (!ui.show_toolbar) {
+    ui.toolbar_rect = {};
+    return;
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  const float right = ui.show_controls && ui.controls_rect.w > 0 ? ui.controls_rect.x : io.DisplaySize.x;
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(std::max(200.f, right), 0));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("##toolbar", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing);
+  Remember(&ui.toolbar_rect);
+  RunButtons(ui, s, q);
+  const double end = TimelineEnd(ui, s);
+  TimelineControls(ui, s, q, end);
+  StatusTexts(ui, s, end);
   ImGui::End();
 }
 
