@@ -176,15 +176,9 @@ void DrawSnake(ImDrawList* dl, const ViewTransform& v, const SnakeGeometry& g, c
   }
 }
 
-}  // namespace
-
-void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_background) {
-  const ViewTransform& v = ui.view;
+// What the scene shows, from the view's options: at the instant the timeline shows.
+SceneOptions SceneOptionsOf(const UiState& ui, const Session& s) {
   const ViewOptions& o = ui.view_options;
-  const float sc = static_cast<float>(ui.content_scale);
-  const ImVec2 d0 = ToIm(v.origin), d1 = ToIm(v.origin + v.size);
-  if (fill_background) dl->AddRectFilled(d0, d1, kGroundColor);
-  if (o.show_grid) DrawGrid(dl, v);
   SceneOptions so;
   so.trail = o.show_trail;
   so.reference = o.show_reference;
@@ -195,14 +189,19 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
   so.friction_scale = o.friction_scale;
   if (!ui.timeline.live()) so.at = &*ui.timeline.shown;  // a past instant (the toolbar's timeline)
   so.history = &ui.shown_history.get(s);
-  const Scene scene = DescribeScene(s, so);
+  return so;
+}
+
+// The head's trail, and the reference behind (faint) and ahead of the head, dashed.
+void DrawTrailAndReference(ImDrawList* dl, const ViewTransform& v, const Scene& scene, bool show_reference,
+                           float sc) {
   if (!scene.trail.empty()) {
     auto pts = ThinPolyline(ToScreen(v, scene.trail), 1.f);
     SimplifyPolyline(&pts, 0.5f);
     if (pts.size() > 1)
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col::kTrail, 0, WholePixels(2.f * sc));
   }
-  if (o.show_reference) {
+  if (show_reference) {
     if (!scene.reference_behind.empty()) {
       auto pts = ThinPolyline(ToScreen(v, scene.reference_behind), 1.f);
       SimplifyPolyline(&pts, 0.5f);
@@ -213,8 +212,11 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     AddDashedPolyline(dl, ahead.data(), static_cast<int>(ahead.size()), col::kRefAhead, WholePixels(2.f * sc),
                       8.f * sc, 5.f * sc);
   }
-  DrawObstacles(dl, v, scene.obstacles, scene.obstacle_present);
-  // The obstacle tool: the selected obstacle, and the one being drawn.
+}
+
+// The obstacle tool: the selected obstacle, and the one being drawn.
+void DrawObstacleTool(ImDrawList* dl, const UiState& ui, const Scene& scene, float sc) {
+  const ViewTransform& v = ui.view;
   if (ui.obstacle_tool != ObstacleTool::kNone && ui.selected_obstacle >= 0 &&
       ui.selected_obstacle < static_cast<int>(scene.obstacles.size()))
     DrawObstacle(dl, v, scene.obstacles[ui.selected_obstacle], 0, col::kHover, 2.5f * sc);
@@ -224,33 +226,38 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
                      ui.obstacle_tool == ObstacleTool::kBox ? Obstacle::Type::kBox : Obstacle::Type::kCircle,
                      ui.obstacle_anchor, ui.obstacle_cursor),
                  IM_COL32(120, 110, 100, 120), col::kHover, 2.f * sc);
-  if (scene.target) {
-    const ImVec2 p = ToIm(v.to_screen(*scene.target));
-    const float r = 9.f * sc;
-    // Off screen (or under a panel): a marker on the view's edge pointing at it, with its distance.
-    Eigen::Vector2d alo, ahi;
-    ViewArea(ui, &alo, &ahi);
-    const Eigen::Vector2d ps = v.to_screen(*scene.target);
-    if (const auto m = EdgeMarker(ps, alo, ahi, 18. * sc)) {
-      const Eigen::Vector2d dir = (ps - *m).normalized(), nrm(-dir.y(), dir.x());
-      const Eigen::Vector2d tip = *m + 10. * sc * dir, b0 = *m - 6. * sc * dir + 7. * sc * nrm,
-                            b1 = *m - 6. * sc * dir - 7. * sc * nrm;
-      dl->AddTriangleFilled(ToIm(tip), ToIm(b0), ToIm(b1), col::kTarget);
-      const double dist = (*scene.target - s.head_pose().head<2>()).norm();
-      char label[32];
-      std::snprintf(label, sizeof label, "target %.1f m", dist);
-      const ImVec2 ts = ImGui::CalcTextSize(label);
-      const Eigen::Vector2d at = *m - (14. * sc + 0.5 * ts.x) * dir;
-      dl->AddText(ImVec2(static_cast<float>(at.x()) - 0.5f * ts.x, static_cast<float>(at.y()) - 0.5f * ts.y),
-                  col::kTarget, label);
-    }
-    dl->AddCircle(p, r, col::kTarget, 0, 2.f);
-    dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
-    dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
+}
+
+// The operator's target: a crosshair, and off screen (or under a panel) a marker on the view's edge
+// pointing at it, with its distance from the head.
+void DrawTarget(ImDrawList* dl, const UiState& ui, const Session& s, const Eigen::Vector2d& target,
+                float sc) {
+  const ViewTransform& v = ui.view;
+  const ImVec2 p = ToIm(v.to_screen(target));
+  const float r = 9.f * sc;
+  Eigen::Vector2d alo, ahi;
+  ViewArea(ui, &alo, &ahi);
+  const Eigen::Vector2d ps = v.to_screen(target);
+  if (const auto m = EdgeMarker(ps, alo, ahi, 18. * sc)) {
+    const Eigen::Vector2d dir = (ps - *m).normalized(), nrm(-dir.y(), dir.x());
+    const Eigen::Vector2d tip = *m + 10. * sc * dir, b0 = *m - 6. * sc * dir + 7. * sc * nrm,
+                          b1 = *m - 6. * sc * dir - 7. * sc * nrm;
+    dl->AddTriangleFilled(ToIm(tip), ToIm(b0), ToIm(b1), col::kTarget);
+    const double dist = (target - s.head_pose().head<2>()).norm();
+    char label[32];
+    std::snprintf(label, sizeof label, "target %.1f m", dist);
+    const ImVec2 ts = ImGui::CalcTextSize(label);
+    const Eigen::Vector2d at = *m - (14. * sc + 0.5 * ts.x) * dir;
+    dl->AddText(ImVec2(static_cast<float>(at.x()) - 0.5f * ts.x, static_cast<float>(at.y()) - 0.5f * ts.y),
+                col::kTarget, label);
   }
-  DrawSnake(dl, v, scene.body, scene.fault, ui.hovered_joint, false, scene.in_contact, scene.known);
-  // The estimate over the truth, translucent: where they differ the ghost stands out.
-  if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.fault, ui.hovered_joint, true);
+  dl->AddCircle(p, r, col::kTarget, 0, 2.f);
+  dl->AddLine(ImVec2(p.x - 1.6f * r, p.y), ImVec2(p.x + 1.6f * r, p.y), col::kTarget, 1.5f);
+  dl->AddLine(ImVec2(p.x, p.y - 1.6f * r), ImVec2(p.x, p.y + 1.6f * r), col::kTarget, 1.5f);
+}
+
+// The drag's spring (grabbed point → cursor), the friction arrows and the reference pose w^r's arrow.
+void DrawForcesAndReferencePose(ImDrawList* dl, const ViewTransform& v, const Scene& scene, float sc) {
   if (scene.drag) {  // the drag's spring: grabbed point → cursor
     const ImVec2 a = ToIm(v.to_screen(scene.drag->first)), b = ToIm(v.to_screen(scene.drag->second));
     dl->AddLine(a, b, col::kDrag, 2.f * sc);
@@ -267,16 +274,40 @@ void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_ba
     dl->AddCircleFilled(p, 4.f * sc, col::kRefAhead);
     AddArrow(dl, p, q, col::kRefAhead, 2.5f * sc, 11.f * sc);
   }
+}
+
+// The legend of the failure marks, once a mode beyond the paper's free joint is in view (the free joint's
+// red cross is the one every earlier picture shows), and the scale bar.
+void DrawLegendAndScale(ImDrawList* dl, const UiState& ui, const Scene& scene, float sc) {
   Eigen::Vector2d lo, hi;
   ViewArea(ui, &lo, &hi);
-  // The legend of the failure marks, once a mode beyond the paper's free joint is in view (the free joint's
-  // red cross is the one every earlier picture shows).
   if (std::any_of(scene.fault.begin(), scene.fault.end(), [](int c) { return c > 1; }))
     DrawFaultLegend(dl,
                     ImVec2(static_cast<float>(lo.x()) + 12.f * sc, static_cast<float>(lo.y()) + 12.f * sc),
                     scene.fault, sc);
-  DrawScaleBar(dl, v, ImVec2(static_cast<float>(lo.x()) + 20.f * sc, static_cast<float>(hi.y()) - 22.f * sc),
-               sc);
+  DrawScaleBar(dl, ui.view,
+               ImVec2(static_cast<float>(lo.x()) + 20.f * sc, static_cast<float>(hi.y()) - 22.f * sc), sc);
+}
+
+}  // namespace
+
+void DrawScene(ImDrawList* dl, const UiState& ui, const Session& s, bool fill_background) {
+  const ViewTransform& v = ui.view;
+  const ViewOptions& o = ui.view_options;
+  const float sc = static_cast<float>(ui.content_scale);
+  const ImVec2 d0 = ToIm(v.origin), d1 = ToIm(v.origin + v.size);
+  if (fill_background) dl->AddRectFilled(d0, d1, kGroundColor);
+  if (o.show_grid) DrawGrid(dl, v);
+  const Scene scene = DescribeScene(s, SceneOptionsOf(ui, s));
+  DrawTrailAndReference(dl, v, scene, o.show_reference, sc);
+  DrawObstacles(dl, v, scene.obstacles, scene.obstacle_present);
+  DrawObstacleTool(dl, ui, scene, sc);
+  if (scene.target) DrawTarget(dl, ui, s, *scene.target, sc);
+  DrawSnake(dl, v, scene.body, scene.fault, ui.hovered_joint, false, scene.in_contact, scene.known);
+  // The estimate over the truth, translucent: where they differ the ghost stands out.
+  if (scene.ghost) DrawSnake(dl, v, *scene.ghost, scene.fault, ui.hovered_joint, true);
+  DrawForcesAndReferencePose(dl, v, scene, sc);
+  DrawLegendAndScale(dl, ui, scene, sc);
 }
 
 }  // namespace snakesim::ui
