@@ -47,6 +47,94 @@ void JointTooltip(const UiState& ui, const Session& s, int j) {
   ImGui::EndTooltip();
 }
 
+// The pointer this frame: in pixels (mouse, m) and in the world (mw), with the obstacles' pick slack.
+struct Pointer {
+  ImVec2 mouse;
+  Eigen::Vector2d m;
+  Eigen::Vector2d mw;
+  double slack;
+  bool valid;
+};
+
+// A press on the hovered view with no drag going: starts the drag it begins (a link pulled with Ctrl, an
+// obstacle moved or drawn with the obstacle tool, a joint, the target, a pan) or deletes an obstacle
+// (right-click with the tool). True when the press is handled in full (HandleInput goes no further).
+bool StartDrag(UiState& ui, const Session& s, RequestQueue& q, const Pointer& p, bool tool) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const std::vector<Obstacle>& obstacles = s.scenario().plant.world.obstacles;
+  if (ImGui::IsMouseClicked(0)) {
+    ui.drag_distance = 0.;
+    // Ctrl + left-drag on a link pulls it with a spring (session/commands.h GrabLinkAt), live runs only;
+    // a Ctrl+click that misses a link does nothing (no pan, follow stays as it was).
+    if (io.KeyCtrl) {
+      if (ui.timeline.live() && GrabLinkAt(ui.view, s, p.m, JointPickRadius(ui.view, ui.content_scale), q))
+        ui.drag = DragKind::kLink;
+      return true;
+    }
+    if (tool) {  // press on an obstacle: select and move it; on the ground: draw a new one
+      const int k = ObstacleUnderPoint(obstacles, p.mw, p.slack, s.sim().time());
+      ui.selected_obstacle = k;
+      ui.drag = k >= 0 ? DragKind::kMoveObstacle : DragKind::kNewObstacle;
+      ui.obstacle_anchor = k >= 0 ? Eigen::Vector2d(obstacles[k].x, obstacles[k].y) - p.mw : p.mw;
+      ui.obstacle_cursor = p.mw;
+      return true;
+    }
+    if (ui.hovered_joint >= 0) {
+      ui.drag = DragKind::kJoint;
+      ui.drag_joint = ui.hovered_joint;
+    } else {
+      ui.drag = NearTarget(ui, s, p.mouse) ? DragKind::kTarget : DragKind::kPan;
+    }
+  } else if (ImGui::IsMouseClicked(1) && tool &&
+             ObstacleUnderPoint(obstacles, p.mw, p.slack, s.sim().time()) >= 0) {
+    q.post(
+        RemoveObstacle{ObstacleUnderPoint(obstacles, p.mw, p.slack, s.sim().time())});  // right-click deletes
+    ui.selected_obstacle = -1;
+  } else if (ImGui::IsMouseClicked(1)) {
+    ui.drag = DragKind::kTarget;
+    TargetAt(ui.view, p.m, q);
+  } else if (ImGui::IsMouseClicked(2)) {
+    ui.drag = DragKind::kPan;
+  }
+  return false;
+}
+
+// The drag going on: a joint press that moved becomes a pan; the view pans, the target, the link and the
+// obstacles follow the pointer.
+void ContinueDrag(UiState& ui, const Session& s, RequestQueue& q, const Pointer& p) {
+  const Eigen::Vector2d d = FromIm(ImGui::GetIO().MouseDelta);
+  if (ImGui::IsMousePosValid(&p.mouse)) ui.drag_distance += d.norm();
+  if (ui.drag == DragKind::kJoint && ui.drag_distance > kClickSlop) ui.drag = DragKind::kPan;
+  if (ui.drag == DragKind::kPan && ui.drag_distance > 0.) {
+    ui.view.pan_pixels(d);
+    if (ui.drag_distance > kClickSlop) ui.view_options.follow_head = false;
+  }
+  if (ui.drag == DragKind::kTarget && d.squaredNorm() > 0.) TargetAt(ui.view, p.m, q);
+  if (ui.drag == DragKind::kLink && p.valid) DragTo(ui.view, s, p.m, q);
+  if (ui.drag == DragKind::kNewObstacle && p.valid) ui.obstacle_cursor = p.mw;
+  if (ui.drag == DragKind::kMoveObstacle && p.valid && d.squaredNorm() > 0. && ui.selected_obstacle >= 0)
+    q.post(MoveObstacle{ui.selected_obstacle, p.mw + ui.obstacle_anchor});
+}
+
+// Every button released: the drag ends with what it does (a click on a joint toggles it, a pulled link is
+// let go, a drawn obstacle is added).
+void EndDrag(UiState& ui, const Session& s, RequestQueue& q) {
+  if (ui.drag == DragKind::kJoint) q.post(ToggleJoint{ui.drag_joint, ui.fail_as});
+  if (ui.drag == DragKind::kLink) ReleaseDragAt(q);
+  if (ui.drag == DragKind::kNewObstacle) {
+    const Obstacle o = ObstacleFromDrag(
+        ui.obstacle_tool == ObstacleTool::kBox ? Obstacle::Type::kBox : Obstacle::Type::kCircle,
+        ui.obstacle_anchor, ui.obstacle_cursor);
+    // A click without a drag (under 1 cm) makes nothing: it only deselects.
+    if (o.type == Obstacle::Type::kCircle ? o.r >= 0.01 : std::min(o.w, o.h) >= 0.01) {
+      q.post(AddObstacle{o});
+      ui.selected_obstacle = static_cast<int>(s.scenario().plant.world.obstacles.size());
+    }
+  }
+  ui.drag = DragKind::kNone;
+  ui.drag_joint = -1;
+}
+
 void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
   ImGuiIO& io = ImGui::GetIO();
   const ImVec2 mouse = io.MousePos;
@@ -62,73 +150,15 @@ void HandleInput(UiState& ui, const Session& s, RequestQueue& q, bool hovered) {
   }
   // The obstacle tool (the world tools, ui/panels_world.cpp): on the live run only.
   const bool tool = ui.obstacle_tool != ObstacleTool::kNone && ui.timeline.live();
-  const std::vector<Obstacle>& obstacles = s.scenario().plant.world.obstacles;
-  if (ui.selected_obstacle >= static_cast<int>(obstacles.size())) ui.selected_obstacle = -1;
-  const Eigen::Vector2d mw = ui.view.to_world(m);
-  const double slack = 4. * ui.content_scale / ui.view.pixels_per_meter;
-  if (hovered && ui.drag == DragKind::kNone) {
-    if (ImGui::IsMouseClicked(0)) {
-      ui.drag_distance = 0.;
-      // Ctrl + left-drag on a link pulls it with a spring (session/commands.h GrabLinkAt), live runs only;
-      // a Ctrl+click that misses a link does nothing (no pan, follow stays as it was).
-      if (io.KeyCtrl) {
-        if (ui.timeline.live() && GrabLinkAt(ui.view, s, m, JointPickRadius(ui.view, ui.content_scale), q))
-          ui.drag = DragKind::kLink;
-        return;
-      }
-      if (tool) {  // press on an obstacle: select and move it; on the ground: draw a new one
-        const int k = ObstacleUnderPoint(obstacles, mw, slack, s.sim().time());
-        ui.selected_obstacle = k;
-        ui.drag = k >= 0 ? DragKind::kMoveObstacle : DragKind::kNewObstacle;
-        ui.obstacle_anchor = k >= 0 ? Eigen::Vector2d(obstacles[k].x, obstacles[k].y) - mw : mw;
-        ui.obstacle_cursor = mw;
-        return;
-      }
-      if (ui.hovered_joint >= 0) {
-        ui.drag = DragKind::kJoint;
-        ui.drag_joint = ui.hovered_joint;
-      } else {
-        ui.drag = NearTarget(ui, s, mouse) ? DragKind::kTarget : DragKind::kPan;
-      }
-    } else if (ImGui::IsMouseClicked(1) && tool && ObstacleUnderPoint(obstacles, mw, slack, s.sim().time()) >= 0) {
-      q.post(RemoveObstacle{ObstacleUnderPoint(obstacles, mw, slack, s.sim().time())});  // right-click deletes
-      ui.selected_obstacle = -1;
-    } else if (ImGui::IsMouseClicked(1)) {
-      ui.drag = DragKind::kTarget;
-      TargetAt(ui.view, m, q);
-    } else if (ImGui::IsMouseClicked(2)) {
-      ui.drag = DragKind::kPan;
-    }
-  }
+  if (ui.selected_obstacle >= static_cast<int>(s.scenario().plant.world.obstacles.size()))
+    ui.selected_obstacle = -1;
+  // The world point is taken after the zoom, as the drags see it.
+  const Pointer p{mouse, m, ui.view.to_world(m), 4. * ui.content_scale / ui.view.pixels_per_meter,
+                  mouse_valid};
+  if (hovered && ui.drag == DragKind::kNone && StartDrag(ui, s, q, p, tool)) return;
   if (ui.drag == DragKind::kNone) return;
-  const Eigen::Vector2d d = FromIm(io.MouseDelta);
-  if (ImGui::IsMousePosValid(&mouse)) ui.drag_distance += d.norm();
-  if (ui.drag == DragKind::kJoint && ui.drag_distance > kClickSlop) ui.drag = DragKind::kPan;
-  if (ui.drag == DragKind::kPan && ui.drag_distance > 0.) {
-    ui.view.pan_pixels(d);
-    if (ui.drag_distance > kClickSlop) ui.view_options.follow_head = false;
-  }
-  if (ui.drag == DragKind::kTarget && d.squaredNorm() > 0.) TargetAt(ui.view, m, q);
-  if (ui.drag == DragKind::kLink && mouse_valid) DragTo(ui.view, s, m, q);
-  if (ui.drag == DragKind::kNewObstacle && mouse_valid) ui.obstacle_cursor = mw;
-  if (ui.drag == DragKind::kMoveObstacle && mouse_valid && d.squaredNorm() > 0. && ui.selected_obstacle >= 0)
-    q.post(MoveObstacle{ui.selected_obstacle, mw + ui.obstacle_anchor});
-  if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) {
-    if (ui.drag == DragKind::kJoint) q.post(ToggleJoint{ui.drag_joint, ui.fail_as});
-    if (ui.drag == DragKind::kLink) ReleaseDragAt(q);
-    if (ui.drag == DragKind::kNewObstacle) {
-      const Obstacle o = ObstacleFromDrag(
-          ui.obstacle_tool == ObstacleTool::kBox ? Obstacle::Type::kBox : Obstacle::Type::kCircle,
-          ui.obstacle_anchor, ui.obstacle_cursor);
-      // A click without a drag (under 1 cm) makes nothing: it only deselects.
-      if (o.type == Obstacle::Type::kCircle ? o.r >= 0.01 : std::min(o.w, o.h) >= 0.01) {
-        q.post(AddObstacle{o});
-        ui.selected_obstacle = static_cast<int>(obstacles.size());
-      }
-    }
-    ui.drag = DragKind::kNone;
-    ui.drag_joint = -1;
-  }
+  ContinueDrag(ui, s, q, p);
+  if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) EndDrag(ui, s, q);
 }
 
 }  // namespace
