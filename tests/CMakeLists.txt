@@ -121,6 +121,11 @@ endif()
 add_test(NAME docs_generated COMMAND ${SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/gen_docs.py
                                      --exe $<TARGET_FILE:snakesim> ${snakesim_gen_docs_python} --check)
 set_tests_properties(docs_generated PROPERTIES TIMEOUT 120 LABELS docs)
+# No product function over 80 lines (docs/architecture.md; scripts/check_function_length.py lists any that
+# are, with file and line, and exits 1).
+add_test(NAME function_length COMMAND ${SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3}
+                                      ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py)
+set_tests_properties(function_length PROPERTIES TIMEOUT 60 LABELS lint)
 add_test(NAME reproduction_sample COMMAND ${SNAKESIM_PYTHON_EXECUTABLE_OR_PYTHON3}
                                           ${PROJECT_SOURCE_DIR}/scripts/reproduction.py sample
                                           --exe $<TARGET_FILE:snakesim> --work ${CMAKE_CURRENT_BINARY_DIR}/reproduction_sample)
