@@ -95,6 +95,33 @@ void LogDiagnosisEvents(FrontEnd& ui, const Session& s) {
   }
 }
 
+// A playing frame's simulation: its share of simulated time within the budget (budget_s, or half the frame
+// within [4, 25] ms; a video steps its fixed step in full), the step time, real-time factor and lag smoothed
+// by a, and the scenario's duration noted once passed. True when the run diverged.
+bool StepPlaying(FrontEnd& ui, Session& session, double real_dt, double budget_s, double a) {
+  RunState& r = ui.run;
+  // Stepping may use half the frame, within [4, 25] ms: the frame rate stays usable at high speeds.
+  double budget = budget_s >= 0. ? budget_s : std::clamp(0.5 * real_dt, 0.004, 0.025);
+  double want = real_dt * r.speed;
+  if (ui.fixed_sim_step > 0.) {  // a video: the frame's share of simulated time, all of it
+    want = ui.fixed_sim_step;
+    budget = std::numeric_limits<double>::infinity();
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const AdvanceResult res = session.advance(want, budget);
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.sim_ms += a * (1e3 * spent - r.sim_ms);
+  if (real_dt > 0.) r.rtf += a * (res.sim_seconds / real_dt - r.rtf);
+  r.lagging += a * ((res.limited ? 1. : 0.) - r.lagging);
+  ui.sim_time = session.sim().time();
+  if (!ui.duration_noted && ui.sim_time >= session.scenario().duration) {
+    ui.duration_noted = true;
+    ui.log(fmt::format("t passed the scenario's duration ({:.1f} s): the run goes on until paused or reset",
+                       session.scenario().duration));
+  }
+  return res.diverged;
+}
+
 }  // namespace
 
 void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double real_dt, double budget_s) {
@@ -155,26 +182,8 @@ void AdvanceFrame(FrontEnd& ui, Session& session, RequestQueue& queue, double re
     r.lagging = 0.;
     return;
   }
-  // Stepping may use half the frame, within [4, 25] ms: the frame rate stays usable at high speeds.
-  double budget = budget_s >= 0. ? budget_s : std::clamp(0.5 * real_dt, 0.004, 0.025);
-  double want = real_dt * r.speed;
-  if (ui.fixed_sim_step > 0.) {  // a video: the frame's share of simulated time, all of it
-    want = ui.fixed_sim_step;
-    budget = std::numeric_limits<double>::infinity();
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const AdvanceResult res = session.advance(want, budget);
-  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.sim_ms += a * (1e3 * spent - r.sim_ms);
-  if (real_dt > 0.) r.rtf += a * (res.sim_seconds / real_dt - r.rtf);
-  r.lagging += a * ((res.limited ? 1. : 0.) - r.lagging);
-  ui.sim_time = session.sim().time();
-  if (!ui.duration_noted && ui.sim_time >= session.scenario().duration) {
-    ui.duration_noted = true;
-    ui.log(fmt::format("t passed the scenario's duration ({:.1f} s): the run goes on until paused or reset",
-                       session.scenario().duration));
-  }
-  if (res.diverged) AdvanceFrame(ui, session, queue, 0.);  // note it and pause
+  if (StepPlaying(ui, session, real_dt, budget_s, a))
+    AdvanceFrame(ui, session, queue, 0.);  // note it and pause
 }
 
 }  // namespace snakesim
