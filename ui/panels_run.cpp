@@ -188,6 +188,21 @@ double TimelineEnd(const UiState& ui, const Session& s) {
   return ui.timeline.replay ? RecordEndTime(s) : s.sim().time();
 }
 
+// The fault detector's declarations (session/diagnosis_events.h) as ticks on the timeline slider just drawn,
+// whose range is [0, t1]: red, amber for a false alarm.
+void MarkDiagnosisEvents(const Session& s, double t1) {
+  if (s.diagnosis_events().empty()) return;
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const float grab = ImGui::GetStyle().GrabMinSize, pad = ImGui::GetStyle().FramePadding.x;
+  const float x0 = a.x + pad + 0.5f * grab, x1 = b.x - pad - 0.5f * grab;  // the grab centre's travel
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (const DiagnosisEvent& e : s.diagnosis_events()) {
+    const float x = std::floor(x0 + static_cast<float>(std::clamp(e.t / t1, 0., 1.)) * (x1 - x0));
+    dl->AddRectFilled(ImVec2(x, a.y), ImVec2(x + 2.f, b.y),
+                      e.false_alarm ? IM_COL32(255, 170, 20, 230) : IM_COL32(235, 50, 50, 230));
+  }
+}
+
 // The timeline (end: TimelineEnd): the instant shown, from 0 to now; dragging it pauses and shows the record
 // at that time. (Next to the speed, or on the next line in a narrow window.) On a past instant: "resume from
 // here" and "live".
@@ -206,6 +221,7 @@ void TimelineControls(UiState& ui, const Session& s, RequestQueue& q, double end
     ui.timeline.row = shown >= end && !ui.timeline.replay ? -1 : RecordRowAtTime(s, shown);
     SyncTimeline(ui.timeline, s);
   }
+  MarkDiagnosisEvents(s, t1);
   RememberWidget(ui, "toolbar.timeline");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the timeline: drag to show a past instant (paused: <- / -> step 0.1 s, Shift 1 s)");
