@@ -1,5 +1,6 @@
 // `snakesim atlas SCENARIO [--joints all|LIST] [--times LIST] [--pairs] [--seeds LIST] [--controllers LIST]
-// [--modes LIST] [--tracked-below M] [--recovered-within X] [--duration S] [--set KEY=VALUE …] [--out DIR]
+// [--modes LIST] [--detectors LIST] [--tracked-below M] [--recovered-within X] [--duration S] [--set
+// KEY=VALUE …] [--out DIR]
 // [--jobs N] [--shard I/N]`: the failure
 // atlas of batch/atlas.h, in parallel; writes DIR/atlas.csv and DIR/atlas.md with its heatmaps DIR/fig/*.png
 // (app/atlas_output.h). With --shard only DIR/atlas.csv of its runs and DIR/shard.json (snakesim merge).
@@ -30,7 +31,7 @@ struct AtlasArgs {
   std::string scenario, joints = "all", out = "out/atlas", shard;
   std::vector<double> times = {0.};
   std::string seeds;
-  std::vector<std::string> controllers, sets, modes = {"free"};
+  std::vector<std::string> controllers, sets, modes = {"free"}, detectors;
   bool pairs = false;
   double tracked_below = 0.15, recovered_within = kDefaultRecoveredWithin, duration = -1.;
   int jobs = 0;
@@ -74,6 +75,10 @@ std::string AtlasCommandLine(const AtlasArgs& a) {
     c += " --modes ";
     for (size_t i = 0; i < a.modes.size(); ++i) c += (i ? "," : "") + a.modes[i];
   }
+  if (!a.detectors.empty()) {
+    c += " --detectors ";
+    for (size_t i = 0; i < a.detectors.size(); ++i) c += (i ? "," : "") + a.detectors[i];
+  }
   if (a.duration >= 0.) c += fmt::format(" --duration {}", a.duration);
   for (const std::string& s : a.sets) c += " --set " + s;
   c += fmt::format(" --tracked-below {}", a.tracked_below);
@@ -97,6 +102,7 @@ int DoAtlas(const AtlasArgs& a) {
   o.seeds = ParseSeedList(a.seeds, "--seeds");
   o.controllers = a.controllers;
   o.modes = a.modes;
+  o.detectors = a.detectors;
   o.tracked_below = a.tracked_below;
   o.recovered_within = a.recovered_within;
   const ShardSpec shard = a.shard.empty() ? ShardSpec{} : ParseShard(a.shard);
@@ -105,10 +111,12 @@ int DoAtlas(const AtlasArgs& a) {
   const OutputLock lock(a.out, "--out");  // before any simulation
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::cerr << fmt::format(
-      "snakesim atlas: {} runs of {} ({} joints x {} times x {} mode(s){}, {} seed(s), {} controller(s)){}, "
+      "snakesim atlas: {} runs of {} ({} joints x {} times x {} mode(s){}, {} seed(s), {} "
+      "controller(s){}){}, "
       "{} at a time\n",
       runs.size(), path, plan.joints.size(), plan.times.size(), plan.modes.size(),
       plan.pairs ? " and pairs" : "", plan.seeds.size(), plan.controllers.size(),
+      plan.detectors.empty() ? "" : fmt::format(", {} detector(s)", plan.detectors.size()),
       shard.sharded ? fmt::format(": shard {}/{} of {} runs", shard.index, shard.count, plan.cases.size())
                     : "",
       std::max(1, std::min<int>(jobs, static_cast<int>(runs.size()))));
@@ -180,6 +188,11 @@ Action AddAtlasCommand(CLI::App& app) {
                 "Failure modes, e.g. free,locked,weak (" + NameList(FailureModes()) + "; docs/scenarios.md)")
       ->delimiter(',')
       ->capture_default_str();
+  c->add_option("--detectors", a->detectors,
+                "diagnosis.detector values, e.g. oracle,residual,none (oracle, none, residual): each its own "
+                "runs and healthy baselines, a detector column and a section per detector (default: the "
+                "scenario's, no column)")
+      ->delimiter(',');
   c->add_option("--recovered-within", a->recovered_within,
                 "A run is recovered when not diverged and its mean e_pos after the failure is at most this x "
                 "the same seed's healthy run's over the same time; a cell when >= 70 % of its seeds are")

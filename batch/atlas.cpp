@@ -8,6 +8,7 @@
 
 #include "batch/parallel.h"
 #include "io/input_error.h"
+#include "io/json_reader.h"
 #include "io/scenario_file.h"
 
 namespace snakesim {
@@ -52,6 +53,24 @@ double AtlasNumber(const std::string& s, const std::string& where) {
   throw InputError(where + ": '" + s + "' is not a number");
 }
 
+// --detectors: each a diagnosis.detector name (sim/diagnosis_options.h), none twice.
+void CheckDetectors(const std::vector<std::string>& detectors) {
+  static const std::vector<std::string> names = {"oracle", "none", "residual"};
+  for (size_t i = 0; i < detectors.size(); ++i) {
+    const std::string& d = detectors[i];
+    if (std::find(detectors.begin(), detectors.begin() + static_cast<long>(i), d) !=
+        detectors.begin() + static_cast<long>(i))
+      throw InputError("--detectors: '" + d + "' is given twice");
+    if (std::find(names.begin(), names.end(), d) != names.end()) continue;
+    std::string best;
+    int best_d = 1 << 30;
+    for (const std::string& k : names)
+      if (const int e = EditDistance(d, k); e < best_d) best_d = e, best = k;
+    throw InputError("--detectors: '" + d + "' is not a detector (one of oracle, none, residual)" +
+                     (best_d <= 3 ? " (did you mean '" + best + "'?)" : ""));
+  }
+}
+
 }  // namespace
 
 AtlasPlan MakeAtlasPlan(const nlohmann::json& doc, const std::string& file, const AtlasOptions& o) {
@@ -84,29 +103,34 @@ AtlasPlan MakeAtlasPlan(const nlohmann::json& doc, const std::string& file, cons
                                 ? (*c)["type"].get<std::string>()
                                 : "gait");
   }
+  CheckDetectors(o.detectors);
+  p.detectors = o.detectors;
+  const std::vector<std::string> passes = p.detectors.empty() ? std::vector<std::string>{""} : p.detectors;
+  const auto set_key = [](nlohmann::json& d, const char* block, const char* key, const std::string& value) {
+    if (!d.contains(block) || !d[block].is_object()) d[block] = nlohmann::json::object();
+    d[block][key] = value;
+  };
   for (const std::string& controller : p.controllers)
-    for (unsigned seed : p.seeds)
-      for (const FailureCase& fc : set.cases) {
-        nlohmann::json d = doc;
-        d["failures"] = FailureEntries(fc);
-        d["seed"] = seed;
-        if (set_controller) {
-          if (!d.contains("controller") || !d["controller"].is_object())
-            d["controller"] = nlohmann::json::object();
-          d["controller"]["type"] = controller;
+    for (const std::string& detector : passes)
+      for (unsigned seed : p.seeds)
+        for (const FailureCase& fc : set.cases) {
+          nlohmann::json d = doc;
+          d["failures"] = FailureEntries(fc);
+          d["seed"] = seed;
+          if (set_controller) set_key(d, "controller", "type", controller);
+          if (!detector.empty()) set_key(d, "diagnosis", "detector", detector);
+          Scenario s;
+          try {
+            s = ParseScenario(d, file);
+          } catch (const InputError& e) {
+            throw InputError(std::string(e.what()) + " (atlas: controller " + controller + ", mode " +
+                             fc.mode + (detector.empty() ? "" : ", detector " + detector) + ")");
+          }
+          if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(file + ": " + err);
+          p.cases.push_back(AtlasCase{fc.joints, fc.time, seed, controller, fc.mode, detector});
+          p.scenarios.push_back(std::move(s));
+          p.docs.push_back(d.dump());
         }
-        Scenario s;
-        try {
-          s = ParseScenario(d, file);
-        } catch (const InputError& e) {
-          throw InputError(std::string(e.what()) + " (atlas: controller " + controller + ", mode " + fc.mode +
-                           ")");
-        }
-        if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(file + ": " + err);
-        p.cases.push_back(AtlasCase{fc.joints, fc.time, seed, controller, fc.mode});
-        p.scenarios.push_back(std::move(s));
-        p.docs.push_back(d.dump());
-      }
   return p;
 }
 
@@ -150,7 +174,9 @@ void MarkRecovered(std::vector<AtlasRow>& rows, double within) {
     r.recovered = false;
     r.recovery_ratio = std::nan("");
     for (const AtlasRow& b : rows) {
-      if (!b.c.joints.empty() || b.c.seed != r.c.seed || b.c.controller != r.c.controller) continue;
+      if (!b.c.joints.empty() || b.c.seed != r.c.seed || b.c.controller != r.c.controller ||
+          b.c.detector != r.c.detector)
+        continue;
       for (const auto& [t, healthy] : b.healthy_windows)
         if (t == r.c.time) {
           r.recovery_ratio = RecoveryRatio(r.metrics, healthy);
@@ -198,14 +224,25 @@ std::vector<int> AtlasParseJointList(const std::string& joints, const std::strin
 
 }  // namespace
 
-std::string AtlasCsv(const std::vector<AtlasRow>& rows) {
-  std::string out = "joints,times,mode,seed,controller";
+namespace {
+
+std::string AtlasHeader(bool detector) {
+  std::string out = std::string("joints,times,mode,seed,controller") + (detector ? ",detector" : "");
   for (const std::string& k : MetricNames()) out += "," + k;
-  out += ",diverged,tracked,recovered,recovery_ratio,healthy_windows,wall_seconds,divergence\n";
+  return out + ",diverged,tracked,recovered,recovery_ratio,healthy_windows,wall_seconds,divergence";
+}
+
+}  // namespace
+
+std::string AtlasCsv(const std::vector<AtlasRow>& rows) {
+  const bool detector =
+      std::any_of(rows.begin(), rows.end(), [](const AtlasRow& r) { return !r.c.detector.empty(); });
+  std::string out = AtlasHeader(detector) + "\n";
   for (const AtlasRow& r : rows) {
     const FailureCase fc{r.c.joints, r.c.time, r.c.mode};
     out += fmt::format("{},{},{},{},{}", FailureJointsText(fc), FailureTimesText(fc), r.c.mode, r.c.seed,
                        r.c.controller);
+    if (detector) out += "," + r.c.detector;
     for (const std::string& k : MetricNames()) out += fmt::format(",{}", r.metrics.get(k));
     std::string msg = r.metrics.divergence;
     std::replace(msg.begin(), msg.end(), '\n', ' ');
@@ -221,9 +258,7 @@ std::string AtlasCsv(const std::vector<AtlasRow>& rows) {
 std::vector<AtlasRow> ParseAtlasCsv(const std::string& text, const std::string& file) {
   std::vector<AtlasRow> rows;
   const std::vector<std::string>& names = MetricNames();
-  constexpr size_t kHead = 5;  // joints, times, mode, seed, controller
-  const size_t width = kHead + names.size() + 7;
-  const std::string header = AtlasCsv({}).substr(0, AtlasCsv({}).size() - 1);
+  size_t head = 5;  // joints, times, mode, seed, controller[, detector]
   size_t start = 0;
   int line_no = 0;
   while (start < text.size()) {
@@ -232,9 +267,13 @@ std::vector<AtlasRow> ParseAtlasCsv(const std::string& text, const std::string& 
     const std::string line = text.substr(start, end - start);
     start = end + 1;
     if (++line_no == 1) {
-      if (line != header) throw InputError(file + ": not an atlas.csv of this snakesim (its header differs)");
+      if (line == AtlasHeader(true))
+        head = 6;
+      else if (line != AtlasHeader(false))
+        throw InputError(file + ": not an atlas.csv of this snakesim (its header differs)");
       continue;
     }
+    const size_t width = head + names.size() + 7;
     if (line.empty()) continue;
     const std::vector<std::string> f = AtlasSplitCsv(line);
     const std::string where = fmt::format("{}:{}", file, line_no);
@@ -247,8 +286,9 @@ std::vector<AtlasRow> ParseAtlasCsv(const std::string& text, const std::string& 
     r.c.mode = f[2];
     r.c.seed = static_cast<unsigned>(AtlasNumber(f[3], where));
     r.c.controller = f[4];
-    for (size_t k = 0; k < names.size(); ++k) r.metrics.set(names[k], AtlasNumber(f[kHead + k], where));
-    const size_t m = kHead + names.size();
+    if (head == 6) r.c.detector = f[5];
+    for (size_t k = 0; k < names.size(); ++k) r.metrics.set(names[k], AtlasNumber(f[head + k], where));
+    const size_t m = head + names.size();
     r.metrics.diverged = f[m] == "1";
     r.tracked = f[m + 1] == "1";
     r.recovered = f[m + 2] == "1";
@@ -267,7 +307,7 @@ std::vector<std::string> AtlasRunKeys(const AtlasPlan& plan) {
     const AtlasCase& c = plan.cases[k];
     keys.push_back(fmt::format("{}|{}|{}|{}|{}|", FailureJointsText(FailureCase{c.joints, c.time, c.mode}),
                                c.time, c.mode, c.seed, c.controller) +
-                   plan.docs[k]);
+                   (c.detector.empty() ? "" : c.detector + "|") + plan.docs[k]);
   }
   return keys;
 }

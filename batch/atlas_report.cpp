@@ -8,6 +8,8 @@
 #include <map>
 #include <set>
 
+#include "batch/atlas_detection.h"
+
 namespace snakesim {
 
 namespace {
@@ -53,6 +55,8 @@ struct AtlasStat {
 // What the rows cover: controllers in order of appearance, modes likewise, joints, times and seeds sorted.
 struct AtlasAxes {
   std::vector<std::string> controllers, modes;
+  std::vector<std::string> detectors;  // {""} for an atlas without --detectors
+  bool with_detectors = false;
   std::vector<int> joints;
   std::vector<double> times;
   std::set<unsigned> seeds;
@@ -68,6 +72,8 @@ AtlasAxes AxesOf(const std::vector<AtlasRow>& rows) {
   };
   for (const AtlasRow& r : rows) {
     add_unique(a.controllers, r.c.controller);
+    add_unique(a.detectors, r.c.detector);
+    a.with_detectors = a.with_detectors || !r.c.detector.empty();
     a.seeds.insert(r.c.seed);
     if (r.c.joints.empty()) continue;
     add_unique(a.modes, r.c.mode);
@@ -80,16 +86,32 @@ AtlasAxes AxesOf(const std::vector<AtlasRow>& rows) {
   return a;
 }
 
+// The rows of one controller and detector (a section of atlas.md; the detector "" without --detectors).
+struct AtlasGroup {
+  std::string controller, detector;
+  bool has(const AtlasRow& r) const { return r.c.controller == controller && r.c.detector == detector; }
+  std::string label() const { return detector.empty() ? controller : controller + ", " + detector; }
+  std::string file() const {
+    return AtlasFileSafe(controller) + (detector.empty() ? "" : "_" + AtlasFileSafe(detector));
+  }
+};
+
+std::vector<AtlasGroup> GroupsOf(const AtlasAxes& a) {
+  std::vector<AtlasGroup> g;
+  for (const std::string& c : a.controllers)
+    for (const std::string& d : a.detectors) g.push_back(AtlasGroup{c, d});
+  return g;
+}
+
 // The suffix of a figure's file for a mode ("" for free, so that a free-only atlas keeps its file names).
 std::string ModeSuffix(const std::string& mode) { return mode == "free" ? "" : "_" + AtlasFileSafe(mode); }
 
 using CellMap = std::map<std::pair<int, double>, AtlasStat>;
 
-CellMap SingleCells(const std::vector<AtlasRow>& rows, const std::string& c, const std::string& mode) {
+CellMap SingleCells(const std::vector<AtlasRow>& rows, const AtlasGroup& g, const std::string& mode) {
   CellMap cell;
   for (const AtlasRow& r : rows)
-    if (r.c.controller == c && r.c.mode == mode && r.c.joints.size() == 1)
-      cell[{r.c.joints[0], r.c.time}].add(r);
+    if (g.has(r) && r.c.mode == mode && r.c.joints.size() == 1) cell[{r.c.joints[0], r.c.time}].add(r);
   return cell;
 }
 
@@ -107,24 +129,34 @@ void AtlasIntro(std::string& md, const std::vector<AtlasRow>& rows, const AtlasR
       m.command, rows.size(), m.file, m.duration, a.pairs ? " and every pair of them failing together" : "",
       JoinNumbers(a.joints), JoinNumbers(a.times), AtlasQuoted(a.modes), JoinNumbers(a.seeds),
       AtlasQuoted(a.controllers), m.tracked_below, m.recovered_within);
+  if (a.with_detectors)
+    md += fmt::format(
+        "Each run with diagnosis.detector in {} (docs/scenarios.md), each detector with its own healthy "
+        "baselines; the detection tables below count, per joint, the runs whose first declaration after the "
+        "failure named the failed joint and mode (detect_delay, detected_joint, detected_mode, false_alarms "
+        "in atlas.csv).\n\n",
+        AtlasQuoted(a.detectors));
 }
 
 void AtlasBaseline(std::string& md, const std::vector<AtlasRow>& rows, const AtlasAxes& a) {
-  md +=
-      "## Baseline (no failure)\n\n| controller | seeds | mean_err_pos [m] (mean over seeds) | min – max [m] "
-      "| "
-      "tracked | diverged |\n|---|---|---|---|---|---|\n";
-  for (const std::string& c : a.controllers) {
+  const bool d = a.with_detectors;
+  md += std::string("## Baseline (no failure)\n\n| controller | ") + (d ? "detector | " : "") +
+        "seeds | mean_err_pos [m] (mean over seeds) | min – max [m] | tracked | diverged |" +
+        (d ? " runs with a false alarm |" : "") + "\n|---|---|---|---|---|---|" + (d ? "---|---|" : "") +
+        "\n";
+  for (const AtlasGroup& g : GroupsOf(a)) {
     AtlasStat s;
     double lo = 1e300, hi = -1e300;
     for (const AtlasRow& r : rows)
-      if (r.c.controller == c && r.c.joints.empty()) {
+      if (g.has(r) && r.c.joints.empty()) {
         s.add(r);
         const double e = r.metrics.get("mean_err_pos");
         if (std::isfinite(e)) lo = std::min(lo, e), hi = std::max(hi, e);
       }
-    md += fmt::format("| {} | {} | {} | {} | {}/{} | {} |\n", c, s.n, AtlasCell(s.mean()),
-                      lo <= hi ? AtlasCell(lo) + " – " + AtlasCell(hi) : "–", s.tracked, s.n, s.diverged);
+    md += fmt::format("| {} |{} {} | {} | {} | {}/{} | {} |{}\n", g.controller,
+                      d ? " " + g.detector + " |" : "", s.n, AtlasCell(s.mean()),
+                      lo <= hi ? AtlasCell(lo) + " – " + AtlasCell(hi) : "–", s.tracked, s.n, s.diverged,
+                      d ? " " + AtlasBaselineAlarms(rows, g.controller, g.detector) + " |" : "");
   }
   md += "\n";
 }
@@ -137,19 +169,21 @@ void AtlasRecoveredSummary(std::string& md, const std::vector<AtlasRow>& rows, c
       "## Recovered cells\n\nSingle failures (joint × failure time), per controller and mode: a cell is "
       "recovered when at least 70 % of its {} seed(s) recover (mean error after the failure within {} × "
       "the healthy run's).\n\n"
-      "| controller | mode | recovered cells | cells | recovered runs | tracked runs |\n"
-      "|---|---|---|---|---|---|\n",
-      a.seeds.size(), m.recovered_within);
-  for (const std::string& c : a.controllers)
+      "| controller |{} mode | recovered cells | cells | recovered runs | tracked runs |\n"
+      "|---|---|---|---|---|---|{}\n",
+      a.seeds.size(), m.recovered_within, a.with_detectors ? " detector |" : "",
+      a.with_detectors ? "---|" : "");
+  for (const AtlasGroup& g : GroupsOf(a))
     for (const std::string& mode : a.modes) {
-      const CellMap cell = SingleCells(rows, c, mode);
+      const CellMap cell = SingleCells(rows, g, mode);
       int cells = 0, recovered = 0, runs = 0, rec_runs = 0, tracked = 0;
       for (const auto& [key, s] : cell) {
         ++cells, recovered += s.cell_recovered() ? 1 : 0;
         runs += s.n, rec_runs += s.recovered, tracked += s.tracked;
       }
-      md += fmt::format("| {} | {} | {} | {} | {}/{} | {}/{} |\n", c, mode, recovered, cells, rec_runs, runs,
-                        tracked, runs);
+      md += fmt::format("| {} |{} {} | {} | {} | {}/{} | {}/{} |\n", g.controller,
+                        a.with_detectors ? " " + g.detector + " |" : "", mode, recovered, cells, rec_runs,
+                        runs, tracked, runs);
     }
   md += "\n";
 }
@@ -203,7 +237,8 @@ void AtlasRanking(std::string& md, const CellMap& cell, const AtlasAxes& a, cons
 
 // The two heatmaps of one controller and mode: mean error and success rate.
 void AtlasSingleFigures(AtlasReport& rep, const CellMap& cell, const AtlasReportMeta& m, const AtlasAxes& a,
-                        const std::string& c, const std::string& mode) {
+                        const AtlasGroup& g, const std::string& mode) {
+  const std::string c = g.label();
   AtlasFigure err, ok;
   for (AtlasFigure* f : {&err, &ok}) {
     f->x_label = "failure time [s]";
@@ -211,7 +246,7 @@ void AtlasSingleFigures(AtlasReport& rep, const CellMap& cell, const AtlasReport
     for (double t : a.times) f->columns.push_back(fmt::format("{} s", t));
     for (int j : a.joints) f->rows.push_back(fmt::format("joint {}", j));
   }
-  const std::string suffix = AtlasFileSafe(c) + ModeSuffix(mode);
+  const std::string suffix = g.file() + ModeSuffix(mode);
   err.file = "fig/mean_err_pos_" + suffix + ".png";
   err.title =
       fmt::format("{} ({}, {}): mean position error, mean over {} seed(s)", m.name, c, mode, a.seeds.size());
@@ -234,11 +269,11 @@ void AtlasSingleFigures(AtlasReport& rep, const CellMap& cell, const AtlasReport
 }
 
 void AtlasSingles(AtlasReport& rep, const std::vector<AtlasRow>& rows, const AtlasReportMeta& m,
-                  const AtlasAxes& a, const std::string& c, const std::string& mode) {
-  const CellMap cell = SingleCells(rows, c, mode);
+                  const AtlasAxes& a, const AtlasGroup& g, const std::string& mode) {
+  const CellMap cell = SingleCells(rows, g, mode);
   std::string& md = rep.markdown;
   md += fmt::format("### Single failures, mode `{}`\n\n", mode);
-  AtlasSingleFigures(rep, cell, m, a, c, mode);
+  AtlasSingleFigures(rep, cell, m, a, g, mode);
   md += "mean_err_pos [m], mean over seeds (tracked runs / seeds; R: the cell is recovered):\n\n| joint |";
   for (double t : a.times) md += fmt::format(" t = {} s |", t);
   md += "\n|---|";
@@ -257,20 +292,22 @@ void AtlasSingles(AtlasReport& rep, const std::vector<AtlasRow>& rows, const Atl
   }
   md += "\n";
   AtlasRanking(md, cell, a, mode);
+  if (!g.detector.empty()) md += AtlasDetectionTable(rows, g.controller, g.detector, mode, a.joints);
 }
 
 void AtlasPairs(AtlasReport& rep, const std::vector<AtlasRow>& rows, const AtlasReportMeta& m,
-                const AtlasAxes& a, const std::string& c, const std::string& mode) {
+                const AtlasAxes& a, const AtlasGroup& g, const std::string& mode) {
   std::string& md = rep.markdown;
   md += fmt::format("### Pairs of failures, mode `{}`\n\n", mode);
-  const CellMap cell = SingleCells(rows, c, mode);
+  const CellMap cell = SingleCells(rows, g, mode);
+  const std::string c = g.label();
   for (double t : a.times) {
     std::map<std::pair<int, int>, AtlasStat> pc;
     for (const AtlasRow& r : rows)
-      if (r.c.controller == c && r.c.mode == mode && r.c.time == t && r.c.joints.size() == 2)
+      if (g.has(r) && r.c.mode == mode && r.c.time == t && r.c.joints.size() == 2)
         pc[{r.c.joints[0], r.c.joints[1]}].add(r);
     AtlasFigure f;
-    f.file = fmt::format("fig/pairs_{}{}_t{}.png", AtlasFileSafe(c), ModeSuffix(mode),
+    f.file = fmt::format("fig/pairs_{}{}_t{}.png", g.file(), ModeSuffix(mode),
                          AtlasFileSafe(fmt::format("{}", t)));
     f.title = fmt::format("{} ({}, {}): two joints failing at t = {} s, mean position error over {} seed(s)",
                           m.name, c, mode, t, a.seeds.size());
@@ -311,12 +348,14 @@ AtlasReport MakeAtlasReport(const std::vector<AtlasRow>& rows, const AtlasReport
   AtlasIntro(rep.markdown, rows, m, a);
   AtlasBaseline(rep.markdown, rows, a);
   AtlasRecoveredSummary(rep.markdown, rows, m, a);
-  for (const std::string& c : a.controllers) {
-    rep.markdown += fmt::format("## Controller `{}`\n\n", c);
+  for (const AtlasGroup& g : GroupsOf(a)) {
+    rep.markdown += g.detector.empty()
+                        ? fmt::format("## Controller `{}`\n\n", g.controller)
+                        : fmt::format("## Controller `{}`, detector `{}`\n\n", g.controller, g.detector);
     for (const std::string& mode : a.modes)
-      if (!a.joints.empty()) AtlasSingles(rep, rows, m, a, c, mode);
+      if (!a.joints.empty()) AtlasSingles(rep, rows, m, a, g, mode);
     if (a.pairs)
-      for (const std::string& mode : a.modes) AtlasPairs(rep, rows, m, a, c, mode);
+      for (const std::string& mode : a.modes) AtlasPairs(rep, rows, m, a, g, mode);
   }
   return rep;
 }

@@ -87,7 +87,7 @@ AtlasPlan MakeTuneSetPlan(const TuneProblem& p, const nlohmann::json& doc,
     Scenario s = ParseScenario(d, p.file);
     if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(p.file + ": " + err);
     plan.name = s.name, plan.duration = s.duration, plan.n = s.robot.n;
-    plan.cases.push_back(AtlasCase{{}, 0., seed, ToString(s.controller), "free"});
+    plan.cases.push_back(AtlasCase{{}, 0., seed, ToString(s.controller), "free", ""});
     plan.scenarios.push_back(std::move(s));
     plan.docs.push_back(d.dump());
   }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -65,7 +66,7 @@ py::dict SweepColumns(const std::string& param, const std::vector<SweepRow>& row
 py::dict AtlasColumns(const std::vector<AtlasRow>& rows) {
   const auto k = static_cast<py::ssize_t>(rows.size());
   py::dict out;
-  py::list joints, times, mode, controller, divergence;
+  py::list joints, times, mode, controller, detector, divergence;
   py::array_t<long> seed(k);
   py::array_t<bool> diverged(k), tracked(k), recovered(k);
   py::array_t<double> wall(k), ratio(k);
@@ -73,7 +74,7 @@ py::dict AtlasColumns(const std::vector<AtlasRow>& rows) {
     const AtlasRow& r = rows[i];
     const FailureCase fc{r.c.joints, r.c.time, r.c.mode};
     joints.append(FailureJointsText(fc)), times.append(FailureTimesText(fc)), mode.append(r.c.mode);
-    controller.append(r.c.controller), divergence.append(r.metrics.divergence);
+    controller.append(r.c.controller), detector.append(r.c.detector), divergence.append(r.metrics.divergence);
     seed.mutable_data()[i] = r.c.seed;
     diverged.mutable_data()[i] = r.metrics.diverged, tracked.mutable_data()[i] = r.tracked;
     recovered.mutable_data()[i] = r.recovered, ratio.mutable_data()[i] = r.recovery_ratio;
@@ -81,6 +82,9 @@ py::dict AtlasColumns(const std::vector<AtlasRow>& rows) {
   }
   out["joints"] = joints, out["times"] = times, out["mode"] = mode, out["seed"] = seed;
   out["controller"] = controller;
+  const bool with_detector =
+      std::any_of(rows.begin(), rows.end(), [](const AtlasRow& r) { return !r.c.detector.empty(); });
+  if (with_detector) out["detector"] = detector;  // as atlas.csv: a column only with detectors=
   for (const std::string& name : MetricNames()) {
     py::array_t<double> col(k);
     for (py::ssize_t i = 0; i < k; ++i) col.mutable_data()[i] = rows[i].metrics.get(name);
@@ -181,17 +185,18 @@ void BindBatch(py::module_& m) {
       "_atlas",
       [](const py::object& scenario, const std::vector<int>& joints, const std::vector<double>& times,
          bool pairs, const std::vector<unsigned>& seeds, const std::vector<std::string>& controllers,
-         const std::vector<std::string>& modes, double tracked_below, double recovered_within,
-         const std::optional<double>& duration, const std::optional<std::string>& out, int jobs,
-         const std::optional<std::string>& source) {
+         const std::vector<std::string>& modes, const std::vector<std::string>& detectors,
+         double tracked_below, double recovered_within, const std::optional<double>& duration,
+         const std::optional<std::string>& out, int jobs, const std::optional<std::string>& source) {
         AtlasOptions o;
         o.joints = joints, o.times = times, o.pairs = pairs, o.seeds = seeds, o.controllers = controllers;
         o.tracked_below = tracked_below;
         if (!modes.empty()) o.modes = modes;
+        o.detectors = detectors;
         o.recovered_within = recovered_within;
         return PyAtlas(scenario, o, duration, out, jobs, source);
       },
-      "scenario"_a, "joints"_a, "times"_a, "pairs"_a, "seeds"_a, "controllers"_a, "modes"_a,
+      "scenario"_a, "joints"_a, "times"_a, "pairs"_a, "seeds"_a, "controllers"_a, "modes"_a, "detectors"_a,
       "tracked_below"_a, "recovered_within"_a, "duration"_a, "out"_a, "jobs"_a, "source"_a);
 }
 

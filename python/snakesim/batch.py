@@ -47,12 +47,14 @@ def sweep(scenario, param, values=None, *, start=None, stop=None, step=None, out
 
 
 def atlas(scenario, *, joints="all", times=(0.0,), pairs=False, seeds=None, controllers=None, modes=None,
-          tracked_below=0.15, recovered_within=1.5, duration=None, out=None, jobs=0, source=None,
+          detectors=None, tracked_below=0.15, recovered_within=1.5, duration=None, out=None, jobs=0, source=None,
           as_dataframe=False):
     """The failure atlas, as `snakesim atlas` runs it (batch/atlas.h): the no-failure baseline and every joint
     of `joints` ("all" or a list, 1-based) failing from each time of `times` (with pairs=True every pair too),
     for each seed (None: the scenario's), controller.type of `controllers` (None: the scenario's) and failure
-    mode of `modes` (None: ["free"]; "locked", "weak", "intermittent", "sensor_frozen", "sensor_bias").
+    mode of `modes` (None: ["free"]; "locked", "weak", "intermittent", "sensor_frozen", "sensor_bias"), and
+    with `detectors` (None: the scenario's diagnosis.detector; e.g. ["oracle", "residual", "none"]) for each
+    detector, each with its own healthy baselines and a "detector" column.
     tracked = not diverged and mean_err_pos <= tracked_below [m]; recovered = not diverged and
     mean_err_pos_after_failure <= recovered_within x the same seed's healthy run over the same time. out: a directory for atlas.csv (the report
     with its figures is the command's). Returns the columns of atlas.csv: a dict of numpy arrays (joints,
@@ -64,7 +66,8 @@ def atlas(scenario, *, joints="all", times=(0.0,), pairs=False, seeds=None, cont
         joints = []
     columns = _snakesim._atlas(scenario, [int(j) for j in joints], [float(t) for t in times], bool(pairs),
                                [int(s) for s in (seeds or [])], [str(c) for c in (controllers or [])],
-                               [str(m) for m in (modes or [])], float(tracked_below), float(recovered_within),
+                               [str(m) for m in (modes or [])], [str(d) for d in (detectors or [])],
+                               float(tracked_below), float(recovered_within),
                                duration, None if out is None else str(out), int(jobs),
                                source)
     if as_dataframe:

@@ -126,6 +126,7 @@ TEST(CliAtlas, ModesAddAModeColumnAndASectionPerMode) {
   }
   ASSERT_GE(mode, 0);
   ASSERT_GE(mean, 0);
+  for (const std::string& h : rows[0]) EXPECT_NE(h, "detector");  // only with --detectors
   const std::vector<std::string> modes = {"free",   "free",   "free", "free", "free", "locked", "locked",
                                           "locked", "locked", "weak", "weak", "weak", "weak"};
   for (size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r][mode], modes[r - 1]) << r;
@@ -149,6 +150,74 @@ TEST(CliAtlas, ModesAddAModeColumnAndASectionPerMode) {
             2);
   EXPECT_NE(cli.log().find("--modes: 'lockd' is not a failure mode"), std::string::npos) << cli.log();
   EXPECT_NE(cli.log().find("did you mean 'locked'"), std::string::npos) << cli.log();
+}
+
+// Issue 23's done-when (`case3_right_turn --joints 2,5 --times 25 --seeds 1,2 --detectors oracle,residual`:
+// 12 rows), over 28 s instead of 100: a detector column, the rows detector-major with a baseline per seed
+// and detector, detect_delay 0 for the oracle's failures and measured for the residual's, a residual row
+// equal to `run` with that detector, and a section and a detection table per detector.
+TEST(CliAtlas, DetectorsAddADetectorColumnAndASectionPerDetector) {
+  const Cli cli = MakeCli("cli_atlas_detectors");
+  if (cli.exe.empty()) return;
+  const std::string d = cli.dir;
+  ASSERT_EQ(cli("atlas case3_right_turn --joints 2,5 --times 25 --seeds 1,2 --detectors oracle,residual "
+                "--duration 28 --jobs 2 --out " +
+                d + "/atlas"),
+            0)
+      << cli.log();
+  const auto rows = CsvRows(Slurp(d + "/atlas/atlas.csv"));
+  ASSERT_EQ(rows.size(), 1u + 12u);  // header, 2 detectors x 2 seeds x (baseline + 2 joints)
+  auto col = [&](const std::string& name) {
+    for (size_t i = 0; i < rows[0].size(); ++i)
+      if (rows[0][i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  };
+  EXPECT_EQ(col("detector"), col("controller") + 1);
+  const std::vector<std::string> joints = {"", "2", "5"};
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    ASSERT_EQ(row.size(), rows[0].size()) << r;
+    const std::string detector = r <= 6 ? "oracle" : "residual";
+    EXPECT_EQ(row[col("detector")], detector) << r;
+    EXPECT_EQ(row[col("seed")], ((r - 1) % 6) < 3 ? "1" : "2") << r;
+    EXPECT_EQ(row[col("joints")], joints[(r - 1) % 3]) << r;
+    const std::string delay = row[col("detect_delay")];
+    if (row[col("joints")].empty()) {
+      EXPECT_EQ(delay, "nan") << r;  // nothing failed, nothing to detect
+      EXPECT_EQ(row[col("false_alarms")], "0") << r;
+    } else if (detector == "oracle") {
+      EXPECT_EQ(delay, "0") << r;
+      EXPECT_EQ(row[col("detected_joint")], row[col("joints")]) << r;
+    } else {
+      EXPECT_GT(std::stod(delay), 0.) << r;
+      EXPECT_LE(std::stod(delay), 3.) << r;  // issue 23's worst delay
+      EXPECT_EQ(row[col("detected_joint")], row[col("joints")]) << r;
+      EXPECT_EQ(row[col("detected_mode")], "1") << r;  // free
+    }
+  }
+  // Row 11: seed 2, joint 2, residual; the same run by hand.
+  ASSERT_EQ(
+      cli("run case3_right_turn --duration 28 --trace none --set seed=2 --set diagnosis.detector=residual "
+          "--set 'failures=[{\"joint\":2,\"at\":25}]' --out " +
+          d + "/run"),
+      0)
+      << cli.log();
+  const nlohmann::json m = nlohmann::json::parse(Slurp(d + "/run/metrics.json"));
+  for (const char* k : {"mean_err_pos", "detect_delay", "mean_err_pos_after_failure"})
+    EXPECT_EQ(std::stod(rows[11][col(k)]), m[k].get<double>()) << k;
+  const std::string md = Slurp(d + "/atlas/atlas.md");
+  for (const char* s : {"## Controller `cost_descent`, detector `oracle`",
+                        "## Controller `cost_descent`, detector `residual`",
+                        "#### Detection (detector `residual`, mode `free`)", "| all | 4 | 4 | 0 | 0 |",
+                        "runs with a false alarm", "fig/mean_err_pos_cost_descent_residual.png"})
+    EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
+  EXPECT_TRUE(std::filesystem::exists(d + "/atlas/fig/tracked_cost_descent_oracle.png"));
+  EXPECT_EQ(
+      cli("atlas case3_right_turn --joints 2 --detectors oracle,residul --duration 1 --out " + d + "/bad"),
+      2);
+  EXPECT_NE(cli.log().find("--detectors: 'residul' is not a detector"), std::string::npos) << cli.log();
+  EXPECT_NE(cli.log().find("did you mean 'residual'"), std::string::npos) << cli.log();
 }
 
 TEST(CliAtlas, BadInputExitsTwoNamingTheValue) {
