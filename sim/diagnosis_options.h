@@ -43,6 +43,11 @@ struct DiagnosisOptions {
   // mismatch (Case 3) the healthy innovations are larger than S says, and each LLR increment is divided by
   // κ = max(1, mean NIS/m) (eq. D4).
   double nis_window = 2.;  // [s]
+  // After a declaration the nominal filter switches model with the error the undetected fault left in it,
+  // and its innovations stay far from white until it has converged again (~0.3 s after a free joint in
+  // Case 2: whitened innovation norms of 50-190 against ~3.5): every statistic is held at 0 for this long,
+  // so that the transient is not read as a second fault (docs/model.md, after eq. D10).
+  double settle = 0.5;  // [s]
 };
 
 }  // namespace snakesim

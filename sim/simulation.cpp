@@ -32,6 +32,8 @@ void Simulation::reset() {
   tau_prev_ = Eigen::VectorXd::Zero(joints);
   failed_.assign(joints, false);
   declared_.assign(joints, false);
+  declared_locked_.assign(joints, false);
+  declared_angle_.setZero(joints);
   status_.assign(joints, false);
   by_status_.assign(joints, false);
   detector_.reset();
@@ -134,13 +136,23 @@ void Simulation::update_failures() {
 
 void Simulation::known_faults_at(KnownFaults& k) const {
   // diagnosis.detector (sim/diagnosis_options.h): the oracle is told at `at`, with the true mode; `none` is
-  // never told; `residual` knows what the detector (or a status word) declared: free joints, their angle
-  // dropped.
+  // never told; `residual` knows what the detector (or a status word) declared: with on_detect cut_power
+  // every declared joint free, its angle dropped (the paper's recipe); with adapt a joint declared locked
+  // locked at the angle estimated then, its angle still measured.
   const int joints = static_cast<int>(now_.size());
   if (static_cast<int>(k.free.size()) != joints) k.clear(joints);
   if (scenario_.diagnosis.detector != DetectorKind::kOracle) {
     k.clear(joints);
-    for (int j = 0; j < joints; ++j) k.free[j] = k.sensor_dropped[j] = declared_[j];
+    const bool adapt = scenario_.diagnosis.on_detect == OnDetect::kAdapt;
+    for (int j = 0; j < joints; ++j) {
+      if (!declared_[j]) continue;
+      if (adapt && declared_locked_[j]) {
+        k.locked[j] = true;
+        k.lock_angle(j) = declared_angle_(j);
+      } else {
+        k.free[j] = k.sensor_dropped[j] = true;
+      }
+    }
     return;
   }
   for (int j = 0; j < joints; ++j) {
@@ -235,16 +247,20 @@ void Simulation::diagnose() {
   if (detector_ && scenario_.diagnosis.status_words) {
     for (size_t j = 0; j < declared_.size(); ++j) {  // the words sent over the last control step
       if (status_[j] && !declared_[j]) declared_[j] = by_status_[j] = true;
-      if (!status_[j] && by_status_[j]) declared_[j] = by_status_[j] = false;  // repaired: taken back
+      if (!status_[j] && by_status_[j])
+        declared_[j] = by_status_[j] = declared_locked_[j] = false;  // repaired
     }
   }
   if (detector_) {
     SnakeEkf& ekf = static_cast<SnakeEkf&>(*estimator_);
-    const int j = detector_->update(t_, ekf, tau_prev_, declared_);
-    if (j >= 0) {  // cut_power: switched off, treated as free from now on
+    const Declaration d = detector_->update(t_, ekf, tau_prev_, declared_);
+    if (d) {  // switched off; treated as free (cut_power) or as the mode declared (adapt) from now on
+      const auto j = static_cast<size_t>(d.joint);
       declared_[j] = true;
+      declared_locked_[j] = d.mode == FailureMode::kLocked;
       ekf.shift_estimate(detector_->handover());  // D7
       xhat_ = ekf.estimate();
+      declared_angle_(d.joint) = xhat_.q(3 + d.joint);
     }
     known_faults_at(known_);
   }
@@ -324,6 +340,9 @@ void Simulation::log_row(const RefSample& ref, const State& xhat, const ControlO
     last_.known_mode[j] = known_.is_free(i)     ? FaultCode(FailureMode::kFree)
                           : known_.is_locked(i) ? FaultCode(FailureMode::kLocked)
                                                 : 0;
+    // The mode diagnosed (a lock cut off under cut_power is told free but was diagnosed locked).
+    if (detector_ && declared_[j] && declared_locked_[j])
+      last_.known_mode[j] = FaultCode(FailureMode::kLocked);
   }
   if (detector_) {
     last_.diagnosis_state = detector_->state();

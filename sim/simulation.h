@@ -153,11 +153,15 @@ class Simulation {
   std::vector<const FailureSpec*> locked_by_;  // the entry whose lock angle lock_angle_ holds (or null)
   std::vector<const FailureSpec*> frozen_by_;  // the entry whose frozen reading frozen_ holds (or null)
   Eigen::VectorXd frozen_;                     // a frozen sensor's reading [rad]
-  // diagnosis.detector = residual: the detector, the joints it or a status word declared free (their power
-  // cut: cut_off), the actuators' status words over the last control step (diagnosis.status_words), and the
-  // joints declared through their word (taken back when it clears).
+  // diagnosis.detector = residual: the detector, the joints it or a status word declared (their power
+  // cut: cut_off), which of them as locked (with the angle the hypothesis' mean had then; told to the
+  // controller and the filter with on_detect adapt, else free), the actuators' status words over the last
+  // control step (diagnosis.status_words), and the joints declared through their word (taken back when it
+  // clears).
   std::unique_ptr<ResidualDetector> detector_;
   JointMask declared_;
+  JointMask declared_locked_;
+  Eigen::VectorXd declared_angle_;
   JointMask status_;
   JointMask by_status_;
   bool cut_off(int j) const { return detector_ && declared_[static_cast<size_t>(j)]; }

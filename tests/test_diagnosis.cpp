@@ -80,6 +80,89 @@ TEST(Diagnosis, SignatureIsTheHypothesisFiltersMeanToFirstOrder) {
   EXPECT_LT(r2, 0.5 * r1) << "the remainder is of second order in the fault";
 }
 
+// D8-D10 against the filter they linearise: the plant's joint fj is locked from the start; the hypothesis
+// EKF is given, each period, the torque on joint fj that makes its own prior rate φ̇_fj zero, found by a
+// finite difference of its prediction (two trial predictions, torque 0 and 1, on copies of it), and its
+// joint fj is held at the onset's angle with rate 0 after each correction (the constrained coordinates take
+// no gain). Its mean must differ from the nominal one by the detector's δ of "joint fj locked", to first
+// order: the remainder, relative to the difference, shrinks with the difference's size (the torques and the
+// measurement noise scaled down together by 4).
+double LockedSignatureRemainder(double amplitude, double sigma) {
+  const int n = 10, joints = n - 1, fj = 4, h_lock = joints + fj;
+  const RobotParams rp = Robot(n);
+  FrictionParams fr;
+  ModelPlant plant(rp, fr);
+  SnakeEkf nominal(rp, fr), hypothesis(rp, fr);
+  DiagnosisOptions o;
+  o.threshold = 1e9;  // never declare: follow δ
+  ResidualDetector det(n, o);
+  State x0(n);
+  for (int i = 0; i < joints; ++i) x0.q(3 + i) = 0.4 * std::sin(0.7 * i);
+  plant.reset(x0);
+  JointConditions lock;
+  lock.clear(joints);
+  lock.locked[fj] = true;
+  lock.lock_angle(fj) = x0.q(3 + fj);
+  plant.set_joint_conditions(lock);
+  nominal.reset(x0);
+  hypothesis.reset(x0);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0., sigma);
+  Measurement y;
+  y.known = KnownFaults{};
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(joints);
+  const double T = 1e-3;
+  const int angle = 3 + fj, rate = (n + 2) + 3 + fj;
+  double worst = 0., largest = 0., phi_star = x0.q(angle);
+  for (int k = 0; k < 100; ++k) {
+    const double t = k * T;
+    y.q = plant.state().q;
+    for (int i = 0; i < n + 2; ++i) y.q(i) += noise(rng);
+    Eigen::VectorXd tau_h = tau;
+    if (k > 0) {  // the torque that holds the hypothesis' prior rate at 0, by a finite difference
+      SnakeEkf trial0 = hypothesis, trial1 = hypothesis;
+      tau_h(fj) = 0.;
+      trial0.predict(tau_h, T);
+      tau_h(fj) = 1.;
+      trial1.predict(tau_h, T);
+      const double r0 = trial0.eta()(rate), r1 = trial1.eta()(rate);
+      tau_h(fj) = -r0 / (r1 - r0);
+    }
+    nominal.update(t, tau, y, plant.state());
+    hypothesis.update(t, tau_h, y, plant.state());
+    det.update(t, nominal, tau, JointMask(joints, false));
+    if (k > 0) {  // D10: held
+      Eigen::VectorXd hold = Eigen::VectorXd::Zero(2 * (n + 2));
+      hold(angle) = phi_star - hypothesis.eta()(angle);
+      hold(rate) = -hypothesis.eta()(rate);
+      hypothesis.shift_estimate(hold);
+    }
+    if (det.statistics()(h_lock) == 0.) {  // D5: both restart, the lock at the nominal angle (D9)
+      hypothesis.shift_estimate(nominal.eta() - hypothesis.eta());
+      phi_star = nominal.eta()(angle);
+    }
+    const Eigen::VectorXd diff = hypothesis.eta() - nominal.eta();
+    worst = std::max(worst, (diff - det.signature(h_lock)).norm());
+    largest = std::max(largest, diff.norm());
+    for (int i = 0; i < joints; ++i) tau(i) = amplitude * std::sin(3. * t + i);
+    ActuatorCommand cmd;
+    cmd.tau = tau;
+    plant.step(cmd, T);
+  }
+  std::printf(
+      "[ locked    ] a = %.4f N m, sigma %.4f: max |(eta_H - eta_N) - delta| = %.3g, max |eta_H - eta_N| = "
+      "%.3g\n",
+      amplitude, sigma, worst, largest);
+  EXPECT_GT(largest, 1e-4) << "the lock must move the hypothesis filter";
+  return worst / largest;
+}
+
+TEST(Diagnosis, LockedSignatureIsTheHypothesisFiltersMeanToFirstOrder) {
+  const double r1 = LockedSignatureRemainder(0.004, 1e-2), r2 = LockedSignatureRemainder(0.001, 2.5e-3);
+  EXPECT_LT(r2, 0.05) << "D8 with D2-D3 is the locked hypothesis filter's mean to first order";
+  EXPECT_LT(r2, 0.5 * r1) << "the remainder is of second order in the fault";
+}
+
 // The detector on the statistics alone: with no fault g_j stays near 0; after joint 5 goes free it grows.
 Scenario DiagPaperCase(const std::string& name, int n = 10) {
   Scenario s = LoadScenario(ResolveScenarioPath(name));
@@ -110,6 +193,31 @@ DiagDetectionRun RunDiagWithDetector(Scenario s, double duration) {
   }
   r.m = acc.finish(sim);
   return r;
+}
+
+// A jam of joint 5 at t = 5 s: declared locked, not free, within a second (Case 2: matched model, Case 3:
+// the friction mismatch).
+TEST(Diagnosis, IsolatesALockedJointInTheClosedLoop) {
+  for (const char* name : {"case2_right_turn", "case3_right_turn"}) {
+    Scenario s = DiagPaperCase(name);
+    FailureSpec f;
+    f.joint = 4;
+    f.at = 5.;
+    f.mode = FailureMode::kLocked;
+    s.failures = {f};
+    const DiagDetectionRun r = RunDiagWithDetector(s, 8.);
+    std::printf(
+        "[ isolate   ] %s locked: detect_delay %.3f s, detected_joint %g, mode %g, false_alarms %g, max g "
+        "before %.2f\n",
+        name, r.m.get("detect_delay"), r.m.get("detected_joint"), r.m.get("detected_mode"),
+        r.m.get("false_alarms"), r.max_g_before);
+    EXPECT_FALSE(r.m.diverged) << name;
+    EXPECT_EQ(r.m.get("detected_joint"), 5.) << name;
+    EXPECT_EQ(r.m.get("detected_mode"), 2.) << name;  // locked
+    EXPECT_LT(r.m.get("detect_delay"), 1.) << name;
+    EXPECT_EQ(r.m.get("false_alarms"), 0.) << name;
+    EXPECT_LT(r.max_g_before, s.diagnosis.threshold) << name;
+  }
 }
 
 TEST(Diagnosis, IsolatesAFreeJointInTheClosedLoop) {
