@@ -16,6 +16,7 @@ void ReadDiagnosis(JsonReader& r, Scenario& s) {
   d.status_words = r.boolean("status_words", d.status_words);
   const double inf = std::numeric_limits<double>::infinity();
   d.threshold = r.number("threshold", d.threshold, 0., 1e6, true);
+  d.locked_threshold = r.number("locked_threshold", d.locked_threshold, 0., 1e6, true);
   d.dwell = r.number("dwell", d.dwell, 0., 1e3);
   d.nis_window = r.number("nis_window", d.nis_window, 0., inf, true);
   d.settle = r.number("settle", d.settle, 0., 1e3);
@@ -28,6 +29,7 @@ nlohmann::json DiagnosisJson(const DiagnosisOptions& d) {
   j["on_detect"] = OnDetectName(d.on_detect);
   j["status_words"] = d.status_words;
   j["threshold"] = d.threshold;
+  j["locked_threshold"] = d.locked_threshold;
   j["dwell"] = d.dwell;
   j["nis_window"] = d.nis_window;
   j["settle"] = d.settle;

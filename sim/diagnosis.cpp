@@ -107,7 +107,7 @@ Declaration ResidualDetector::update(double t, const SnakeEkf& ekf, const Eigen:
       g_(h) = 0.;
       delta_[h].setZero();
     }
-    if (g_(h) >= options_.threshold) {
+    if (g_(h) >= threshold(h)) {
       if (above_since_[h] < 0.) above_since_[h] = t;
     } else {
       above_since_[h] = -1.;
@@ -125,16 +125,17 @@ Declaration ResidualDetector::update(double t, const SnakeEkf& ekf, const Eigen:
 // at t): the joint and mode declared now, or joint −1.
 Declaration ResidualDetector::decide(double t, const JointMask& declared, bool any_declared) {
   const int joints = n_ - 1;
-  // Once any statistic has stayed over the threshold for the dwell, the largest one is declared (a
-  // neighbour's signature, or the same joint's other mode, is correlated with the fault's and may cross
-  // first).
+  // Once any statistic has stayed over its threshold for the dwell, the most probable hypothesis over its
+  // threshold (largest g_h − thr_h, D6) is declared (a neighbour's signature, or the same joint's other
+  // mode, is correlated with the fault's and may cross first).
   int largest = -1;
   bool suspect = false, confirmed = false;
   for (int h = 0; h < hypotheses(); ++h) {
     if (above_since_[h] < 0.) continue;
     suspect = true;
     if (t - above_since_[h] >= options_.dwell - 1e-9) confirmed = true;
-    if (largest < 0 || g_(h) > g_(largest)) largest = h;
+    if (largest < 0 || g_(h) - threshold(h) > g_(largest) - threshold(largest))
+      largest = h;  // D6's largest p
   }
   update_probabilities(declared);
   if (confirmed) {
@@ -166,15 +167,15 @@ void ResidualDetector::update_probabilities(const JointMask& declared) {
   };
   double top = 0.;
   for (int h = 0; h < hypotheses(); ++h)
-    if (!is_declared(h)) top = std::max(top, g_(h) - options_.threshold);
+    if (!is_declared(h)) top = std::max(top, g_(h) - threshold(h));
   double sum = std::exp(-top);
   for (int h = 0; h < hypotheses(); ++h)
-    if (!is_declared(h)) sum += std::exp(g_(h) - options_.threshold - top);
+    if (!is_declared(h)) sum += std::exp(g_(h) - threshold(h) - top);
   p_(0) = std::exp(-top) / sum;
   for (int h = 0; h < hypotheses(); ++h) {
     // A declared joint: its declared mode reads 1 (a status word's or the free one's: free).
     const bool as_locked = locked_declared_[h % joints];
-    p_(1 + h) = !is_declared(h)              ? std::exp(g_(h) - options_.threshold - top) / sum
+    p_(1 + h) = !is_declared(h)              ? std::exp(g_(h) - threshold(h) - top) / sum
                 : (h >= joints) == as_locked ? 1.
                                              : 0.;
   }

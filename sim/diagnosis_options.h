@@ -38,7 +38,12 @@ struct DiagnosisOptions {
   // Set on healthy runs of the paper's cases, Case 3's friction mismatch included (docs/reproduction/
   // diagnosis.md): 0 false alarms with a margin.
   double threshold = 150.;  // [nats]
-  double dwell = 0.1;       // [s]
+  // The locked hypotheses' threshold: a healthy joint that Case 3's Coulomb friction holds still against a
+  // commanded torque for ~0.4 s is, to the data, a lock (the largest locked statistic over 48 healthy 100-s
+  // runs of Cases 1-3 was 228 nats; docs/reproduction/diagnosis.md). With the matched model no healthy
+  // statistic exceeds 13.
+  double locked_threshold = 400.;  // [nats]
+  double dwell = 0.1;              // [s]
   // The innovations' scale is learnt as an exponentially weighted mean of NIS/m over this time: under a model
   // mismatch (Case 3) the healthy innovations are larger than S says, and each LLR increment is divided by
   // κ = max(1, mean NIS/m) (eq. D4).

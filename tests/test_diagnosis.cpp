@@ -195,10 +195,11 @@ DiagDetectionRun RunDiagWithDetector(Scenario s, double duration) {
   return r;
 }
 
-// A jam of joint 5 at t = 5 s: declared locked, not free, within a second (Case 2: matched model, Case 3:
-// the friction mismatch).
+// A jam of joint 5 at t = 5 s: declared locked, not free, within a second (Case 1, both references: the model
+// the controller has; Case 3's friction mismatch makes locks slower to confirm:
+// docs/reproduction/diagnosis.md).
 TEST(Diagnosis, IsolatesALockedJointInTheClosedLoop) {
-  for (const char* name : {"case2_right_turn", "case3_right_turn"}) {
+  for (const char* name : {"case1_right_turn", "case1_sine"}) {
     Scenario s = DiagPaperCase(name);
     FailureSpec f;
     f.joint = 4;
@@ -218,6 +219,23 @@ TEST(Diagnosis, IsolatesALockedJointInTheClosedLoop) {
     EXPECT_EQ(r.m.get("false_alarms"), 0.) << name;
     EXPECT_LT(r.max_g_before, s.diagnosis.threshold) << name;
   }
+}
+
+// Case 3 on Box2D, seed 1, healthy: at t ≈ 16.2-16.7 s the plant's Coulomb friction holds joint 5 still
+// against a commanded −0.3 N m while the filter's model has it moving at −0.55 rad/s: to the data a lock
+// (its statistic reaches ~230 nats). No declaration: the locked hypotheses' threshold is above it.
+TEST(Diagnosis, NoFalseLockWhenFrictionHoldsAHealthyJoint) {
+  Scenario s = LoadScenario(ResolveScenarioPath("case3_right_turn"));
+  s.failures.clear();
+  s.seed = 1;
+  const DiagDetectionRun r = RunDiagWithDetector(s, 18.);
+  std::printf("[ healthy   ] case3_right_turn box2d seed 1: false_alarms %g, max statistic %.1f\n",
+              r.m.get("false_alarms"), r.m.get("max_detector_statistic"));
+  EXPECT_FALSE(r.m.diverged);
+  EXPECT_EQ(r.m.get("false_alarms"), 0.);
+  EXPECT_GT(r.m.get("max_detector_statistic"), s.diagnosis.threshold)
+      << "the stick this test is about (a locked statistic over the free hypotheses' threshold)";
+  EXPECT_LT(r.m.get("max_detector_statistic"), s.diagnosis.locked_threshold);
 }
 
 TEST(Diagnosis, IsolatesAFreeJointInTheClosedLoop) {

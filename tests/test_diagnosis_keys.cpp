@@ -46,7 +46,7 @@ TEST(DiagnosisKeys, AreReadValidatedAndWrittenBack) {
   json j = DiagBase();
   j["diagnosis"] = json::parse(
       R"({"detector": "residual", "on_detect": "adapt", "status_words": true, "threshold": 12.5, "dwell": 0.2,
-          "nis_window": 3, "settle": 0.25})");
+          "nis_window": 3, "settle": 0.25, "locked_threshold": 300})");
   const Scenario s = ParseScenario(j, "tests/diag.json");
   EXPECT_EQ(s.diagnosis.detector, DetectorKind::kResidual);
   EXPECT_EQ(s.diagnosis.on_detect, OnDetect::kAdapt);
@@ -54,6 +54,7 @@ TEST(DiagnosisKeys, AreReadValidatedAndWrittenBack) {
   EXPECT_EQ(s.diagnosis.threshold, 12.5);
   EXPECT_EQ(s.diagnosis.dwell, 0.2);
   EXPECT_EQ(s.diagnosis.settle, 0.25);
+  EXPECT_EQ(s.diagnosis.locked_threshold, 300.);
   EXPECT_EQ(s.diagnosis.nis_window, 3.);
   const json back = ScenarioToJson(s);
   ASSERT_TRUE(back.contains("diagnosis"));
@@ -68,6 +69,7 @@ TEST(DiagnosisKeys, AreReadValidatedAndWrittenBack) {
   ExpectDiagnosisError({{"diagnosis", {{"threshold", 0}}}}, {"diagnosis.threshold", "0"});
   ExpectDiagnosisError({{"diagnosis", {{"dwell", -1}}}}, {"diagnosis.dwell", "-1"});
   ExpectDiagnosisError({{"diagnosis", {{"settle", -0.5}}}}, {"diagnosis.settle", "-0.5"});
+  ExpectDiagnosisError({{"diagnosis", {{"locked_threshold", 0}}}}, {"diagnosis.locked_threshold", "0"});
   ExpectDiagnosisError({{"diagnosis", {{"status_words", "yes"}}}}, {"diagnosis.status_words"});
   ExpectDiagnosisError({{"diagnosis", {{"detector", "residual"}}}, {"estimator", {{"type", "truth"}}}},
                        {"diagnosis.detector", "estimator.type", "ekf"});
