@@ -7,13 +7,14 @@
    defaults: false alarms and the largest CUSUM statistic (max_detector_statistic) against the threshold.
 2. Failures of each joint 1..n-1 at t = 25 s (--at) in Case 1 and Case 3 (the right turn; Case 3's own
    failure replaced), seeds 1-3 (--failure-seeds), in each mode of --modes, on the scenario's plant (Box2D),
-   run with the detectors residual, oracle and none (`snakesim run --trace none` each): isolation (the
-   declared joint and mode), detection delay, and the tracking cost after the failure
-   (mean_err_pos_after_failure) of residual against oracle and none.
+   run with the detectors residual (on_detect --on-detect, cut_power by default: the paper's recipe),
+   residual with on_detect adapt (the controller and the filter take the diagnosed mode), oracle and none
+   (`snakesim run --trace none` each): isolation (the declared joint and mode), detection delay, and the
+   tracking cost after the failure (mean_err_pos_after_failure) of each against the oracle.
 
 Standard library only; runs already in --work are reused (an interrupted study resumes). Example:
   nice -n 10 python3 scripts/diagnosis_study.py --snakesim build/app/snakesim --work /tmp/diag_study \
-      --out docs/reproduction/diagnosis.md
+      --modes free,locked --out docs/reproduction/diagnosis.md
 """
 import argparse
 import csv
@@ -72,6 +73,8 @@ def failure_run(args, stem, joint, mode, seed, detector):
     if mode != "free":
         failure["mode"] = mode
     diag = dict(args.diagnosis, detector=detector)
+    if detector == "residual_adapt":
+        diag = dict(detector="residual", on_detect="adapt")
     cmd = [args.snakesim, "run", stem, "--trace", "none", "--out", out,
            "--set", "failures=" + json.dumps([failure]), "--set", f"seed={seed}",
            "--set", "diagnosis=" + json.dumps(diag)]
@@ -152,18 +155,19 @@ def main():
                  "(median / worst), false alarms, and the mean e_pos after the failure with each detector.")
         L.append("")
         L.append("| case | joint | isolated | delay median / worst [s] | false alarms | "
-                 "e_pos after: residual | oracle | none [m] |")
-        L.append("|---|---|---|---|---|---|---|---|")
+                 f"e_pos after: residual ({args.on_detect}) | residual (adapt) | oracle | none [m] |")
+        L.append("|---|---|---|---|---|---|---|---|---|")
         for label, stem in FAILURE_CASES:
             n = load(args.root, stem)["robot"]["n"]
             joints = [int(j) for j in args.joints.split(",")] if args.joints else list(range(1, n))
             all_iso = all_runs = 0
-            delays, cost = [], {"residual": [], "oracle": [], "none": []}
+            dets = ("residual", "residual_adapt", "oracle", "none")
+            delays, cost = [], {k: [] for k in dets}
             for j in joints:
-                iso, d, fa, e = 0, [], 0, {"residual": [], "oracle": [], "none": []}
-                div = {"residual": 0, "oracle": 0, "none": 0}
+                iso, d, fa, e = 0, [], 0, {k: [] for k in dets}
+                div = {k: 0 for k in dets}
                 for seed in range(1, args.failure_seeds + 1):
-                    for det in ("residual", "oracle", "none"):
+                    for det in dets:
                         m = failure_run(args, stem, j, mode, seed, det)
                         e[det].append(num(m.get("mean_err_pos_after_failure")))
                         div[det] += bool(m.get("diverged"))
@@ -184,13 +188,15 @@ def main():
                 def cell(k):  # (a diverged run's mean is up to its divergence)
                     return fmt(statistics.mean(e[k])) + (f" ({div[k]} diverged)" if div[k] else "")
                 L.append(f"| {label} | {j} | {iso}/{args.failure_seeds} | {fmt(med)} / {fmt(max(d) if d else math.nan)} "
-                         f"| {fa:g} | {cell('residual')} | {cell('oracle')} | {cell('none')} |")
+                         f"| {fa:g} | {cell('residual')} | {cell('residual_adapt')} | {cell('oracle')} | "
+                         f"{cell('none')} |")
             med = statistics.median(delays) if delays else math.nan
-            r = statistics.mean(cost["residual"]) / statistics.mean(cost["oracle"])
+            mean = {k: statistics.mean(v) for k, v in cost.items()}
             L.append(f"| **{label}** | all | **{all_iso}/{all_runs}** | **{fmt(med)} / "
-                     f"{fmt(max(delays) if delays else math.nan)}** | | **{fmt(statistics.mean(cost['residual']))}** "
-                     f"({r:.3f} × oracle) | **{fmt(statistics.mean(cost['oracle']))}** | "
-                     f"**{fmt(statistics.mean(cost['none']))}** |")
+                     f"{fmt(max(delays) if delays else math.nan)}** | | **{fmt(mean['residual'])}** "
+                     f"({mean['residual'] / mean['oracle']:.3f} × oracle) | **{fmt(mean['residual_adapt'])}** "
+                     f"({mean['residual_adapt'] / mean['oracle']:.3f} × oracle) | **{fmt(mean['oracle'])}** | "
+                     f"**{fmt(mean['none'])}** |")
         L.append("")
     L.append(f"({time.time() - t_start:.0f} s wall for what was not already in {args.work}.)")
     text = "\n".join(L) + "\n"

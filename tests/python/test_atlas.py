@@ -34,3 +34,16 @@ def test_atlas_equals_the_cli_atlas(cli, tmp_path):
     pandas = require("pandas")
     df = snakesim.atlas("case1_right_turn_truth", joints=[3], times=[0], duration=0.5, as_dataframe=True)
     assert isinstance(df, pandas.DataFrame) and list(df["joints"]) == ["", "3"]
+    assert "detector" not in df.columns  # only with detectors=
+
+
+def test_atlas_detectors_add_a_detector_column():
+    got = snakesim.atlas("case1_right_turn", joints=[5], times=[1], duration=2, detectors=["oracle", "residual"])
+    # per detector: the baseline, joint 5 failing at 1 s
+    assert got["detector"] == ["oracle", "oracle", "residual", "residual"]
+    assert got["joints"] == ["", "5", "", "5"]
+    assert got["detect_delay"][1] == 0.0  # the oracle is told at the failure
+    assert 0.0 < got["detect_delay"][3] < 1.0 and got["detected_joint"][3] == 5.0
+    assert numpy.isnan(got["detect_delay"][0]) and numpy.isnan(got["detect_delay"][2])
+    with pytest.raises(snakesim.InputError, match="did you mean 'residual'"):
+        snakesim.atlas("case1_right_turn", joints=[5], detectors=["residul"], duration=1)
