@@ -18,6 +18,7 @@ void ReadDiagnosis(JsonReader& r, Scenario& s) {
   d.threshold = r.number("threshold", d.threshold, 0., 1e6, true);
   d.locked_threshold = r.number("locked_threshold", d.locked_threshold, 0., 1e6, true);
   d.dwell = r.number("dwell", d.dwell, 0., 1e3);
+  d.locked_dwell = r.number("locked_dwell", d.locked_dwell, 0., 1e3);
   d.nis_window = r.number("nis_window", d.nis_window, 0., inf, true);
   d.settle = r.number("settle", d.settle, 0., 1e3);
   r.finish();
@@ -31,6 +32,7 @@ nlohmann::json DiagnosisJson(const DiagnosisOptions& d) {
   j["threshold"] = d.threshold;
   j["locked_threshold"] = d.locked_threshold;
   j["dwell"] = d.dwell;
+  j["locked_dwell"] = d.locked_dwell;
   j["nis_window"] = d.nis_window;
   j["settle"] = d.settle;
   return j;

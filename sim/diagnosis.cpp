@@ -133,7 +133,7 @@ Declaration ResidualDetector::decide(double t, const JointMask& declared, bool a
   for (int h = 0; h < hypotheses(); ++h) {
     if (above_since_[h] < 0.) continue;
     suspect = true;
-    if (t - above_since_[h] >= options_.dwell - 1e-9) confirmed = true;
+    if (t - above_since_[h] >= dwell(h) - 1e-9) confirmed = true;
     if (largest < 0 || g_(h) - threshold(h) > g_(largest) - threshold(largest))
       largest = h;  // D6's largest p
   }

@@ -81,6 +81,7 @@ class ResidualDetector {
   int hypotheses() const { return 2 * (n_ - 1); }
   // Hypothesis h's threshold: DiagnosisOptions::threshold (free), locked_threshold (locked).
   double threshold(int h) const { return h >= n_ - 1 ? options_.locked_threshold : options_.threshold; }
+  double dwell(int h) const { return h >= n_ - 1 ? options_.locked_dwell : options_.dwell; }
   // p_healthy, then p of each hypothesis (D6; a declared joint's hypotheses read 1 and are left out of the
   // normalisation): HypothesisColumns' order.
   const Eigen::VectorXd& probabilities() const { return p_; }

@@ -38,11 +38,13 @@ struct DiagnosisOptions {
   // Set on healthy runs of the paper's cases, Case 3's friction mismatch included (docs/reproduction/
   // diagnosis.md): 0 false alarms with a margin.
   double threshold = 150.;  // [nats]
-  // The locked hypotheses' threshold: a healthy joint that Case 3's Coulomb friction holds still against a
-  // commanded torque for ~0.4 s is, to the data, a lock (the largest locked statistic over 48 healthy 100-s
-  // runs of Cases 1-3 was 228 nats; docs/reproduction/diagnosis.md). With the matched model no healthy
-  // statistic exceeds 13.
-  double locked_threshold = 400.;  // [nats]
+  // The locked hypotheses' threshold and dwell: a healthy joint that Case 3's Coulomb friction holds still
+  // against a commanded torque for ~0.4 s is, to the data, a lock (locked statistics up to 228 nats on
+  // healthy 100-s runs), but a short one: over 20 healthy 100-s runs of Case 3 (both references and
+  // plants, seeds 1-5) no locked statistic stayed over 150 nats for more than 0.23 s, while a jam's keeps
+  // growing. With the matched model no healthy statistic exceeds 13.
+  double locked_threshold = 150.;  // [nats]
+  double locked_dwell = 0.4;       // [s]
   double dwell = 0.1;              // [s]
   // The innovations' scale is learnt as an exponentially weighted mean of NIS/m over this time: under a model
   // mismatch (Case 3) the healthy innovations are larger than S says, and each LLR increment is divided by

@@ -208,6 +208,8 @@ std::string ValidateDiagnosisOptions(const Scenario& s) {
     e << "diagnosis.dwell = " << dg.dwell << ": must be >= 0";
   else if (!(dg.nis_window > 0. && std::isfinite(dg.nis_window)))
     e << "diagnosis.nis_window = " << dg.nis_window << ": must be > 0";
+  else if (!(dg.locked_dwell >= 0. && std::isfinite(dg.locked_dwell)))
+    e << "diagnosis.locked_dwell = " << dg.locked_dwell << ": must be >= 0";
   else if (!(dg.settle >= 0. && std::isfinite(dg.settle)))
     e << "diagnosis.settle = " << dg.settle << ": must be >= 0";
   return e.str();

@@ -102,8 +102,9 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kGait;
   GaitOptions gait;       // kGait
   ControllerGains gains;  // kCostDescent, kCostDescentAdaptive (paper eqs. 9, 14, 15); serpenoid for LOS too
-  GainSchedule schedule;  // controller.schedule: gains per failed set (sim/gain_schedule.h); cost-descent ones
-  LosOptions los;         // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
+  GainSchedule
+      schedule;    // controller.schedule: gains per failed set (sim/gain_schedule.h); cost-descent ones
+  LosOptions los;  // kLosPathFollowing (its α, ω, δ come from gains.serpenoid: MakeController)
   AdaptiveOptions adaptive;  // kCostDescentAdaptive
   ReferenceSpec reference;
   std::vector<FailureSpec> failures;  // sim/failures.h

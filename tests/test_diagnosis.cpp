@@ -223,7 +223,8 @@ TEST(Diagnosis, IsolatesALockedJointInTheClosedLoop) {
 
 // Case 3 on Box2D, seed 1, healthy: at t ≈ 16.2-16.7 s the plant's Coulomb friction holds joint 5 still
 // against a commanded −0.3 N m while the filter's model has it moving at −0.55 rad/s: to the data a lock
-// (its statistic reaches ~230 nats). No declaration: the locked hypotheses' threshold is above it.
+// (its statistic reaches ~230 nats, over the threshold for 0.23 s). No declaration: a lock must stay over
+// its threshold for locked_dwell (0.4 s).
 TEST(Diagnosis, NoFalseLockWhenFrictionHoldsAHealthyJoint) {
   Scenario s = LoadScenario(ResolveScenarioPath("case3_right_turn"));
   s.failures.clear();
@@ -235,7 +236,6 @@ TEST(Diagnosis, NoFalseLockWhenFrictionHoldsAHealthyJoint) {
   EXPECT_EQ(r.m.get("false_alarms"), 0.);
   EXPECT_GT(r.m.get("max_detector_statistic"), s.diagnosis.threshold)
       << "the stick this test is about (a locked statistic over the free hypotheses' threshold)";
-  EXPECT_LT(r.m.get("max_detector_statistic"), s.diagnosis.locked_threshold);
 }
 
 TEST(Diagnosis, IsolatesAFreeJointInTheClosedLoop) {

@@ -46,7 +46,8 @@ TEST(DiagnosisKeys, AreReadValidatedAndWrittenBack) {
   json j = DiagBase();
   j["diagnosis"] = json::parse(
       R"({"detector": "residual", "on_detect": "adapt", "status_words": true, "threshold": 12.5, "dwell": 0.2,
-          "nis_window": 3, "settle": 0.25, "locked_threshold": 300})");
+          "nis_window": 3, "settle": 0.25, "locked_threshold": 300,
+          "locked_dwell": 0.7})");
   const Scenario s = ParseScenario(j, "tests/diag.json");
   EXPECT_EQ(s.diagnosis.detector, DetectorKind::kResidual);
   EXPECT_EQ(s.diagnosis.on_detect, OnDetect::kAdapt);
@@ -55,6 +56,7 @@ TEST(DiagnosisKeys, AreReadValidatedAndWrittenBack) {
   EXPECT_EQ(s.diagnosis.dwell, 0.2);
   EXPECT_EQ(s.diagnosis.settle, 0.25);
   EXPECT_EQ(s.diagnosis.locked_threshold, 300.);
+  EXPECT_EQ(s.diagnosis.locked_dwell, 0.7);
   EXPECT_EQ(s.diagnosis.nis_window, 3.);
   const json back = ScenarioToJson(s);
   ASSERT_TRUE(back.contains("diagnosis"));
