@@ -32,8 +32,8 @@ std::string TraceLine(const double* values, int width);
 
 // The diagnosis columns written after those when the scenario's detector is not the oracle (issue 23):
 // diagnosis_state (0 nominal, 1 suspect, 2 a fault declared: sim/diagnosis.h) and, with `residual`, one
-// probability per hypothesis (HypothesisColumns: p_healthy, p_free_1 … p_free_{n−1}). Empty with the oracle,
-// so that every trace before them is unchanged.
+// probability per hypothesis (HypothesisColumns: p_healthy, p_free_1 … p_free_{n−1}, p_locked_1 …
+// p_locked_{n−1}). Empty with the oracle, so that every trace before them is unchanged.
 std::vector<std::string> DiagnosisTraceColumns(const Scenario& s);
 // The row's values of those columns, into out (DiagnosisTraceColumns(s).size() of them).
 void DiagnosisTraceValues(const TraceRow& row, std::size_t count, double* out);
