@@ -154,7 +154,7 @@ def main():
         L.append("Per joint: runs isolated to that joint and mode by the residual detector, its detection delay "
                  "(median / worst), false alarms, and the mean e_pos after the failure with each detector.")
         L.append("")
-        L.append("| case | joint | isolated | delay median / worst [s] | false alarms | "
+        L.append(f"| case | joint | isolated | delay median / worst [s] | false alarms ({args.on_detect} / adapt) | "
                  f"e_pos after: residual ({args.on_detect}) | residual (adapt) | oracle | none [m] |")
         L.append("|---|---|---|---|---|---|---|---|---|")
         for label, stem in FAILURE_CASES:
@@ -164,13 +164,15 @@ def main():
             dets = ("residual", "residual_adapt", "oracle", "none")
             delays, cost = [], {k: [] for k in dets}
             for j in joints:
-                iso, d, fa, e = 0, [], 0, {k: [] for k in dets}
+                iso, d, fa, fa_adapt, e = 0, [], 0, 0, {k: [] for k in dets}
                 div = {k: 0 for k in dets}
                 for seed in range(1, args.failure_seeds + 1):
                     for det in dets:
                         m = failure_run(args, stem, j, mode, seed, det)
                         e[det].append(num(m.get("mean_err_pos_after_failure")))
                         div[det] += bool(m.get("diverged"))
+                        if det == "residual_adapt":
+                            fa_adapt += num(m.get("false_alarms"))
                         if det != "residual":
                             continue
                         ok = num(m.get("detected_joint")) == j and num(m.get("detected_mode")) == (
@@ -188,7 +190,7 @@ def main():
                 def cell(k):  # (a diverged run's mean is up to its divergence)
                     return fmt(statistics.mean(e[k])) + (f" ({div[k]} diverged)" if div[k] else "")
                 L.append(f"| {label} | {j} | {iso}/{args.failure_seeds} | {fmt(med)} / {fmt(max(d) if d else math.nan)} "
-                         f"| {fa:g} | {cell('residual')} | {cell('residual_adapt')} | {cell('oracle')} | "
+                         f"| {fa:g} / {fa_adapt:g} | {cell('residual')} | {cell('residual_adapt')} | {cell('oracle')} | "
                          f"{cell('none')} |")
             med = statistics.median(delays) if delays else math.nan
             mean = {k: statistics.mean(v) for k, v in cost.items()}
