@@ -17,6 +17,7 @@ nav:
   - Home: index.md
   - Getting started: getting-started.md
   - The window: window.md
+  - Live sessions: live_sessions.md
   - Scenarios: scenarios.md
   - Command line:
       - Running scenarios: command-line.md

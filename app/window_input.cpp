@@ -6,6 +6,9 @@
 
 namespace snakesim::app {
 
+static_assert(GLFW_RELEASE == 0 && GLFW_PRESS == 1 && GLFW_REPEAT == 2, "session/key_queue.h's actions");
+static_assert(GLFW_KEY_LEFT_SHIFT == 340 && GLFW_KEY_RIGHT_SUPER == 347, "session/key_queue.h's modifiers");
+
 void KeyRelay::install(GLFWwindow* window) {
   glfwSetWindowUserPointer(window, this);
   glfwSetKeyCallback(window, &KeyRelay::OnKey);
@@ -13,20 +16,19 @@ void KeyRelay::install(GLFWwindow* window) {
 
 void KeyRelay::OnKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
   auto* self = static_cast<KeyRelay*>(glfwGetWindowUserPointer(window));
-  if (self && action == GLFW_PRESS) self->pressed_since_poll_ = true;
-  // Once a key went down in this batch of events, every later release waits (in order) for the frame,
-  // so that Ctrl still holds when a quick Ctrl+E's E is seen.
-  if (self && action == GLFW_RELEASE && self->pressed_since_poll_) {
-    self->held_.push_back({key, scancode, mods});
+  if (!self) {
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
     return;
   }
-  ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+  self->queue_.push_back({key, scancode, action, mods});
 }
 
-void KeyRelay::before_events(GLFWwindow* window) {
-  for (const Event& e : held_) ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, GLFW_RELEASE, e.mods);
-  held_.clear();
-  pressed_since_poll_ = false;
+void KeyRelay::deliver(GLFWwindow* window) {
+  for (std::size_t k = KeyEventsForFrame(queue_); k > 0; --k) {
+    const KeyEvent e = queue_.front();
+    queue_.pop_front();
+    ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, e.action, e.mods);
+  }
 }
 
 }  // namespace snakesim::app

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/box2d_world_state.h"
 #include "sim/perturbation.h"
 #include "sim/plant.h"
 
@@ -62,6 +63,9 @@ class Box2dPlant : public Plant {
   const RobotParams& robot() const override { return robot_; }
   const FrictionParams& friction() const override { return friction_; }
   std::string name() const override { return "box2d"; }
+  // The world to the last bit (sim/box2d_world_state.h), with the plant's own state (float frame, drag,
+  // last step's torques and contact forces).
+  std::unique_ptr<PlantSnapshot> snapshot() const override;
   PlantFeatures features() const override;
   void set_joint_conditions(const JointConditions& c) override;
   // The drag (sim/perturbation.h) from the next step on, until cleared (nullopt) or reset(). Returns "" or
@@ -78,7 +82,11 @@ class Box2dPlant : public Plant {
   std::string set_joint_limits(bool on, double limit) override;
 
  private:
+  friend struct Box2dPlantSnapshot;
   void build(const State& s);
+  // The world in the float frame (origin, angle0), the links at state *at (straight at the origin if null).
+  void build_frame(const Eigen::Vector2d& origin, double angle0, const State* at = nullptr);
+  std::vector<b2Body*> bodies() const;  // links_, then obstacles_
   // Joint i as its condition says: a revolute joint (with the stops of plant.box2d, and its motor in servo
   // mode), or a rigid weld at the lock angle when locked (replacing whichever it had).
   void make_joint(int i);

@@ -15,8 +15,151 @@ namespace snakesim {
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) { reset(); }
 Simulation::~Simulation() = default;
 
+struct SimulationSnapshot {
+  Scenario scenario;
+  std::unique_ptr<PlantSnapshot> plant;
+  std::unique_ptr<Controller> controller;
+  std::unique_ptr<Reference> reference;
+  std::unique_ptr<Estimator> estimator;
+  int substeps;
+  double t;
+  long steps, plant_steps;
+  State x;
+  Eigen::VectorXd tau_prev;
+  JointMask failed;
+  std::vector<int> override_;
+  // The failures' state (sim/failures.h); the entries a joint's fault points at as indices (FaultIndex).
+  std::vector<FailureSpec> override_spec;
+  std::vector<int> active, locked_by, frozen_by;
+  std::vector<JointFaultNow> now;
+  JointConditions conditions, next_conditions;
+  KnownFaults known;
+  Eigen::VectorXd frozen;
+  // The residual detector's state (diagnosis.detector = residual) and what it and the status words declared.
+  std::unique_ptr<ResidualDetector> detector;
+  JointMask declared, status, by_status;
+  TraceRow last;
+  std::string divergence;
+  double kinetic, unexplained, reference_energy;
+  std::vector<char> obstacles_present;
+  bool timed_obstacles;
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal;
+};
+
+std::shared_ptr<const SimulationSnapshot> Simulation::snapshot() const {
+  auto s = std::make_shared<SimulationSnapshot>();
+  s->plant = plant_->snapshot();
+  s->controller = controller_->clone();
+  s->reference = reference_->clone();
+  s->estimator = estimator_->clone();
+  if (!s->plant || !s->controller || !s->reference || !s->estimator) return nullptr;
+  s->scenario = scenario_;
+  s->substeps = substeps_;
+  s->t = t_;
+  s->steps = steps_;
+  s->plant_steps = plant_steps_;
+  s->x = x_;
+  s->tau_prev = tau_prev_;
+  s->failed = failed_;
+  s->override_ = override_;
+  s->override_spec = override_spec_;
+  auto indices = [this](const std::vector<const FailureSpec*>& from, std::vector<int>& to) {
+    for (const FailureSpec* f : from) to.push_back(fault_index(f));
+  };
+  indices(active_, s->active);
+  indices(locked_by_, s->locked_by);
+  indices(frozen_by_, s->frozen_by);
+  s->now = now_;
+  s->conditions = conditions_;
+  s->next_conditions = next_conditions_;
+  s->known = known_;
+  s->frozen = frozen_;
+  if (detector_) s->detector = std::make_unique<ResidualDetector>(*detector_);
+  s->declared = declared_;
+  s->status = status_;
+  s->by_status = by_status_;
+  s->last = last_;
+  s->divergence = divergence_;
+  s->kinetic = kinetic_;
+  s->unexplained = unexplained_;
+  s->reference_energy = reference_energy_;
+  s->obstacles_present = obstacles_present_;
+  s->timed_obstacles = timed_obstacles_;
+  s->rng = rng_;
+  s->normal = normal_;
+  return s;
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+  scenario_ = s.scenario;
+  plant_ = s.plant->restore();
+  controller_ = s.controller->clone();
+  reference_ = s.reference->clone();
+  estimator_ = s.estimator->clone();
+  servo_model_ = std::make_unique<SnakeModel>(scenario_.robot, scenario_.controller_friction);
+  substeps_ = s.substeps;
+  t_ = s.t;
+  steps_ = s.steps;
+  plant_steps_ = s.plant_steps;
+  x_ = s.x;
+  tau_prev_ = s.tau_prev;
+  failed_ = s.failed;
+  override_ = s.override_;
+  override_spec_ = s.override_spec;
+  auto entries = [this](const std::vector<int>& from, std::vector<const FailureSpec*>& to) {
+    to.clear();
+    for (int k : from) to.push_back(fault_at(k));
+  };
+  entries(s.active, active_);
+  entries(s.locked_by, locked_by_);
+  entries(s.frozen_by, frozen_by_);
+  now_ = s.now;
+  conditions_ = s.conditions;
+  next_conditions_ = s.next_conditions;
+  known_ = s.known;
+  frozen_ = s.frozen;
+  detector_ = s.detector ? std::make_unique<ResidualDetector>(*s.detector) : nullptr;
+  declared_ = s.declared;
+  status_ = s.status;
+  by_status_ = s.by_status;
+  last_ = s.last;
+  divergence_ = s.divergence;
+  kinetic_ = s.kinetic;
+  unexplained_ = s.unexplained;
+  reference_energy_ = s.reference_energy;
+  obstacles_present_ = s.obstacles_present;
+  timed_obstacles_ = s.timed_obstacles;
+  rng_ = s.rng;
+  normal_ = s.normal;
+}
+
+// A failure entry as a number a snapshot can hold: −1 none, k ≥ 0 scenario_.failures[k], −2 − j the
+// override of joint j; fault_at is its inverse.
+int Simulation::fault_index(const FailureSpec* f) const {
+  if (!f) return -1;
+  const std::vector<FailureSpec>& sf = scenario_.failures;
+  if (!sf.empty() && f >= sf.data() && f < sf.data() + sf.size()) return static_cast<int>(f - sf.data());
+  return -2 - static_cast<int>(f - override_spec_.data());
+}
+
+const FailureSpec* Simulation::fault_at(int k) const {
+  if (k == -1) return nullptr;
+  return k >= 0 ? &scenario_.failures[static_cast<std::size_t>(k)]
+                : &override_spec_[static_cast<std::size_t>(-2 - k)];
+}
+
 void Simulation::reset() {
-  plant_ = MakePlant(scenario_.plant, scenario_.robot, scenario_.plant_friction);
+  // A world whose obstacles come and go starts with those present at t = 0.
+  timed_obstacles_ = AnyTimedObstacle(scenario_.plant.world.obstacles);
+  PlantOptions plant_options = scenario_.plant;
+  obstacles_present_.assign(scenario_.plant.world.obstacles.size(), 1);
+  if (timed_obstacles_) {
+    plant_options.world.obstacles = ActiveObstacles(scenario_.plant.world.obstacles, 0.);
+    for (std::size_t k = 0; k < obstacles_present_.size(); ++k)
+      obstacles_present_[k] = ObstacleActive(scenario_.plant.world.obstacles[k], 0.);
+  }
+  plant_ = MakePlant(plant_options, scenario_.robot, scenario_.plant_friction);
   controller_ = MakeController(scenario_);
   reference_ = MakeReference(scenario_);
   estimator_ = MakeEstimator(scenario_);
@@ -62,6 +205,30 @@ void Simulation::reset() {
 
 void Simulation::set_control_period(double period) {
   substeps_ = ControlSubsteps(period, scenario_.plant.dt);
+}
+
+std::string Simulation::set_obstacles(const std::vector<Obstacle>& obstacles) {
+  if (!plant_->features().obstacles) return plant_->set_obstacles(obstacles);  // its reason
+  WorldSpec w = scenario_.plant.world;
+  w.obstacles = obstacles;
+  if (std::string err = ValidateWorld(w); !err.empty()) return err;
+  std::string err = plant_->set_obstacles(ActiveObstacles(obstacles, t_));
+  if (!err.empty()) return err;
+  scenario_.plant.world.obstacles = obstacles;
+  timed_obstacles_ = AnyTimedObstacle(obstacles);
+  obstacles_present_.resize(obstacles.size());
+  for (std::size_t k = 0; k < obstacles.size(); ++k) obstacles_present_[k] = ObstacleActive(obstacles[k], t_);
+  return "";
+}
+
+void Simulation::update_obstacles() {
+  const std::vector<Obstacle>& all = scenario_.plant.world.obstacles;
+  bool changed = false;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    changed |= (obstacles_present_[k] != 0) != ObstacleActive(all[k], t_);
+  if (!changed) return;
+  for (std::size_t k = 0; k < all.size(); ++k) obstacles_present_[k] = ObstacleActive(all[k], t_);
+  if (plant_->features().obstacles) plant_->set_obstacles(ActiveObstacles(all, t_));
 }
 
 void Simulation::set_joint_failed(int joint, bool failed) {
@@ -357,6 +524,7 @@ void Simulation::log_row(const RefSample& ref, const State& xhat, const ControlO
 bool Simulation::step() {
   if (diverged()) return false;
   update_failures();
+  if (timed_obstacles_) update_obstacles();
   // reference → estimate → control
   // (Every vector below is a member, sized by the first step: a step allocates nothing after it.)
   const RefSample ref = reference_->sample(t_);

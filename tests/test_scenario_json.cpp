@@ -65,7 +65,7 @@ TEST(ScenarioJson, ControllerTypesRoundTrip) {
 TEST(ScenarioJson, SessionExportPutsTheScenarioIntoTraceH5) {
   Scenario sc = test::Default();
   sc.robot.J = 3e-4;  // an edit in the app's robot panel: the document says what ran, not the file
-  Session s(sc);
+  Session s(sc, {}, SessionOptions::EveryStep());
   for (int k = 0; k < 20; ++k) ASSERT_TRUE(s.step());
   const std::string dir = test::TempDir("export_scenario_h5");
   RequestQueue q;
@@ -77,7 +77,11 @@ TEST(ScenarioJson, SessionExportPutsTheScenarioIntoTraceH5) {
   ASSERT_FALSE(t.scenario_json.empty());
   const Scenario back = ParseScenario(nlohmann::json::parse(t.scenario_json), "trace.h5");
   EXPECT_EQ(back.robot.J, 3e-4);
-  EXPECT_EQ(back.name, sc.name);
+  // The session as run is a scenario of its own (session/scenario_snapshot.h SessionScenario): its name says
+  // so, and its description is generated.
+  EXPECT_EQ(back.name, sc.name + "-session");
+  EXPECT_NE(back.description, sc.description);
+  // The attribute names the scenario the session started from (with scenario_source, its file).
   EXPECT_EQ(t.scenario_name, sc.name);
 }
 

@@ -13,6 +13,8 @@ namespace snakesim::ui {
 
 // Remembers the last item's rectangle as ui.widgets[name] (a script's `click_widget NAME`).
 void RememberWidget(UiState& ui, const char* name);
+// Text in the disabled colour, wrapped at the panel's edge.
+void DisabledTextWrapped(const std::string& text);
 
 // ImGui::Begin for the control panel or the plots, placed by session/panel_layout.h (kept inside the
 // window, docked panels follow a resize, reset on request); returns the panel's rectangle this frame.
@@ -26,6 +28,8 @@ void HandleKeys(UiState& ui, const Session& s, RequestQueue& q, const GamepadInp
 void DrawToolbar(UiState& ui, const Session& s, RequestQueue& q);
 // Divergence, "cannot keep up" and the last message, over the viewport.
 void DrawStatus(UiState& ui, const Session& s);
+// While a resume runs (session/resume.h): its progress, the time left and Cancel, over the view.
+void DrawResumeProgress(UiState& ui, const Session& s, RequestQueue& q);
 // The control panel on the right.
 void DrawControls(UiState& ui, const Session& s, RequestQueue& q);
 void SteeringSection(UiState& ui, const Session& s, RequestQueue& q);
@@ -43,5 +47,7 @@ void DiagnosisSection(UiState& ui, const Session& s);
 void DrawPlots(UiState& ui, const Session& s);
 // F1: every key and mouse binding.
 void DrawHelp(UiState& ui);
+// The question before quitting a session not exported for over a minute (UiState::quit_dialog).
+void DrawQuitDialog(UiState& ui, const Session& s);
 
 }  // namespace snakesim::ui
