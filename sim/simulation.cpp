@@ -38,6 +38,8 @@ struct SimulationSnapshot {
   // The residual detector's state (diagnosis.detector = residual) and what it and the status words declared.
   std::unique_ptr<ResidualDetector> detector;
   JointMask declared, status, by_status;
+  JointMask declared_locked;  // declared as locked (else free), at declared_angle
+  Eigen::VectorXd declared_angle;
   TraceRow last;
   std::string divergence;
   double kinetic, unexplained, reference_energy;
@@ -77,6 +79,8 @@ std::shared_ptr<const SimulationSnapshot> Simulation::snapshot() const {
   s->frozen = frozen_;
   if (detector_) s->detector = std::make_unique<ResidualDetector>(*detector_);
   s->declared = declared_;
+  s->declared_locked = declared_locked_;
+  s->declared_angle = declared_angle_;
   s->status = status_;
   s->by_status = by_status_;
   s->last = last_;
@@ -121,6 +125,8 @@ void Simulation::restore(const SimulationSnapshot& s) {
   frozen_ = s.frozen;
   detector_ = s.detector ? std::make_unique<ResidualDetector>(*s.detector) : nullptr;
   declared_ = s.declared;
+  declared_locked_ = s.declared_locked;
+  declared_angle_ = s.declared_angle;
   status_ = s.status;
   by_status_ = s.by_status;
   last_ = s.last;
