@@ -38,11 +38,23 @@ struct DiagnosisOptions {
   // Set on healthy runs of the paper's cases, Case 3's friction mismatch included (docs/reproduction/
   // diagnosis.md): 0 false alarms with a margin.
   double threshold = 150.;  // [nats]
-  double dwell = 0.1;       // [s]
+  // The locked hypotheses' threshold and dwell: a healthy joint that Case 3's Coulomb friction holds still
+  // against a commanded torque for ~0.4 s is, to the data, a lock (locked statistics up to 228 nats on
+  // healthy 100-s runs), but a short one: over 20 healthy 100-s runs of Case 3 (both references and
+  // plants, seeds 1-5) no locked statistic stayed over 150 nats for more than 0.23 s, while a jam's keeps
+  // growing. With the matched model no healthy statistic exceeds 13.
+  double locked_threshold = 150.;  // [nats]
+  double locked_dwell = 0.4;       // [s]
+  double dwell = 0.1;              // [s]
   // The innovations' scale is learnt as an exponentially weighted mean of NIS/m over this time: under a model
   // mismatch (Case 3) the healthy innovations are larger than S says, and each LLR increment is divided by
   // κ = max(1, mean NIS/m) (eq. D4).
   double nis_window = 2.;  // [s]
+  // After a declaration the nominal filter switches model with the error the undetected fault left in it,
+  // and its innovations stay far from white until it has converged again (~0.3 s after a free joint in
+  // Case 2: whitened innovation norms of 50-190 against ~3.5): every statistic is held at 0 for this long,
+  // so that the transient is not read as a second fault (docs/model.md, after eq. D10).
+  double settle = 0.5;  // [s]
 };
 
 }  // namespace snakesim
