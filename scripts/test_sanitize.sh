@@ -45,8 +45,8 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_stri
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 ulimit -s 65536 2>/dev/null || echo "test_sanitize: cannot raise the stack limit to 64 MB (hard limit $(ulimit -Hs)); the fuzz test may overflow"
-window='^(e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline)$'
-exclude='^(reproduction_sample|docs_site|e2e_gui|e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline|Cases/PaperRightTurn\..*|Estimation\.Case1RightTurnWithEkf.*|Estimation\.Case2Unmeasured.*|LongBodies\.RightTurn.*)$'
+window='^(e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline|e2e_window_live)$'
+exclude='^(reproduction_sample|docs_site|e2e_gui|e2e_script_window|e2e_config|e2e_window_ux|e2e_window_timeline|e2e_window_live|Cases/PaperRightTurn\..*|Estimation\.Case1RightTurnWithEkf.*|Estimation\.Case2Unmeasured.*|LongBodies\.RightTurn.*)$'
 cd build-asan
 status=0
 ctest --output-on-failure -j"$jobs" --timeout 1500 -E "$exclude" || status=1

@@ -8,6 +8,10 @@ ModelPlant::ModelPlant(const RobotParams& robot, const FrictionParams& friction)
       tau_(Eigen::VectorXd::Zero(robot.n - 1)),
       no_contact_(Eigen::VectorXd::Zero(robot.n)) {
   conditions_.clear(robot.n - 1);
+  // Eigen's LLT leaves its status unset until compute(), and copying the plant (Plant::snapshot, the
+  // keyframes) would read it (UBSan: an invalid ComputationInfo): a factorisation of its own from the start.
+  // step() factorises H_RR before it uses llt_.
+  llt_.compute(Eigen::MatrixXd::Identity(1, 1));
 }
 
 void ModelPlant::reset(const State& s) {
