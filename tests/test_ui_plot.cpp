@@ -60,9 +60,8 @@ TEST(UiPlot, SimplifiedPolylinesStayWithinTheToleranceAndKeepSpikes) {
   EXPECT_EQ(WholePixels(0.3f), 1.f);
 }
 
-// Issue 25 #9: in a narrow plot (the θ_h plot at 800×500) the y label ran past the plot's right edge, over
-// the next plot. Every glyph of the title, the y label and the legend stays inside the plot's rectangle.
-TEST(UiPlot, ANarrowPlotKeepsItsTextInsideItsRectangle) {
+// An ImGui context of an 800×500 window with its font atlas built, for drawing plots outside a frame loop.
+ImGuiContext* PlotTestContext() {
   ImGuiContext* ctx = ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
@@ -71,6 +70,14 @@ TEST(UiPlot, ANarrowPlotKeepsItsTextInsideItsRectangle) {
   unsigned char* px;
   int tw, th;
   io.Fonts->GetTexDataAsRGBA32(&px, &tw, &th);
+  return ctx;
+}
+
+// Issue 25 #9: in a narrow plot (the θ_h plot at 800×500) the y label ran past the plot's right edge, over
+// the next plot. Every glyph of the title, the y label and the legend stays inside the plot's rectangle.
+TEST(UiPlot, ANarrowPlotKeepsItsTextInsideItsRectangle) {
+  ImGuiContext* ctx = PlotTestContext();
+  ImGuiIO& io = ImGui::GetIO();
   const std::vector<double> x = {0., 1., 2., 3.}, y = {0., 0.5, 0.2, 0.4};
   const ImVec2 white = io.Fonts->TexUvWhitePixel;
   for (const float width : {120.f, 160.f, 400.f}) {
@@ -102,14 +109,8 @@ TEST(UiPlot, ANarrowPlotKeepsItsTextInsideItsRectangle) {
 // drew nothing at all. A plot too short for its legend drops the legend and draws the data; one too small
 // for any data shows its title.
 TEST(UiPlot, AShortPlotDropsItsLegendAndKeepsItsData) {
-  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGuiContext* ctx = PlotTestContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(800, 500);
-  io.DeltaTime = 1.f / 60.f;
-  unsigned char* px;
-  int tw, th;
-  io.Fonts->GetTexDataAsRGBA32(&px, &tw, &th);
   const std::vector<double> x = {0., 1., 2., 3.}, y = {0., 0.5, 0.2, 0.4};
   const ImU32 blue = IM_COL32(80, 180, 255, 255);
   const ImVec2 white = io.Fonts->TexUvWhitePixel;
